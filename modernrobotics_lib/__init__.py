@@ -1,0 +1,1 @@
+"""Reference library of the course "Foundations of Robot Motion"."""

@@ -1,0 +1,235 @@
+"""Input checks shared by every public function of the library.
+
+Each public function calls one of these at its door; the math below it trusts its input. A check
+returns a clean float64 array (never the caller's object, which is never modified) or raises
+``ValueError`` with a message that names the argument, says what was expected and what was
+received, e.g. ``R must be a rotation matrix: R^T R differs from I by 3.2e-02 (tolerance 1e-06)``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+#: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
+#: the largest absolute element error accepted, e.g. of R^T R - I.
+TOLERANCE = 1e-6
+
+
+def _received(x: Any) -> str:
+    """A short description of a received value, for error messages."""
+    if isinstance(x, np.ndarray):
+        return f"an array of shape {x.shape}"
+    if isinstance(x, (list, tuple)):
+        try:
+            return f"a {type(x).__name__} of shape {np.shape(x)}"
+        except ValueError:
+            return f"a ragged {type(x).__name__}"
+    text = repr(x)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _where(index: tuple[int, ...]) -> str:
+    return f" (at index {index[0] if len(index) == 1 else index})" if index else ""
+
+
+def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -> np.ndarray:
+    """Return ``x`` as a finite float64 array whose trailing dimensions are ``shape``.
+
+    With ``batch=True`` any leading dimensions are allowed: (..., *shape).
+    """
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{name} must be an array of real numbers of shape {_shape_text(shape, batch)}; "
+            f"got {_received(x)}"
+        ) from None
+    tail = a.shape[a.ndim - len(shape):] if a.ndim >= len(shape) else None
+    if tail != shape or (not batch and a.ndim != len(shape)):
+        raise ValueError(
+            f"{name} must have shape {_shape_text(shape, batch)}; got {_received(a)}"
+        )
+    if not np.isfinite(a).all():
+        bad = np.argwhere(~np.isfinite(a))[0]
+        raise ValueError(f"{name} must be finite; got {a[tuple(bad)]} at index {tuple(bad)}")
+    return a
+
+
+def _shape_text(shape: tuple[int, ...], batch: bool) -> str:
+    dims = ", ".join(str(d) for d in shape)
+    return f"(..., {dims})" if batch else f"({dims},)" if len(shape) == 1 else f"({dims})"
+
+
+def as_scalar(x: Any, name: str) -> float:
+    """Return ``x`` as a finite float."""
+    try:
+        value = float(np.asarray(x, dtype=np.float64).item())
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number; got {_received(x)}") from None
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite; got {value}")
+    return value
+
+
+def as_angles(x: Any, name: str) -> np.ndarray:
+    """Return ``x`` as a finite float64 array of any shape (a scalar gives a 0-d array)."""
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or an array of them; "
+                         f"got {_received(x)}") from None
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} must be finite; got {a[~np.isfinite(a)].flat[0]}")
+    return a
+
+
+def as_positive(x: Any, name: str) -> float:
+    """Return ``x`` as a finite float > 0."""
+    value = as_scalar(x, name)
+    if value <= 0:
+        raise ValueError(f"{name} must be positive; got {value}")
+    return value
+
+
+def as_count(x: Any, name: str, minimum: int = 0) -> int:
+    """Return ``x`` as an int >= ``minimum``; integral floats and numpy integers are accepted."""
+    if isinstance(x, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a whole number; got {x!r}")
+    try:
+        value = float(x)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a whole number; got {_received(x)}") from None
+    if not value.is_integer():
+        raise ValueError(f"{name} must be a whole number; got {x!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be at least {minimum}; got {int(value)}")
+    return int(value)
+
+
+def _worst(err: np.ndarray) -> tuple[float, tuple[int, ...]]:
+    """The largest error of a batch and the batch index where it occurs."""
+    if err.ndim == 0:
+        return float(err), ()
+    index = np.unravel_index(np.argmax(err), err.shape)
+    return float(err[index]), tuple(int(i) for i in index)
+
+
+def orthogonality_error(R: np.ndarray) -> np.ndarray:
+    """max |R^T R - I| per matrix of a (..., 3, 3) stack."""
+    gram = np.swapaxes(R, -1, -2) @ R
+    gram[..., [0, 1, 2], [0, 1, 2]] -= 1.0
+    return np.abs(gram).max(axis=(-2, -1))
+
+
+def determinant3(R: np.ndarray) -> np.ndarray:
+    """det of each matrix of a (..., 3, 3) stack, as the triple product (r0 x r1) . r2."""
+    return np.einsum("...i,...i->...", np.cross(R[..., 0, :], R[..., 1, :]), R[..., 2, :])
+
+
+def check_rotation(R: np.ndarray, name: str, tol: float) -> None:
+    """Raise unless every matrix of the float stack ``R`` is in SO(3) within ``tol``."""
+    err, index = _worst(orthogonality_error(R))
+    if err > tol:
+        raise ValueError(
+            f"{name} must be a rotation matrix: {name}^T {name} differs from I by {err:.1e}"
+            f"{_where(index)} (tolerance {tol:.0e})"
+        )
+    det = determinant3(R)
+    if (det < 0).any():
+        index = _worst(-det)[1]
+        raise ValueError(
+            f"{name} must be a rotation matrix: determinant -1{_where(index)}, "
+            "a reflection, not a rotation"
+        )
+
+
+def as_rotation(R: Any, name: str = "R", tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``R`` as a (..., 3, 3) float array of rotation matrices, or raise."""
+    a = as_array(R, name, (3, 3))
+    check_rotation(a, name, tol)
+    return a
+
+
+def check_bottom_row(T: np.ndarray, name: str, tol: float) -> None:
+    """Raise unless the last row of every matrix of a (..., 4, 4) stack is (0, 0, 0, 1)."""
+    err, index = _worst(np.abs(T[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1))
+    if err > tol:
+        row = np.round(T[index][3], 6).tolist()
+        raise ValueError(
+            f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
+            f"got {row}{_where(index)}"
+        )
+
+
+def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``T`` as a (..., 4, 4) float array of matrices in SE(3), or raise."""
+    a = as_array(T, name, (4, 4))
+    check_bottom_row(a, name, tol)
+    check_rotation(a[..., :3, :3], f"the rotation part of {name}", tol)
+    return a
+
+
+def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``x`` as a (..., size) float array of unit vectors, or raise."""
+    a = as_array(x, name, (size,))
+    norm = np.sqrt(np.einsum("...i,...i->...", a, a))
+    err, index = _worst(np.abs(norm - 1.0))
+    if err > tol:
+        got = "the zero vector" if norm[index] == 0 else f"norm {norm[index]:.6g}"
+        raise ValueError(f"{name} must be a unit vector (norm 1); got {got}{_where(index)}")
+    return a
+
+
+def as_nonzero_vector(x: Any, name: str, size: int = 3) -> np.ndarray:
+    """Return ``x`` as a (..., size) float array with no zero vector in it, or raise."""
+    a = as_array(x, name, (size,))
+    norm = np.sqrt(np.einsum("...i,...i->...", a, a))
+    if (norm == 0).any():
+        raise ValueError(f"{name} must be a nonzero vector; got the zero vector"
+                         f"{_where(_worst(norm == 0)[1])}")
+    return a
+
+
+def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``S`` as a (..., 6) float array of unit screw axes, or raise.
+
+    A unit screw axis has ||omega|| = 1, or omega = 0 and ||v|| = 1 (pure translation).
+    """
+    a = as_array(S, name, (6,))
+    w_norm = np.sqrt(np.einsum("...i,...i->...", a[..., :3], a[..., :3]))
+    v_norm = np.sqrt(np.einsum("...i,...i->...", a[..., 3:], a[..., 3:]))
+    ok = (np.abs(w_norm - 1) <= tol) | ((w_norm <= tol) & (np.abs(v_norm - 1) <= tol))
+    if not ok.all():
+        index = _worst(~ok)[1]
+        raise ValueError(
+            f"{name} must be a screw axis with ||omega|| = 1, or omega = 0 and ||v|| = 1; "
+            f"got ||omega|| = {w_norm[index]:.6g}, ||v|| = {v_norm[index]:.6g}{_where(index)}"
+        )
+    return a
+
+
+def as_so3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``M`` as a (..., 3, 3) float array of skew-symmetric matrices, or raise."""
+    a = as_array(M, name, (3, 3))
+    err, index = _worst(np.abs(a + np.swapaxes(a, -1, -2)).max(axis=(-2, -1)))
+    if err > tol:
+        raise ValueError(
+            f"{name} must be skew-symmetric (in so(3)): {name} + {name}^T differs from 0 "
+            f"by {err:.1e}{_where(index)} (tolerance {tol:.0e})"
+        )
+    return a
+
+
+def as_se3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
+    """Return ``M`` as a (..., 4, 4) float array of se(3) matrices [[w], v; 0, 0], or raise."""
+    a = as_array(M, name, (4, 4))
+    err, index = _worst(np.abs(a[..., 3, :]).max(axis=-1))
+    if err > tol:
+        raise ValueError(
+            f"{name} must be in se(3): its last row must be [0, 0, 0, 0]; "
+            f"got {np.round(a[index][3], 6).tolist()}{_where(index)}"
+        )
+    as_so3_matrix(a[..., :3, :3], f"the rotation part of {name}", tol)
+    return a
