@@ -1,0 +1,110 @@
+"""Wrenches: moments and forces as one 6-vector F = (m, f), and their change of frame (1.9).
+
+A force f_a applied at the point r_a creates the moment m_a = r_a x f_a. Power is the same in
+every frame: V_a^T F_a = V_b^T F_b, which gives F_b = [Ad_{T_ab}]^T F_a.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._validation import TOLERANCE, as_array, as_transform
+
+
+def wrench_from_force(f: ArrayLike, r: ArrayLike) -> np.ndarray:
+    r"""The wrench F = (r x f, f) of a force ``f`` applied at the point ``r`` (same frame).
+
+    Parameters
+    ----------
+    f : array_like, shape (..., 3)
+        The force.
+    r : array_like, shape (..., 3)
+        Where it acts, from the frame's origin.
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+
+    Raises
+    ------
+    ValueError
+        If ``f`` or ``r`` is not a finite 3-vector.
+
+    Examples
+    --------
+    >>> wrench_from_force([0, 0, -1], [0.25, 0, 0])
+    array([ 0.  ,  0.25,  0.  ,  0.  ,  0.  , -1.  ])
+    """
+    f = as_array(f, "f", (3,))
+    r = as_array(r, "r", (3,))
+    m = np.cross(r, f)
+    return np.concatenate(np.broadcast_arrays(m, f), axis=-1)
+
+
+def change_wrench_frame(T_ab: ArrayLike, F_a: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+    r"""A wrench in {b} from its form in {a}: F_b = [Ad_{T_ab}]^T F_a.
+
+    .. math::
+        [\mathrm{Ad}_{T_{ab}}]^T = \begin{bmatrix} R^T & -R^T [p] \\ 0 & R^T \end{bmatrix},
+        \qquad m_b = R^T (m_a - p \times f_a), \quad f_b = R^T f_a
+
+    Parameters
+    ----------
+    T_ab : array_like, shape (..., 4, 4)
+        The configuration of {b} in {a}.
+    F_a : array_like, shape (..., 6)
+        (m_a, f_a).
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+
+    Raises
+    ------
+    ValueError
+        If ``T_ab`` is not in SE(3) or ``F_a`` not a finite 6-vector.
+
+    Examples
+    --------
+    Modern Robotics, Example 3.28: the hand's weight, moved to the force-torque sensor's frame.
+
+    >>> T_hf = [[1, 0, 0, -0.1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+    >>> change_wrench_frame(T_hf, [0, 0, 0, 0, -5, 0])
+    array([ 0. ,  0. , -0.5,  0. , -5. ,  0. ])
+    """
+    T = as_transform(T_ab, "T_ab", tol)
+    F = as_array(F_a, "F_a", (6,))
+    Rt, p = np.swapaxes(T[..., :3, :3], -1, -2), T[..., :3, 3]
+    m, f = F[..., :3], F[..., 3:]
+    m_b = np.einsum("...ij,...j->...i", Rt, m - np.cross(p, f))
+    f_b = np.einsum("...ij,...j->...i", Rt, f)
+    return np.concatenate([m_b, f_b], axis=-1)
+
+
+def power(V: ArrayLike, F: ArrayLike) -> float | np.ndarray:
+    r"""The power V^T F of a twist and a wrench given in the same frame (frame-independent).
+
+    Parameters
+    ----------
+    V : array_like, shape (..., 6)
+        Twist (omega, v).
+    F : array_like, shape (..., 6)
+        Wrench (m, f).
+
+    Returns
+    -------
+    float, or ndarray of shape (...)
+
+    Raises
+    ------
+    ValueError
+        If ``V`` or ``F`` is not a finite 6-vector.
+
+    Examples
+    --------
+    >>> power([0, 0, 1, 1, 0, 0], [0, 0, 2, 3, 0, 0])
+    5.0
+    """
+    P = np.einsum("...i,...i->...", as_array(V, "V", (6,)), as_array(F, "F", (6,)))
+    return float(P) if P.ndim == 0 else P
