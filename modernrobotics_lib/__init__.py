@@ -8,7 +8,7 @@ figures in :mod:`modernrobotics_lib.plotting` (matplotlib is imported only when 
 
 from ._validation import TOLERANCE
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
-from .exp_coords import axis_angle, exp_coords, exp_so3, log_so3, rodrigues
+from .rotation_exp import axis_angle, exp_coords, exp_so3, log_so3, rodrigues
 from .se3 import (
     distance_to_se3,
     is_transform,

@@ -52,8 +52,8 @@ def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -
             f"{name} must have shape {_shape_text(shape, batch)}; got {_received(a)}"
         )
     if not np.isfinite(a).all():
-        bad = np.argwhere(~np.isfinite(a))[0]
-        raise ValueError(f"{name} must be finite; got {a[tuple(bad)]} at index {tuple(bad)}")
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
+        raise ValueError(f"{name} must be finite; got {a[bad]}{_where(bad)}")
     return a
 
 

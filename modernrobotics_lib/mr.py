@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import exp_coords, se3, so3, twists
+from . import rotation_exp, se3, so3, twists
 from ._validation import TOLERANCE, as_scalar
 
 # The book's library judges membership on the Frobenius distance, with this threshold.
@@ -48,17 +48,17 @@ def so3ToVec(so3mat: ArrayLike) -> np.ndarray:
 
 def AxisAng3(expc3: ArrayLike) -> tuple[np.ndarray, float]:
     """(omghat, theta) of exponential coordinates omghat * theta."""
-    return exp_coords.axis_angle(expc3)
+    return rotation_exp.axis_angle(expc3)
 
 
 def MatrixExp3(so3mat: ArrayLike) -> np.ndarray:
     """The rotation matrix e^{[omghat] theta} of an so(3) matrix [omghat] theta."""
-    return exp_coords.exp_so3(so3.unskew(so3mat))
+    return rotation_exp.exp_so3(so3.unskew(so3mat))
 
 
 def MatrixLog3(R: ArrayLike) -> np.ndarray:
     """The so(3) matrix [omghat] theta (not [omghat]) of a rotation matrix, theta in [0, pi]."""
-    return so3.skew(exp_coords.log_so3(R))
+    return so3.skew(rotation_exp.log_so3(R))
 
 
 def RpToTrans(R: ArrayLike, p: ArrayLike) -> np.ndarray:

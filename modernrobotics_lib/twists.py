@@ -21,7 +21,7 @@ from ._validation import (
     as_transform,
     as_unit_vector,
 )
-from .exp_coords import _exp_so3, _log_so3
+from .rotation_exp import _exp_so3, _log_so3
 from .se3 import _rp_to_transform, _transform_inverse
 from .so3 import _skew, _unskew
 
