@@ -93,6 +93,14 @@ def as_positive(x: Any, name: str) -> float:
     return value
 
 
+def as_nonnegative(x: Any, name: str) -> float:
+    """Return ``x`` as a finite float >= 0 (e.g. a tolerance, where 0 means exact)."""
+    value = as_scalar(x, name)
+    if value < 0:
+        raise ValueError(f"{name} must be non-negative; got {value}")
+    return value
+
+
 def as_count(x: Any, name: str, minimum: int = 0) -> int:
     """Return ``x`` as an int >= ``minimum``; integral floats and numpy integers are accepted."""
     if isinstance(x, (bool, np.bool_)):
