@@ -58,12 +58,12 @@ def _is_sequence(x: Any) -> bool:
 
 
 def rigid_body_dof(n: int) -> int:
-    """Degrees of freedom of a rigid body in n-dimensional space.
+    r"""Degrees of freedom of a rigid body in n-dimensional space.
 
     n linear freedoms (the position of a point of the body) plus n(n - 1)/2 angular ones (the
     rotations, one per pair of axes):
 
-    .. math:: \\text{dof} = n + \\frac{n(n - 1)}{2}
+    .. math:: \text{dof} = n + \frac{n(n - 1)}{2}
 
     Parameters
     ----------
@@ -90,13 +90,13 @@ def rigid_body_dof(n: int) -> int:
 
 
 def grubler(m: int, N: int, joint_freedoms: Sequence[int]) -> int:
-    """Degrees of freedom of a mechanism by Grübler's formula.
+    r"""Degrees of freedom of a mechanism by Grübler's formula.
 
     Each of the N - 1 moving bodies has m freedoms and each joint i removes m - f_i of them:
 
     .. math::
 
-        \\text{dof} = m(N - 1) - \\sum_{i=1}^{J} (m - f_i) = m(N - 1 - J) + \\sum_{i=1}^{J} f_i
+        \text{dof} = m(N - 1) - \sum_{i=1}^{J} (m - f_i) = m(N - 1 - J) + \sum_{i=1}^{J} f_i
 
     The formula assumes that the joint constraints are independent; otherwise it is only a lower
     bound (a parallelogram linkage counts 0 but moves with 1). A negative result is returned as
@@ -160,9 +160,9 @@ def grubler(m: int, N: int, joint_freedoms: Sequence[int]) -> int:
 
 
 def grubler_from_joints(m: int, N: int, joints: str | Sequence[str]) -> int:
-    """Degrees of freedom of a mechanism by Grübler's formula, from its joint letters.
+    r"""Degrees of freedom of a mechanism by Grübler's formula, from its joint letters.
 
-    .. math:: \\text{dof} = m(N - 1 - J) + \\sum_{i=1}^{J} f_i
+    .. math:: \text{dof} = m(N - 1 - J) + \sum_{i=1}^{J} f_i
 
     with f_i read from `JOINT_FREEDOMS` (R, P, H: 1; C, U: 2; S: 3).
 
