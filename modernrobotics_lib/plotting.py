@@ -1,0 +1,853 @@
+"""Figures and sliders for the course notebooks.
+
+Every helper draws with matplotlib and returns a :class:`PlotResult` whose text describes the
+figure's key content in words and numbers (a frame's origin and axis-angle, a workspace's radii),
+so that nothing is shown by colour or by picture alone. In a notebook the text is what the cell
+prints; ``result.figure`` is the figure, ``result.data`` the numbers it was drawn from.
+
+Conventions kept in every figure:
+
+* frame axes use the colour-blind-safe colours ``#FF6666``, ``#005533``, ``#1199EE`` for
+  x, y, z, and every axis also carries a text label (``x_b``, ``y_b``, ``z_b``);
+* where two curves must be told apart they differ in line style as well as colour.
+
+matplotlib and ipywidgets are imported inside the functions, never at module import, so
+``import modernrobotics_lib`` stays fast and never loads them; the core never imports this module.
+
+The ``interactive_*`` helpers always draw a static figure first (so a notebook run by nbval, or
+read in a plain viewer, shows the picture) and, when a live Jupyter kernel with ipywidgets is
+available, add sliders below it that redraw the figure.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from ._validation import as_array, as_positive, as_scalar, as_transform, as_unit_vector
+
+#: Colours of the x, y and z axes of a frame (colour-blind safe; labels carry the meaning too).
+AXIS_COLORS = ("#FF6666", "#005533", "#1199EE")
+AXIS_NAMES = ("x", "y", "z")
+#: Colour and line style of a second, contrasting element (a path, a screw axis).
+ACCENT = "#333333"
+
+
+@dataclass
+class PlotResult:
+    """A drawn figure together with its description in words.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+    text : str
+        The key content of the figure as text (its repr, so a notebook cell prints it).
+    data : dict
+        The numbers the figure was drawn from, for checks in a notebook or a test.
+    widget : ipywidgets.Widget or None
+        The sliders, when they were shown.
+    """
+
+    figure: Any
+    text: str
+    data: dict = field(default_factory=dict)
+    widget: Any = None
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+# --------------------------------------------------------------------------------------------
+# small internals
+
+
+def _pyplot():
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _fmt(x: Any, digits: int = 3) -> str:
+    """Numbers as text, rounded to ``digits`` decimals without trailing zeros: ``(0.866, -0.25, 0)``."""
+    def one(value: float) -> str:
+        text = f"{value:.{digits}f}".rstrip("0").rstrip(".") if digits else f"{value:.0f}"
+        return "0" if text in ("-0", "") else text
+
+    a = np.asarray(x, dtype=float)
+    if a.ndim == 0:
+        return one(float(a))
+    return "(" + ", ".join(one(float(v)) for v in a.ravel()) + ")"
+
+
+def _ipython():
+    """The running IPython shell, or None outside IPython."""
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython ships with the course extra
+        return None
+    return get_ipython()
+
+
+def _in_kernel() -> bool:
+    """True inside a Jupyter kernel (a frontend such as JupyterLab may be attached)."""
+    shell = _ipython()
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
+
+
+def _widgets_available() -> bool:
+    if not _in_kernel():
+        return False
+    try:
+        import ipywidgets  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _show(fig) -> None:
+    """Display ``fig`` now, in order, inside IPython (and close it so it is not shown twice)."""
+    if _ipython() is None:
+        return
+    from IPython.display import display
+
+    display(fig)
+    _pyplot().close(fig)
+
+
+def _set_equal_3d(ax, points: np.ndarray, margin: float = 0.3) -> None:
+    """Equal scale on the three axes of ``ax`` around ``points`` (n, 3)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    center = (lo + hi) / 2
+    half = max(float((hi - lo).max()) / 2, 0.5) + margin
+    ax.set_xlim(center[0] - half, center[0] + half)
+    ax.set_ylim(center[1] - half, center[1] + half)
+    ax.set_zlim(center[2] - half, center[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+
+
+def _as_frame(T: Any, name: str) -> np.ndarray:
+    """A 4x4 transform from a 4x4 T or a 3x3 rotation (origin at 0)."""
+    a = np.asarray(T, dtype=float)
+    if a.shape == (3, 3):
+        out = np.eye(4)
+        out[:3, :3] = a
+        a = out
+    return as_transform(a, name)
+
+
+# --------------------------------------------------------------------------------------------
+# frames
+
+
+def frame_text(T: Any, label: str) -> str:
+    """The key content of a frame as text: its origin, its axes and its axis-angle.
+
+    Parameters
+    ----------
+    T : array_like, shape (4, 4) or (3, 3)
+        The frame's configuration T_s{label} (a rotation matrix puts the origin at 0).
+    label : str
+        The frame's name, e.g. ``"b"``.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> print(frame_text(np.eye(4), "s"))
+    {s}: origin (0, 0, 0); x_s = (1, 0, 0), y_s = (0, 1, 0), z_s = (0, 0, 1); no rotation
+    """
+    from .rotation_exp import axis_angle, log_so3
+
+    T = _as_frame(T, "T")
+    R, p = T[:3, :3], T[:3, 3]
+    axes = ", ".join(f"{n}_{label} = {_fmt(R[:, i])}" for i, n in enumerate(AXIS_NAMES))
+    w = log_so3(R)
+    if np.linalg.norm(w) < 1e-9:
+        turn = "no rotation"
+    else:
+        omega_hat, theta = axis_angle(w)
+        turn = f"rotated about {_fmt(omega_hat)} by {np.degrees(theta):.1f} deg"
+    return f"{{{label}}}: origin {_fmt(p)}; {axes}; {turn}"
+
+
+def draw_frame(ax, T: Any, label: str, length: float = 1.0, style: str = "-") -> str:
+    """Draw a frame's three axes as labelled arrows on a 3-D axes ``ax``.
+
+    The x, y, z axes are drawn in :data:`AXIS_COLORS` and each tip is labelled ``x_label``,
+    ``y_label``, ``z_label``; the origin is labelled ``{label}``.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+    T : array_like, shape (4, 4) or (3, 3)
+        The frame's configuration in the figure's (space) frame.
+    label : str
+    length : float
+        Length of the drawn axes.
+    style : str
+        Line style of the arrows (``"-"``, ``"--"``, ...), to tell frames apart without colour.
+
+    Returns
+    -------
+    str
+        :func:`frame_text` of the frame.
+    """
+    T = _as_frame(T, "T")
+    length = as_positive(length, "length")
+    R, p = T[:3, :3], T[:3, 3]
+    for i, name in enumerate(AXIS_NAMES):
+        d = R[:, i] * length
+        ax.quiver(*p, *d, color=AXIS_COLORS[i], linestyle=style, linewidth=2,
+                  arrow_length_ratio=0.15)
+        tip = p + 1.12 * d
+        ax.text(*tip, f"${name}_{{{label}}}$", color="black", fontsize=11,
+                ha="center", va="center")
+    ax.text(*(p - 0.12 * length * R.sum(axis=1)), f"{{{label}}}", fontsize=11,
+            ha="center", va="center")
+    return frame_text(T, label)
+
+
+def plot_frames(frames: Mapping[str, Any], title: str | None = None, length: float = 1.0,
+                styles: Mapping[str, str] | None = None, extra_points: Any = None) -> PlotResult:
+    """One 3-D figure with the given frames, each a labelled triad.
+
+    Parameters
+    ----------
+    frames : mapping of label -> T (4x4) or R (3x3)
+        E.g. ``{"s": np.eye(4), "b": T_sb}``; each T is expressed in the figure's frame.
+    title : str, optional
+    length : float
+        Length of the drawn axes.
+    styles : mapping of label -> line style, optional
+    extra_points : array_like, shape (n, 3), optional
+        Points that must also fit in the view.
+
+    Returns
+    -------
+    PlotResult
+        ``text`` lists every frame's origin, axes and axis-angle.
+    """
+    plt = _pyplot()
+    if not frames:
+        raise ValueError("frames must name at least one frame; got an empty mapping")
+    styles = dict(styles or {})
+    fig = plt.figure(figsize=(5.5, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    lines, points = [], []
+    for label, T in frames.items():
+        Tf = _as_frame(T, f"frames[{label!r}]")
+        lines.append(draw_frame(ax, Tf, label, length, styles.get(label, "-")))
+        points.extend([Tf[:3, 3] + length * Tf[:3, i] for i in range(3)] + [Tf[:3, 3]])
+    if extra_points is not None:
+        points.extend(as_array(extra_points, "extra_points", (3,)).reshape(-1, 3))
+    _set_equal_3d(ax, np.array(points))
+    if title:
+        ax.set_title(title)
+    text = "\n".join(([title] if title else []) + lines)
+    _show(fig)
+    return PlotResult(fig, text, {"frames": {k: _as_frame(v, k) for k, v in frames.items()}})
+
+
+def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResult:
+    """A frame rotated about a fixed axis: {s}, the axis omega_hat and {b'} = Rot(omega_hat, theta) R.
+
+    Parameters
+    ----------
+    omega_hat : array_like, shape (3,)
+        Unit rotation axis, in {s}.
+    theta : float
+        Angle in radians.
+    R_start : array_like, shape (3, 3), optional
+        Starting orientation R_sb (default: aligned with {s}); the rotated frame is
+        R_sb' = Rot(omega_hat, theta) R_sb (rotation about an axis fixed in {s}).
+
+    Returns
+    -------
+    PlotResult
+        ``data["R"]`` is Rot(omega_hat, theta), ``data["R_sb_new"]`` the rotated frame.
+    """
+    from .rotation_exp import rodrigues
+
+    w = as_unit_vector(omega_hat, "omega_hat")
+    theta = as_scalar(theta, "theta")
+    R_sb = np.eye(3) if R_start is None else _as_frame(R_start, "R_start")[:3, :3]
+    R = rodrigues(w, theta)
+    R_new = R @ R_sb
+    frames = {"s": np.eye(3)} if R_start is None else {"s": np.eye(3), "b": R_sb}
+    frames["b'"] = R_new
+    result = _frames_with_axis(frames, w, f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
+                               {"s": ":", "b": "--", "b'": "-"})
+    text = (f"rotation about omega_hat = {_fmt(w)} by theta = {np.degrees(theta):.1f} deg\n"
+            f"Rot(omega_hat, theta) =\n{np.array2string(np.round(R, 3) + 0.0, precision=3)}\n"
+            + result.text)
+    result.text = text
+    result.data.update(R=R, R_sb_new=R_new)
+    return result
+
+
+def _frames_with_axis(frames, axis, title, styles) -> PlotResult:
+    """plot_frames plus a dashed line along ``axis`` through the origin (not shown yet)."""
+    plt = _pyplot()
+    fig = plt.figure(figsize=(5.5, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    lines, points = [], [np.zeros(3)]
+    for label, T in frames.items():
+        Tf = _as_frame(T, label)
+        lines.append(draw_frame(ax, Tf, label, 1.0, styles.get(label, "-")))
+        points.extend([Tf[:3, 3] + Tf[:3, i] for i in range(3)])
+    end = 1.4 * axis
+    ax.plot(*np.stack([-0.4 * axis, end]).T, color=ACCENT, linestyle="--", linewidth=1.5)
+    ax.text(*(1.5 * axis), r"$\hat\omega$", fontsize=12)
+    points.append(end)
+    _set_equal_3d(ax, np.array(points))
+    ax.set_title(title)
+    _show(fig)
+    return PlotResult(fig, "\n".join(lines), {})
+
+
+# --------------------------------------------------------------------------------------------
+# screws
+
+
+def plot_screw_motion(q: Any, s_hat: Any, h: float, theta: float, T_start: Any = None,
+                      steps: int = 40) -> PlotResult:
+    """A frame moved along a screw axis: the axis, the start and end frames and the path.
+
+    The screw axis passes through ``q`` along ``s_hat`` with pitch ``h``; the frame moves to
+    T_sb' = e^{[S] theta} T_sb (S expressed in {s}). The origin traces a helix around the axis
+    (a circle for h = 0, a straight line for h = inf).
+
+    Parameters
+    ----------
+    q, s_hat : array_like, shape (3,)
+    h : float
+        Pitch (``np.inf`` for a pure translation).
+    theta : float
+        Angle (radians), or distance for h = inf.
+    T_start : array_like, shape (4, 4), optional
+        T_sb at theta = 0 (default: the identity, {b} at {s}).
+    steps : int
+        Number of points on the drawn path.
+
+    Returns
+    -------
+    PlotResult
+        ``data`` holds ``S``, ``T_end`` and the path of the origin ``path`` (steps, 3).
+    """
+    from .twists import screw_axis, screw_exp
+
+    plt = _pyplot()
+    q = as_array(q, "q", (3,), batch=False)
+    s = as_unit_vector(s_hat, "s_hat")
+    theta = as_scalar(theta, "theta")
+    S = screw_axis(q, s, h)
+    T0 = np.eye(4) if T_start is None else as_transform(T_start, "T_start")
+    thetas = np.linspace(0.0, theta, steps)
+    Ts = screw_exp(np.broadcast_to(S, (steps, 6)), thetas) @ T0
+    path = Ts[:, :3, 3]
+    T_end = Ts[-1]
+
+    fig = plt.figure(figsize=(5.5, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    start_text = draw_frame(ax, T0, "b", 1.0, ":")
+    end_text = draw_frame(ax, T_end, "b'", 1.0, "-")
+    ax.plot(*path.T, color=ACCENT, linewidth=1.5, linestyle="-.")
+    ax.text(*path[(2 * len(path)) // 3], "  path of the origin", fontsize=9)
+    # the axis line, long enough to span the path
+    along = (path - q) @ s
+    t = np.array([min(along.min(), 0.0) - 1.0, max(along.max(), 0.0) + 1.0])
+    line = q + t[:, None] * s
+    ax.plot(*line.T, color="black", linestyle="--", linewidth=1.2)
+    ax.text(*line[0], "  screw axis", fontsize=10)
+    ax.scatter(*q, color="black", marker="o")
+    ax.text(*q, "  q", fontsize=10)
+    _set_equal_3d(ax, np.vstack([path, line, T_end[:3, 3] + T_end[:3, :3].T, T0[:3, 3] + T0[:3, :3].T]))
+    ax.view_init(elev=25, azim=-125)
+    pitch = "inf (pure translation)" if np.isinf(h) else _fmt(h)
+    ax.set_title(f"screw: h = {pitch}, theta = {_fmt(theta, 2)}")
+    text = (f"screw axis through q = {_fmt(q)} along s_hat = {_fmt(s)}, pitch h = {pitch}\n"
+            f"S = (omega, v) = {_fmt(S)}\n"
+            f"moving theta = {_fmt(theta)} along it: origin {_fmt(path[0])} -> {_fmt(path[-1])}\n"
+            f"start {start_text}\nend   {end_text}")
+    _show(fig)
+    return PlotResult(fig, text, {"S": S, "T_end": T_end, "path": path})
+
+
+# --------------------------------------------------------------------------------------------
+# the planar 2R arm: workspace and C-space
+
+
+def _draw_2r(ax, theta, L1, L2):
+    """Draw the 2R arm on a 2-D axes; return (elbow, tip)."""
+    from .workspace import planar_2r_fk
+
+    theta = np.asarray(theta, dtype=float)
+    elbow = L1 * np.array([np.cos(theta[0]), np.sin(theta[0])])
+    tip = np.asarray(planar_2r_fk(theta, L1, L2), dtype=float)
+    pts = np.array([[0.0, 0.0], elbow, tip])
+    ax.plot(pts[:, 0], pts[:, 1], color="black", linewidth=3, marker="o", markersize=7)
+    ax.annotate("joint 1", (0, 0), textcoords="offset points", xytext=(6, -14), fontsize=9)
+    ax.annotate("joint 2", elbow, textcoords="offset points", xytext=(6, 6), fontsize=9)
+    ax.annotate("tip", tip, textcoords="offset points", xytext=(6, 6), fontsize=9)
+    return elbow, tip
+
+
+def plot_2r_workspace(L1: float, L2: float, theta: Any = None, ax=None) -> PlotResult:
+    """The workspace of a planar 2R arm, the annulus |L1 - L2| <= ||p|| <= L1 + L2.
+
+    Parameters
+    ----------
+    L1, L2 : float
+        Link lengths.
+    theta : array_like, shape (2,), optional
+        Joint angles (radians) at which to draw the arm.
+    ax : matplotlib axes, optional
+        Draw into this 2-D axes instead of a new figure.
+
+    Returns
+    -------
+    PlotResult
+        ``data`` holds ``r_min``, ``r_max`` and, with ``theta``, ``tip``.
+    """
+    from matplotlib.patches import Wedge
+
+    from .workspace import planar_2r_workspace
+
+    plt = _pyplot()
+    L1, L2 = as_positive(L1, "L1"), as_positive(L2, "L2")
+    r_min, r_max = (float(r) for r in planar_2r_workspace(L1, L2))
+    own = ax is None
+    if own:
+        fig, ax = plt.subplots(figsize=(5, 5))
+    else:
+        fig = ax.figure
+    ax.add_patch(Wedge((0, 0), r_max, 0, 360, width=r_max - r_min, facecolor="#DDDDDD",
+                       edgecolor="black", hatch="//", label="reachable tip positions"))
+    ax.set_xlim(-1.15 * r_max, 1.15 * r_max)
+    ax.set_ylim(-1.15 * r_max, 1.15 * r_max)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.text(0, -1.08 * r_max, f"outer radius L1 + L2 = {_fmt(r_max)}", ha="center", fontsize=9)
+    if r_min > 0:
+        ax.text(0, 0.35 * r_min, f"inner radius |L1 - L2| = {_fmt(r_min)}", ha="center", fontsize=9)
+    text = (f"workspace of the 2R arm with L1 = {_fmt(L1)}, L2 = {_fmt(L2)}: the annulus "
+            f"{_fmt(r_min)} <= ||p|| <= {_fmt(r_max)} (hatched)")
+    data = {"r_min": r_min, "r_max": r_max}
+    if theta is not None:
+        theta = as_array(theta, "theta", (2,), batch=False)
+        elbow, tip = _draw_2r(ax, theta, L1, L2)
+        text += (f"\narm at theta = {_fmt(np.degrees(theta), 1)} deg: elbow at {_fmt(elbow)}, "
+                 f"tip at {_fmt(tip)}, ||tip|| = {_fmt(np.linalg.norm(tip))}")
+        data["tip"] = tip
+    ax.set_title("2R arm: task space R^2, workspace an annulus")
+    if own:
+        _show(fig)
+    return PlotResult(fig, text, data)
+
+
+def _break_jumps(path: np.ndarray) -> np.ndarray:
+    """Insert NaN rows where an angle jumps by more than pi (a wrap), so lines are not drawn
+    across the plot."""
+    jumps = np.any(np.abs(np.diff(path, axis=0)) > np.pi, axis=1)
+    out = []
+    for i, row in enumerate(path):
+        out.append(row)
+        if i < len(jumps) and jumps[i]:
+            out.append(np.full(row.shape, np.nan))
+    return np.array(out).reshape(-1, path.shape[-1])
+
+
+def _break_wraps(path: np.ndarray) -> np.ndarray:
+    """Angles wrapped into [0, 2 pi), broken where they cross an edge."""
+    return _break_jumps(np.mod(path, 2 * np.pi))
+
+
+def _torus_point(theta1, theta2):
+    from .topology import torus_point
+
+    return torus_point(theta1, theta2, R=2.0, r=0.8)
+
+
+def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
+    """The C-space of a 2R arm, T^2 = S^1 x S^1: the square with glued edges and the torus.
+
+    Parameters
+    ----------
+    path : array_like, shape (n, 2), optional
+        A joint-space path (theta1, theta2) in radians, drawn on both views.
+    point : array_like, shape (2,), optional
+        One configuration, marked on both views.
+
+    Returns
+    -------
+    PlotResult
+    """
+    plt = _pyplot()
+    fig = plt.figure(figsize=(10, 4.6))
+    flat = fig.add_subplot(1, 2, 1)
+    torus = fig.add_subplot(1, 2, 2, projection="3d")
+    two_pi = 2 * np.pi
+    flat.add_patch(_pyplot().Rectangle((0, 0), two_pi, two_pi, fill=False, linewidth=1))
+    # arrows mark which edges are glued: single arrows on the theta2 = 0, 2pi edges, double
+    # arrows on the theta1 = 0, 2pi edges
+    for y in (0, two_pi):
+        flat.annotate("", (two_pi * 0.55, y), (two_pi * 0.45, y),
+                      arrowprops={"arrowstyle": "->", "linewidth": 2})
+    for x in (0, two_pi):
+        for y0 in (0.40, 0.52):
+            flat.annotate("", (x, two_pi * (y0 + 0.08)), (x, two_pi * y0),
+                          arrowprops={"arrowstyle": "->", "linewidth": 2})
+    flat.set_xlim(-0.5, two_pi + 0.5)
+    flat.set_ylim(-0.5, two_pi + 0.5)
+    flat.set_aspect("equal")
+    flat.set_xlabel("theta1 (rad)")
+    flat.set_ylabel("theta2 (rad)")
+    flat.set_title("joint angles: a square, edges glued")
+
+    u, v = np.meshgrid(np.linspace(0, two_pi, 48), np.linspace(0, two_pi, 24))
+    X = _torus_point(u, v)
+    torus.plot_surface(X[..., 0], X[..., 1], X[..., 2], color="#DDDDDD", alpha=0.35,
+                       edgecolor="#999999", linewidth=0.2)
+    circle1 = _torus_point(np.linspace(0, two_pi, 100), 0.0)
+    circle2 = _torus_point(0.0, np.linspace(0, two_pi, 100))
+    torus.plot(*circle1.T, color="black", linewidth=1, linestyle=":")
+    torus.plot(*circle2.T, color="black", linewidth=1, linestyle=":")
+    torus.text(*(circle1[25] * 1.1), "theta1 circle", fontsize=9)
+    torus.text(*(circle2[25] * 1.05 + [0, 0, 0.3]), "theta2 circle", fontsize=9)
+    _set_equal_3d(torus, X.reshape(-1, 3), margin=0.0)
+    torus.set_title("the same space: the torus T^2")
+    text = ("C-space of the 2R arm: theta1 and theta2 each live on a circle S^1, so the C-space is "
+            "the torus T^2 = S^1 x S^1 (not the sphere S^2). On the square of joint angles the "
+            "edges theta1 = 0 and theta1 = 2 pi are the same points (double arrows), and so are "
+            "theta2 = 0 and theta2 = 2 pi (single arrows).")
+    data = {}
+    if path is not None:
+        path = as_array(path, "path", (2,)).reshape(-1, 2)
+        broken = _break_wraps(path)
+        flat.plot(broken[:, 0], broken[:, 1], color=ACCENT, linestyle="-.", linewidth=2)
+        torus.plot(*_torus_point(path[:, 0], path[:, 1]).T, color=ACCENT, linestyle="-.",
+                   linewidth=2)
+        text += (f"\npath (dash-dot) from {_fmt(path[0])} to {_fmt(path[-1])} rad; "
+                 f"it leaves the square {int(np.isnan(broken[:, 0]).sum())} time(s) through an "
+                 "edge and re-enters at the glued edge")
+        data["path"] = path
+    if point is not None:
+        point = as_array(point, "point", (2,), batch=False)
+        flat.plot(*np.mod(point, two_pi), marker="o", color="black", markersize=8)
+        torus.scatter(*_torus_point(point[0], point[1]), color="black", s=40)
+        text += f"\nconfiguration (black dot) theta = {_fmt(point)} rad"
+        data["point"] = point
+    _show(fig)
+    return PlotResult(fig, text, data)
+
+
+# --------------------------------------------------------------------------------------------
+# closed chains and nonholonomic constraints
+
+
+def _four_bar_branches(lengths, crank):
+    """Closed configurations of the four-bar on both branches (1, -1) at the crank angles
+    ``crank`` that can be assembled (|L2 - L3| <= d <= L2 + L3), and the share of those angles."""
+    from .constraints import four_bar_configuration
+
+    L1, L2, L3, L4 = lengths
+    d = np.sqrt(L1 ** 2 + L4 ** 2 + 2 * L1 * L4 * np.cos(crank))
+    ok = (d <= L2 + L3 - 1e-12) & (d >= abs(L2 - L3) + 1e-12)
+    return {b: four_bar_configuration(crank[ok], lengths, branch=b) for b in (1, -1)}, ok.mean()
+
+
+def _four_bar_points(lengths, theta):
+    """Joint positions (5, 2) of a four-bar at joint angles theta (4,), starting at (0, 0)."""
+    phis = np.cumsum(theta)
+    steps = np.array(lengths)[:, None] * np.stack([np.cos(phis), np.sin(phis)], axis=-1)
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int = 721,
+                         theta1: float = 1.0) -> PlotResult:
+    """The one-dimensional C-space of a planar four-bar linkage, and the linkage itself.
+
+    Joint angles theta = (theta1, ..., theta4) are relative, as in
+    :func:`~modernrobotics_lib.constraints.four_bar_loop`: three loop-closure equations in four
+    unknowns. Link 4 is the fixed ground link; the configurations come from
+    :func:`~modernrobotics_lib.constraints.four_bar_configuration` (theta2, theta3 in (-pi, pi]).
+
+    Parameters
+    ----------
+    lengths : sequence of 4 floats
+        L1 (crank), L2 (coupler), L3 (rocker), L4 (ground).
+    n : int
+        Number of crank angles sampled in [0, 2 pi].
+    theta1 : float
+        Crank angle at which the linkage is drawn (branch 1).
+
+    Returns
+    -------
+    PlotResult
+        ``data["branches"]``: {1: (k, 4), -1: (k, 4)} closed configurations at the k sampled
+        crank angles that can be assembled; ``data["theta"]``: the drawn configuration (4,),
+        or None if theta1 cannot be assembled.
+    """
+    plt = _pyplot()
+    if len(lengths) != 4:
+        raise ValueError(f"lengths must hold 4 link lengths; got {len(lengths)}")
+    lengths = tuple(as_positive(x, f"lengths[{i}]") for i, x in enumerate(lengths))
+    theta1 = as_scalar(theta1, "theta1")
+    crank = np.linspace(0.0, 2 * np.pi, n)
+    branches, share = _four_bar_branches(lengths, crank)
+    drawn_ok = _four_bar_branches(lengths, np.array([theta1]))[0][1]
+    drawn = drawn_ok[0] if len(drawn_ok) else None
+
+    fig = plt.figure(figsize=(10, 4.6))
+    left = fig.add_subplot(1, 2, 1)
+    right = fig.add_subplot(1, 2, 2, projection="3d")
+    for th, style, color, name in zip(branches.values(), ("-", "--"), (ACCENT, "#1199EE"),
+                                      ("branch 1 (solid)", "branch -1 (dashed)")):
+        pts = _break_jumps(th[:, :3])
+        right.plot(*pts.T, color=color, linestyle=style, linewidth=2, label=name)
+    right.set_xlabel("theta1")
+    right.set_ylabel("theta2")
+    right.set_zlabel("theta3")
+    right.set_title("C-space: a curve (theta4 follows)")
+    right.legend(fontsize=8, loc="upper left")
+    left.plot([-lengths[3], 0], [0, 0], color="#999999", linewidth=8, solid_capstyle="round")
+    left.text(-lengths[3] / 2, -0.3, "ground (link 4)", ha="center", fontsize=9)
+    if drawn is not None:
+        pts = _four_bar_points(lengths, drawn)
+        left.plot(pts[:, 0], pts[:, 1], color="black", linewidth=3, marker="o")
+        for i in range(4):
+            left.annotate(f"joint {i + 1}", pts[i], textcoords="offset points", xytext=(5, 5),
+                          fontsize=9)
+        right.scatter(*drawn[:3], color="black", s=40)
+    left.set_aspect("equal")
+    left.set_xlabel("x")
+    left.set_ylabel("y")
+    left.set_title(f"the four-bar at theta1 = {_fmt(theta1, 2)} rad")
+    left.margins(0.15)
+    text = (f"four-bar with L = {_fmt(lengths)} (link 4 fixed): 4 joint angles, 3 loop-closure "
+            "equations, so the C-space is one-dimensional: closed curves in T^4, drawn here in "
+            "(theta1, theta2, theta3).\n"
+            f"{share * 100:.0f}% of crank angles theta1 in [0, 2 pi] can be assembled; each gives "
+            "two configurations (branch 1 solid, branch -1 dashed).")
+    if drawn is not None:
+        text += f"\ndrawn configuration (black dot) theta = {_fmt(drawn)} rad, branch 1"
+    else:
+        text += f"\ntheta1 = {_fmt(theta1)} cannot be assembled: no linkage drawn"
+    _show(fig)
+    return PlotResult(fig, text, {"branches": branches, "theta": drawn, "lengths": lengths})
+
+
+def rolling_coin_path(r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0),
+                      steps: int = 200) -> np.ndarray:
+    """Configurations q(t) = (x, y, phi, theta) of a coin rolling without slipping.
+
+    With constant heading rate phi_dot and rolling rate theta_dot, the contact point moves at
+    speed r theta_dot along the heading (cos phi, sin phi): x_dot = r theta_dot cos phi,
+    y_dot = r theta_dot sin phi; this integrates in closed form (a circle, or a line when
+    phi_dot = 0).
+
+    Parameters
+    ----------
+    r : float
+        Coin radius.
+    rates : array_like, shape (2,)
+        (phi_dot, theta_dot), rad/s.
+    t_end : float
+        Duration, s.
+    q0 : array_like, shape (4,)
+        Start configuration.
+    steps : int
+
+    Returns
+    -------
+    ndarray, shape (steps, 4)
+    """
+    r = as_positive(r, "r")
+    phi_dot, theta_dot = as_array(rates, "rates", (2,), batch=False)
+    t_end = as_scalar(t_end, "t_end")
+    x0, y0, phi0, th0 = as_array(q0, "q0", (4,), batch=False)
+    t = np.linspace(0.0, t_end, steps)
+    phi = phi0 + phi_dot * t
+    if abs(phi_dot) < 1e-12:
+        x = x0 + r * theta_dot * np.cos(phi0) * t
+        y = y0 + r * theta_dot * np.sin(phi0) * t
+    else:
+        k = r * theta_dot / phi_dot
+        x = x0 + k * (np.sin(phi) - np.sin(phi0))
+        y = y0 - k * (np.cos(phi) - np.cos(phi0))
+    return np.stack([x, y, phi, th0 + theta_dot * t], axis=-1)
+
+
+def plot_rolling_coin(r: float = 1.0, rates: Any = (0.5, 1.0), t_end: float = 6.0,
+                      q0: Any = (0, 0, 0, 0), snapshots: int = 4) -> PlotResult:
+    """A coin rolling upright on a plane without slipping: its path and a few snapshots.
+
+    Each snapshot shows the coin's rim and one spoke, whose angle is the rolling angle theta;
+    the path of the contact point is drawn on the floor. The text reports the largest residual
+    of the Pfaffian constraint A(q) q_dot = 0 along the motion (library
+    :func:`~modernrobotics_lib.constraints.rolling_coin_pfaffian`).
+
+    Parameters
+    ----------
+    r, rates, t_end, q0
+        As in :func:`rolling_coin_path`.
+    snapshots : int
+        Number of coins drawn along the path.
+
+    Returns
+    -------
+    PlotResult
+        ``data`` holds ``q`` (steps, 4), ``q_dot`` (steps, 4) and ``residual``.
+    """
+    from .constraints import rolling_coin_pfaffian
+
+    plt = _pyplot()
+    q = rolling_coin_path(r, rates, t_end, q0)
+    phi_dot, theta_dot = np.asarray(rates, dtype=float)
+    q_dot = np.stack([r * theta_dot * np.cos(q[:, 2]), r * theta_dot * np.sin(q[:, 2]),
+                      np.full(len(q), phi_dot), np.full(len(q), theta_dot)], axis=-1)
+    A = np.array([rolling_coin_pfaffian(qi, r) for qi in q])
+    residual = float(np.abs(np.einsum("nij,nj->ni", A, q_dot)).max())
+
+    fig = plt.figure(figsize=(6, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(q[:, 0], q[:, 1], 0 * q[:, 0], color=ACCENT, linestyle="--", linewidth=1.5)
+    ax.text(q[-1, 0], q[-1, 1], 0, "  contact path", fontsize=9)
+    alpha = np.linspace(0, 2 * np.pi, 60)
+    ez = np.array([0.0, 0.0, 1.0])
+    pick = np.linspace(0, len(q) - 1, max(int(snapshots), 2)).round().astype(int)
+    for i in pick:
+        x, y, phi, theta = q[i]
+        u = np.array([np.cos(phi), np.sin(phi), 0.0])
+        c = np.array([x, y, r])
+        rim = c + r * (np.cos(alpha)[:, None] * u + np.sin(alpha)[:, None] * ez)
+        ax.plot(*rim.T, color="#1199EE", linewidth=1.5)
+        spoke = np.stack([c, c + r * (-np.sin(theta) * u - np.cos(theta) * ez)])
+        ax.plot(*spoke.T, color="black", linewidth=2)
+        ax.quiver(x, y, 0, *(0.8 * r * u), color="#FF6666", arrow_length_ratio=0.25)
+        ax.text(*(c + [0, 0, 1.15 * r]), f"t = {i * t_end / (len(q) - 1):.1f} s",
+                fontsize=8, ha="center")
+    pts = np.vstack([q[:, :2], q[:, :2]])
+    _set_equal_3d(ax, np.column_stack([pts, np.r_[np.zeros(len(q)), np.full(len(q), 2 * r)]]))
+    ax.set_title("rolling coin: heading arrow (phi) and spoke (theta)")
+    text = (f"coin of radius r = {_fmt(r)} rolling without slipping, phi_dot = {_fmt(phi_dot)}, "
+            f"theta_dot = {_fmt(theta_dot)} rad/s for {_fmt(t_end)} s\n"
+            f"q = (x, y, phi, theta): start {_fmt(q[0])} -> end {_fmt(q[-1])}\n"
+            f"snapshots show the rim, the spoke (rolling angle theta) and the heading arrow (phi); "
+            f"the dashed line is the path of the contact point\n"
+            f"largest |A(q) q_dot| along the motion: {residual:.1e} (the Pfaffian constraint holds)")
+    _show(fig)
+    return PlotResult(fig, text, {"q": q, "q_dot": q_dot, "residual": residual})
+
+
+# --------------------------------------------------------------------------------------------
+# sliders
+
+
+def _interactive(render: Callable[..., PlotResult], controls: Mapping[str, tuple],
+                 widgets: bool | None) -> PlotResult:
+    """Draw ``render(**initial)`` as a static figure; then, in a live kernel, add sliders.
+
+    ``controls`` maps a keyword of ``render`` to (initial, min, max, step, description).
+    """
+    values = {name: spec[0] for name, spec in controls.items()}
+    result = render(**values)
+    live = _widgets_available() if widgets is None else bool(widgets) and _widgets_available()
+    if not live:
+        return result
+    import ipywidgets as w
+    from IPython.display import display
+
+    sliders = {name: w.FloatSlider(value=v0, min=lo, max=hi, step=step, description=desc,
+                                   continuous_update=False, readout_format=".2f",
+                                   style={"description_width": "initial"})
+               for name, (v0, lo, hi, step, desc) in controls.items()}
+    out = w.Output()
+
+    def redraw(_change=None):
+        with out:
+            out.clear_output(wait=True)
+            print(render(**{n: s.value for n, s in sliders.items()}).text)
+
+    for s in sliders.values():
+        s.observe(redraw, names="value")
+    note = w.HTML("Move a slider: the static figure above shows the starting values; "
+                  "the live figure appears below.")
+    box = w.VBox([note, *sliders.values(), out])
+    display(box)
+    result.widget = box
+    return result
+
+
+def interactive_rotation(omega_hat: Any = (0, 0, 1), theta: float = np.pi / 6,
+                         widgets: bool | None = None) -> PlotResult:
+    """Rotate a frame about the axis omega_hat by theta, with a slider for theta.
+
+    Draws :func:`plot_rotation` at the starting angle; in a live notebook a slider
+    (theta in degrees, -180 to 180) redraws it.
+
+    Parameters
+    ----------
+    omega_hat : array_like, shape (3,)
+    theta : float
+        Starting angle, radians.
+    widgets : bool or None
+        None: sliders when a live kernel with ipywidgets runs; False: never.
+    """
+    w = as_unit_vector(omega_hat, "omega_hat")
+    return _interactive(lambda theta_deg: plot_rotation(w, np.radians(theta_deg)),
+                        {"theta_deg": (float(np.degrees(theta)), -180.0, 180.0, 5.0,
+                                       "theta (deg)")}, widgets)
+
+
+def interactive_screw(q: Any = (3, 0, 0), s_hat: Any = (0, 0, 1), h: float = 2.0,
+                      theta: float = np.pi / 2, widgets: bool | None = None) -> PlotResult:
+    """Move a frame along a screw axis by theta, with a slider for theta (radians, 0 to 2 pi).
+
+    Draws :func:`plot_screw_motion` at the starting theta; see it for the parameters.
+    """
+    return _interactive(lambda theta: plot_screw_motion(q, s_hat, h, theta),
+                        {"theta": (float(theta), 0.0, 2 * np.pi, 0.05, "theta (rad)")}, widgets)
+
+
+def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
+    """The 2R arm in its workspace annulus (left) and its configuration on the C-space square
+    (right, edges glued into a torus)."""
+    plt = _pyplot()
+    theta = as_array(theta, "theta", (2,), batch=False)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.6))
+    ws = plot_2r_workspace(L1, L2, theta, ax=left)
+    two_pi = 2 * np.pi
+    right.add_patch(plt.Rectangle((0, 0), two_pi, two_pi, fill=False))
+    wrapped = np.mod(theta, two_pi)
+    right.plot(*wrapped, marker="o", color="black", markersize=9)
+    right.annotate(f"theta = {_fmt(wrapped, 2)}", wrapped, textcoords="offset points",
+                   xytext=(8, 8), fontsize=9)
+    right.set_xlim(-0.3, two_pi + 0.3)
+    right.set_ylim(-0.3, two_pi + 0.3)
+    right.set_aspect("equal")
+    right.set_xlabel("theta1 (rad)")
+    right.set_ylabel("theta2 (rad)")
+    right.set_title("C-space (square with glued edges = torus)")
+    text = ws.text + f"\nC-space point (theta1, theta2) = {_fmt(wrapped)} rad on T^2"
+    _show(fig)
+    return PlotResult(fig, text, ws.data)
+
+
+def interactive_2r(L1: float = 1.0, L2: float = 0.6, theta: Any = (0.8, 1.2),
+                   widgets: bool | None = None) -> PlotResult:
+    """Drag the 2R arm's two joints with sliders (degrees); draws :func:`plot_2r_arm`."""
+    theta = as_array(theta, "theta", (2,), batch=False)
+    deg = np.degrees(theta)
+    return _interactive(
+        lambda theta1_deg, theta2_deg: plot_2r_arm(L1, L2, np.radians([theta1_deg, theta2_deg])),
+        {"theta1_deg": (float(deg[0]), -180.0, 180.0, 5.0, "theta1 (deg)"),
+         "theta2_deg": (float(deg[1]), -180.0, 180.0, 5.0, "theta2 (deg)")}, widgets)

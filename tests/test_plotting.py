@@ -1,0 +1,214 @@
+"""Tests of modernrobotics_lib.plotting: artists, labels and the text descriptions, not pixels."""
+
+import subprocess
+import sys
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")  # in this test module only: no display needed
+
+import matplotlib.colors as mcolors  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+from modernrobotics_lib import constraints, plotting, rodrigues, screw_exp  # noqa: E402
+from modernrobotics_lib.plotting import AXIS_COLORS  # noqa: E402
+
+T_CAR = [[-1, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]
+OMEGA = [0, np.sqrt(3) / 2, 0.5]
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def texts(fig):
+    return [t.get_text() for ax in fig.axes for t in ax.texts]
+
+
+def quiver_colors(ax):
+    return [mcolors.to_hex(c.get_color()[0]) for c in ax.collections
+            if type(c).__name__ == "Line3DCollection"]
+
+
+def test_import_does_not_load_matplotlib():
+    code = ("import sys, modernrobotics_lib, modernrobotics_lib.plotting; "
+            "print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"], out.stdout + out.stderr
+
+
+def test_axis_colours_are_the_colour_blind_safe_set():
+    assert AXIS_COLORS == ("#FF6666", "#005533", "#1199EE")
+
+
+def test_draw_frame_labels_every_axis_and_uses_the_axis_colours():
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    text = plotting.draw_frame(ax, T_CAR, "b")
+    labels = texts(fig)
+    for name in ("x", "y", "z"):
+        assert f"${name}_{{b}}$" in labels
+    assert "{b}" in labels
+    assert quiver_colors(ax) == [c.lower() for c in AXIS_COLORS]
+    assert text.startswith("{b}: origin (4, 0.4, 0)")
+    assert "x_b = (-1, 0, 0)" in text and "z_b = (0, 0, -1)" in text
+    assert "by 180.0 deg" in text
+
+
+def test_frame_text_of_the_identity_says_no_rotation():
+    assert plotting.frame_text(np.eye(4), "s").endswith("no rotation")
+    # a 3x3 rotation is a frame at the origin
+    text = plotting.frame_text(rodrigues(OMEGA, np.radians(30)), "b")
+    assert "origin (0, 0, 0)" in text and "rotated about (0, 0.866, 0.5) by 30.0 deg" in text
+
+
+def test_draw_frame_rejects_a_non_transform():
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    with pytest.raises(ValueError, match="T"):
+        plotting.draw_frame(ax, np.ones((4, 4)), "b")
+
+
+def test_plot_frames_text_lists_each_frame_and_the_title():
+    result = plotting.plot_frames({"s": np.eye(4), "b": T_CAR}, title="the car")
+    lines = result.text.splitlines()
+    assert lines[0] == "the car"
+    assert lines[1].startswith("{s}:") and lines[2].startswith("{b}:")
+    assert repr(result) == result.text
+    assert result.figure.axes[0].get_title() == "the car"
+    with pytest.raises(ValueError, match="at least one frame"):
+        plotting.plot_frames({})
+
+
+def test_plot_rotation_matches_the_rodrigues_example():
+    result = plotting.plot_rotation(OMEGA, np.radians(30))
+    expected = [[0.866, -0.250, 0.433], [0.250, 0.967, 0.058], [-0.433, 0.058, 0.899]]
+    np.testing.assert_allclose(result.data["R"], expected, atol=1e-3)
+    assert "theta = 30.0 deg" in result.text
+    assert r"$\hat\omega$" in texts(result.figure)
+
+
+def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
+    R_sb = rodrigues([1, 0, 0], 0.3)
+    result = plotting.plot_rotation([0, 0, 1], 0.5, R_start=R_sb)
+    np.testing.assert_allclose(result.data["R_sb_new"], rodrigues([0, 0, 1], 0.5) @ R_sb)
+    labels = texts(result.figure)
+    assert "{b}" in labels and "{b'}" in labels
+
+
+def test_plot_screw_motion_reports_the_published_screw_axis():
+    result = plotting.plot_screw_motion([3, 0, 0], [0, 0, 1], 2, np.pi / 2)
+    np.testing.assert_allclose(result.data["S"], [0, 0, 1, 0, -3, 2])
+    np.testing.assert_allclose(result.data["T_end"], screw_exp([0, 0, 1, 0, -3, 2], np.pi / 2))
+    path = result.data["path"]
+    # the origin stays at distance 3 from the axis and rises h * theta
+    np.testing.assert_allclose(np.hypot(path[:, 0] - 3, path[:, 1]), 3.0)
+    np.testing.assert_allclose(path[-1, 2], 2 * np.pi / 2)
+    assert "S = (omega, v) = (0, 0, 1, 0, -3, 2)" in result.text
+    assert "  screw axis" in texts(result.figure)
+
+
+def test_plot_screw_motion_pure_translation():
+    result = plotting.plot_screw_motion([0, 0, 0], [1, 0, 0], np.inf, 2.0)
+    np.testing.assert_allclose(result.data["path"][-1], [2, 0, 0])
+    assert "pure translation" in result.text
+
+
+def test_plot_2r_workspace_annulus_and_arm():
+    result = plotting.plot_2r_workspace(1.0, 0.6, theta=[0.0, 0.0])
+    assert result.data["r_min"] == pytest.approx(0.4)
+    assert result.data["r_max"] == pytest.approx(1.6)
+    np.testing.assert_allclose(result.data["tip"], [1.6, 0])
+    ax = result.figure.axes[0]
+    wedge = [p for p in ax.patches if type(p).__name__ == "Wedge"][0]
+    assert wedge.get_hatch() == "//"  # the workspace is shown by hatching, not colour alone
+    assert "0.4 <= ||p|| <= 1.6" in result.text
+    for label in ("joint 1", "joint 2", "tip"):
+        assert label in texts(result.figure)
+
+
+def test_plot_torus_cspace_path_crosses_glued_edges():
+    path = np.c_[np.linspace(0, 8, 50), np.full(50, 1.0)]
+    result = plotting.plot_torus_cspace(path=path, point=[1, 2])
+    assert "T^2 = S^1 x S^1" in result.text
+    assert "leaves the square 1 time(s)" in result.text
+    flat, torus = result.figure.axes
+    assert flat.get_xlabel() == "theta1 (rad)" and torus.name == "3d"
+
+
+def test_break_wraps_inserts_gaps_at_the_edges():
+    out = plotting._break_wraps(np.array([[6.0, 0.0], [6.5, 0.0], [7.0, 0.0]]))
+    assert np.isnan(out[1]).all() and out.shape == (4, 2)
+
+
+def test_plot_four_bar_cspace_configurations_close_the_loop():
+    lengths = (1.0, 2.0, 2.0, 2.5)
+    result = plotting.plot_four_bar_cspace(lengths, n=181, theta1=1.0)
+    for branch in result.data["branches"].values():
+        assert branch.shape[1] == 4 and len(branch) > 0
+        np.testing.assert_allclose(constraints.four_bar_loop(branch, lengths), 0, atol=1e-9)
+    np.testing.assert_allclose(constraints.four_bar_loop(result.data["theta"], lengths), 0,
+                               atol=1e-9)
+    assert "one-dimensional" in result.text
+    assert "joint 3" in texts(result.figure)
+
+
+def test_plot_four_bar_cspace_crank_angle_that_cannot_close():
+    # L1 = 3 long crank: at theta1 = 0 joint 2 is 5.5 from joint 4, beyond L2 + L3 = 4
+    result = plotting.plot_four_bar_cspace((3, 2, 2, 2.5), n=91, theta1=0.0)
+    assert result.data["theta"] is None
+    assert "cannot be assembled" in result.text
+    with pytest.raises(ValueError, match="4 link lengths"):
+        plotting.plot_four_bar_cspace((1, 2, 3))
+
+
+def test_rolling_coin_path_satisfies_its_pfaffian_constraint():
+    result = plotting.plot_rolling_coin(r=0.5, rates=(0.4, 2.0), t_end=5.0)
+    assert result.data["residual"] < 1e-12
+    q = result.data["q"]
+    # constant heading rate: the contact point runs on a circle of radius r theta_dot / phi_dot
+    center = np.array([0.0, 0.5 * 2.0 / 0.4])
+    np.testing.assert_allclose(np.linalg.norm(q[:, :2] - center, axis=1), 2.5)
+    assert "Pfaffian constraint holds" in result.text
+
+
+def test_rolling_coin_straight_line():
+    q = plotting.rolling_coin_path(1.0, (0.0, 1.0), 2.0)
+    np.testing.assert_allclose(q[-1], [2, 0, 0, 2])
+
+
+def test_interactive_helpers_draw_a_static_figure_without_a_kernel():
+    for result in (plotting.interactive_rotation(OMEGA, 0.5),
+                   plotting.interactive_screw(),
+                   plotting.interactive_2r(1.0, 0.6, (0.8, 1.2))):
+        assert result.widget is None
+        assert result.figure.axes and result.text
+    result = plotting.interactive_2r(1.0, 0.6, (0.0, 0.0))
+    np.testing.assert_allclose(result.data["tip"], [1.6, 0])
+    assert "C-space point" in result.text
+
+
+def test_interactive_adds_sliders_in_a_live_kernel(monkeypatch):
+    pytest.importorskip("ipywidgets")
+    monkeypatch.setattr(plotting, "_widgets_available", lambda: True)
+    shown = []
+    monkeypatch.setattr("IPython.display.display", lambda obj: shown.append(obj))
+    result = plotting.interactive_rotation([0, 0, 1], 0.5)
+    sliders = [c for c in result.widget.children if type(c).__name__ == "FloatSlider"]
+    assert [s.description for s in sliders] == ["theta (deg)"]
+    assert sliders[0].value == pytest.approx(np.degrees(0.5))
+    output = result.widget.children[-1]
+    sliders[0].value = 90.0  # redraws into the Output widget without error
+    assert type(output).__name__ == "Output"
+    assert shown and shown[-1] is result.widget
+    # widgets=False never shows sliders
+    assert plotting.interactive_rotation([0, 0, 1], 0.5, widgets=False).widget is None
+
+
+def test_fmt_rounds_and_drops_negative_zero():
+    assert plotting._fmt([0.8660254, -1e-9, 4.0]) == "(0.866, 0, 4)"
+    assert plotting._fmt(np.inf) == "inf"
