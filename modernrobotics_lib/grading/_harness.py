@@ -1,0 +1,364 @@
+"""The machinery shared by every grading check: run the student's function on a list of cases,
+compare with the reference by value, and explain a failure.
+
+A check (see :class:`Exercise`) runs the student's function on the cases of one *part*
+(``"example"``, ``"basic"``, ``"random"``, ``"edge"``). For each case it
+
+1. calls the student's function on private copies of the inputs, with every warning and every
+   write to ``sys.stderr`` captured (nbgrader scores a cell that writes to stderr zero), and any
+   exception turned into a failure;
+2. checks that the inputs were not modified in place;
+3. converts the result by value (an int, a numpy integer or an integral float are all a count; a
+   nested list of the right shape is an array) and checks its shape, finiteness and, where it
+   applies, membership of SO(3) or SE(3);
+4. compares it with the reference.
+
+The first failing case raises :class:`CheckFailed` (an ``AssertionError``) whose message shows the
+input, the expected and the received value, and names the likely mistake when the received value
+matches one of the exercise's known wrong formulas. Nothing is printed to stderr.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import io
+import math
+import warnings
+from dataclasses import dataclass, field
+from numbers import Integral, Real
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+#: Absolute tolerance of the comparison of floating-point results with the reference.
+ATOL = 1e-7
+#: Relative tolerance (matters only for large entries, e.g. translations of a few metres).
+RTOL = 1e-7
+
+
+class CheckFailed(AssertionError):
+    """A student's function gave a wrong result (or none) on a grading case."""
+
+
+@dataclass(frozen=True)
+class Case:
+    """One input of a check: positional arguments and a short note shown on failure."""
+
+    args: tuple
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A known wrong formula, with the same signature as the student's function."""
+
+    description: str
+    formula: Callable[..., Any]
+
+
+@dataclass(frozen=True)
+class Output:
+    """What a function must return.
+
+    kind: ``"count"`` (a whole number), ``"bool"``, or ``"array"`` (of ``shape``).
+    group: ``"SO3"`` or ``"SE3"`` when the array must be a rotation or a rigid transform.
+    """
+
+    kind: str
+    shape: tuple[int, ...] = ()
+    group: str | None = None
+
+
+COUNT = Output("count")
+BOOL = Output("bool")
+
+
+def array(*shape: int, group: str | None = None) -> Output:
+    return Output("array", tuple(shape), group)
+
+
+@dataclass
+class Exercise:
+    """A student function to check against a reference.
+
+    ``parts`` maps a part name to a function returning its cases (deterministic: random parts
+    seed their own generator). ``accept(case, expected, received)`` may replace the plain
+    comparison when several answers are right (e.g. both signs of a logarithm at θ = π).
+    """
+
+    name: str
+    params: tuple[str, ...]
+    reference: Callable[..., Any]
+    output: Output
+    parts: dict[str, Callable[[], Sequence[Case]]]
+    mistakes: Sequence[Mistake] = ()
+    accept: Callable[[Case, Any, Any], bool] | None = None
+    points: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def signature(self) -> str:
+        return f"{self.name}({', '.join(self.params)})"
+
+    def cases(self, part: str) -> list[Case]:
+        if part not in self.parts:
+            raise ValueError(
+                f"part must be one of {', '.join(repr(p) for p in self.parts)}; got {part!r}"
+            )
+        return list(self.parts[part]())
+
+    def check(self, student: Callable[..., Any], part: str) -> None:
+        """Run the cases of ``part``; raise :class:`CheckFailed` at the first wrong one."""
+        if not callable(student):
+            raise CheckFailed(
+                f"{self.name} must be a function {self.signature}; got {_short(student)}"
+            )
+        cases = self.cases(part)
+        for index, case in enumerate(cases):
+            expected = self.reference(*copy.deepcopy(case.args))
+            problem = self._problem(student, case, expected)
+            if problem is not None:
+                raise CheckFailed(
+                    f"{self.signature} fails {part} case {index + 1} of {len(cases)}"
+                    f"{' (' + case.note + ')' if case.note else ''}.\n{problem}"
+                ) from None
+        print(f"{self.name}: all {len(cases)} {part} cases passed")
+
+    # -- one case -------------------------------------------------------------------------------
+
+    def _problem(self, student: Callable, case: Case, expected: Any) -> str | None:
+        """None if the student's result on ``case`` is right, else the explanation."""
+        inputs = self._format_inputs(case)
+        run = call_quietly(student, case.args)
+        if run.error is not None:
+            return f"{inputs}\n{_describe_error(run.error)}{run.noise}"
+        if run.modified:
+            return (f"{inputs}\nYour function modified its input {', '.join(run.modified)} in "
+                    "place; work on a copy (e.g. np.array(x, dtype=float)) instead.")
+        value, trouble = self._convert(run.result)
+        if trouble is None:
+            trouble = self._membership(value)
+            if trouble is None and self._right(case, expected, value):
+                return None
+        shown = _format(run.result if value is None else value)
+        lines = [inputs, f"expected: {_format(expected)}", f"received: {shown}"]
+        if trouble:
+            lines.append(trouble)
+        if value is not None:
+            mistake = self._likely_mistake(case, expected, value)
+            if mistake:
+                lines.append(f"likely mistake: {mistake}")
+        return "\n".join(lines) + run.noise
+
+    def _format_inputs(self, case: Case) -> str:
+        pairs = [f"  {p} = {_format(a, indent=len(p) + 5)}" for p, a in zip(self.params, case.args)]
+        return "input:\n" + "\n".join(pairs)
+
+    def _convert(self, result: Any) -> tuple[Any, str | None]:
+        """The result as a comparable value, or (None, what is wrong with it)."""
+        out = self.output
+        if result is None:
+            return None, "Your function returned None: did you forget the `return` statement?"
+        if out.kind == "bool":
+            if isinstance(result, (bool, np.bool_)) or (
+                isinstance(result, np.ndarray) and result.shape == () and result.dtype == bool
+            ):
+                return bool(result), None
+            return None, f"Expected True or False; received {_short(result)}."
+        if out.kind == "count":
+            if isinstance(result, np.ndarray) and result.shape == ():
+                result = result[()]
+            if isinstance(result, (bool, np.bool_)) or not isinstance(result, Real):
+                return None, f"Expected a number; received {_short(result)}."
+            number = float(result)
+            if not math.isfinite(number):
+                return None, "Expected a finite number."
+            return number, None
+        try:
+            value = np.asarray(result, dtype=np.float64)
+        except (TypeError, ValueError):
+            return None, (f"Expected an array of numbers of shape {out.shape}; received "
+                          f"{_short(result)}.")
+        if value.shape != out.shape:
+            return None, (f"Expected shape {out.shape}; received shape {value.shape}"
+                          f"{_shape_hint(out.shape, value.shape)}.")
+        if not np.isfinite(value).all():
+            return value, ("Your result contains NaN or inf: a division by zero "
+                           "(by θ, sin θ or a norm that is 0 here)?")
+        return value, None
+
+    def _membership(self, value: np.ndarray) -> str | None:
+        group = self.output.group
+        if group is None:
+            return None
+        R = value[:3, :3]
+        err = float(np.abs(R.T @ R - np.eye(3)).max())
+        if err > 1e-6:
+            return f"Your result is not in {_group(group)}: R^T R differs from I by {err:.1e}."
+        if np.linalg.det(R) < 0:
+            return f"Your result is not in {_group(group)}: det R = -1 (a reflection)."
+        if group == "SE3":
+            bottom = value[3]
+            if not np.allclose(bottom, [0, 0, 0, 1], atol=1e-9):
+                return (f"Your result is not in SE(3): its last row is "
+                        f"{_format(bottom)}, not [0, 0, 0, 1].")
+        return None
+
+    def _right(self, case: Case, expected: Any, value: Any) -> bool:
+        if self.accept is not None:
+            return bool(self.accept(case, expected, value))
+        return _same_value(self.output, expected, value)
+
+    def _likely_mistake(self, case: Case, expected: Any, value: Any) -> str | None:
+        for mistake in self.mistakes:
+            wrong = quiet_value(mistake.formula, case.args)
+            if wrong is None:
+                continue
+            if _same_value(self.output, wrong, value) and not _same_value(
+                self.output, wrong, expected
+            ):
+                return mistake.description
+        exp = np.asarray(expected, dtype=float) if self.output.kind == "array" else None
+        if exp is not None and exp.ndim == 2 and exp.shape[0] == exp.shape[1]:
+            if np.allclose(value, exp.T, rtol=RTOL, atol=ATOL) and not np.allclose(
+                exp, exp.T, rtol=RTOL, atol=ATOL
+            ):
+                return "you returned the transpose of the expected matrix"
+        if exp is not None and np.allclose(value, -exp, rtol=RTOL, atol=ATOL):
+            return "the sign of your whole result is flipped"
+        return None
+
+
+# -- running the student's code quietly ---------------------------------------------------------
+
+
+@dataclass
+class Run:
+    result: Any = None
+    error: BaseException | None = None
+    modified: list[str] = field(default_factory=list)
+    noise: str = ""
+
+
+def call_quietly(func: Callable, args: tuple, names: Sequence[str] | None = None) -> Run:
+    """Call ``func`` on a private copy of ``args``: warnings and stderr are captured (and
+    summarised in ``noise``), exceptions are returned, never raised, and in-place changes of the
+    copies are reported by argument position or name."""
+    mine = copy.deepcopy(args)
+    pristine = copy.deepcopy(args)
+    run = Run()
+    stderr = io.StringIO()
+    with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stderr(stderr):
+        warnings.simplefilter("always")
+        with np.errstate(all="warn"):
+            try:
+                run.result = func(*mine)
+            except Exception as exc:  # the student's code may raise anything
+                run.error = exc
+    labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(args))]
+    run.modified = [label for label, a, b in zip(labels, mine, pristine) if not _identical(a, b)]
+    notes = [f"{w.category.__name__}: {w.message}" for w in caught[:3]]
+    if stderr.getvalue().strip():
+        notes.append("stderr: " + stderr.getvalue().strip()[:200])
+    if notes:
+        run.noise = "\n(your function also warned: " + "; ".join(notes) + ")"
+    return run
+
+
+def quiet_value(func: Callable, args: tuple) -> Any:
+    """``func(*args)`` with warnings silenced, or None if it raises."""
+    run = call_quietly(func, args)
+    return None if run.error is not None else run.result
+
+
+def _identical(a: Any, b: Any) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape
+                and np.array_equal(a, b, equal_nan=True))
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return type(a) is type(b) and len(a) == len(b) and all(
+            _identical(x, y) for x, y in zip(a, b))
+    try:
+        return bool(a == b)
+    except Exception:
+        return False
+
+
+def _same_value(out: Output, a: Any, b: Any) -> bool:
+    if a is None or b is None:
+        return False
+    if out.kind == "bool":
+        return bool(a) == bool(b) and isinstance(b, (bool, np.bool_))
+    if out.kind == "count":
+        try:
+            return abs(float(a) - float(b)) < 1e-9
+        except (TypeError, ValueError):
+            return False
+    try:
+        x = np.asarray(a, dtype=np.float64)
+        y = np.asarray(b, dtype=np.float64)
+    except (TypeError, ValueError):
+        return False
+    return x.shape == y.shape and bool(np.allclose(x, y, rtol=RTOL, atol=ATOL))
+
+
+# -- messages -----------------------------------------------------------------------------------
+
+
+def _describe_error(exc: BaseException) -> str:
+    if isinstance(exc, NotImplementedError):
+        return ("Your function raised NotImplementedError: replace `raise NotImplementedError()` "
+                "with your code.")
+    return f"Your function raised {type(exc).__name__}: {exc}"
+
+
+def _group(group: str) -> str:
+    return {"SO3": "SO(3)", "SE3": "SE(3)"}[group]
+
+
+def _shape_hint(want: tuple[int, ...], got: tuple[int, ...]) -> str:
+    if len(got) == 2 and 1 in got and math.prod(got) == math.prod(want) and len(want) == 1:
+        return " (a column or row vector: return a flat array, e.g. with .ravel())"
+    return ""
+
+
+def _short(x: Any) -> str:
+    text = repr(x)
+    if isinstance(x, np.ndarray):
+        text = f"an array of shape {x.shape} and dtype {x.dtype}"
+    elif not isinstance(x, (int, float, bool, str, type(None))):
+        text = f"{type(x).__name__} {text}"
+    return text if len(text) <= 120 else text[:117] + "..."
+
+
+def _format(x: Any, indent: int = 10) -> str:
+    """A compact, readable rendering of an input or a result."""
+    if isinstance(x, (bool, np.bool_)):
+        return str(bool(x))
+    if isinstance(x, (Integral, np.integer)):
+        return str(int(x))
+    if isinstance(x, (float, np.floating)):
+        return _number(float(x))
+    if isinstance(x, (list, tuple)) and all(isinstance(e, (int, np.integer)) for e in x):
+        return repr([int(e) for e in x]) if isinstance(x, list) else repr(tuple(int(e) for e in x))
+    if isinstance(x, (list, tuple, np.ndarray)):
+        try:
+            a = np.asarray(x, dtype=np.float64)
+        except (TypeError, ValueError):
+            return _short(x)
+        if a.ndim == 0:
+            return _number(float(a))
+        text = np.array2string(a, precision=6, suppress_small=True, separator=", ",
+                               max_line_width=100, floatmode="maxprec")
+        if isinstance(x, tuple) and a.ndim == 1:
+            text = "(" + text[1:-1] + ")"
+        return text.replace("\n", "\n" + " " * indent)
+    return _short(x)
+
+
+def _number(v: float) -> str:
+    if v == 0:
+        return "0"
+    if abs(v) < 1e-4 or abs(v) >= 1e6:
+        return f"{v:.3e}"
+    return f"{v:.6g}"

@@ -1,0 +1,37 @@
+"""Cell constructors for the course notebook sources (see tools/build_course.py)."""
+
+import textwrap
+
+
+def md(text: str) -> tuple[str, str]:
+    """A markdown cell."""
+    return ("md", textwrap.dedent(text))
+
+
+def code(text: str) -> tuple[str, str]:
+    """A code cell."""
+    return ("code", textwrap.dedent(text))
+
+
+#: The first code cell of every chapter.
+SETUP = code("""
+    import numpy as np
+    import modernrobotics_lib as mr
+    from modernrobotics_lib import plotting
+    np.set_printoptions(precision=3, suppress=True)
+""")
+
+
+def check_yourself(section: str, assignment: str, notebook: str, what: str) -> tuple[str, str]:
+    """The closing "check yourself" cell, pointing to an exercise notebook."""
+    return md(f"""
+        ## Check yourself
+
+        {what}
+
+        Open the exercise [`exercises/{assignment}/{notebook}`](../exercises/{assignment}/{notebook})
+        (section {section}). It is autograded: the visible test cell tells you at once whether your
+        answer to the worked example is right, and the hidden tests check the cases that matter.
+        Self-study without nbgrader: the instructor version with the solution is
+        [`solutions/{assignment}/{notebook}`](../solutions/{assignment}/{notebook}).
+    """)
