@@ -12,6 +12,8 @@ from typing import Any
 
 import numpy as np
 
+from ._elementwise import cross, dot, matrix_entries
+
 #: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
 #: the largest absolute element error accepted, e.g. of R^T R - I.
 TOLERANCE = 1e-6
@@ -126,26 +128,29 @@ def _worst(err: np.ndarray) -> tuple[float, tuple[int, ...]]:
 
 def orthogonality_error(R: np.ndarray) -> np.ndarray:
     """max |R^T R - I| per matrix of a (..., 3, 3) stack."""
-    gram = np.swapaxes(R, -1, -2) @ R
-    gram[..., [0, 1, 2], [0, 1, 2]] -= 1.0
-    return np.abs(gram).max(axis=(-2, -1))
+    return np.abs(np.swapaxes(R, -1, -2) @ R - _I3).max(axis=(-2, -1))
+
+
+_I3 = np.eye(3)
 
 
 def determinant3(R: np.ndarray) -> np.ndarray:
     """det of each matrix of a (..., 3, 3) stack, as the triple product (r0 x r1) . r2."""
-    return np.einsum("...i,...i->...", np.cross(R[..., 0, :], R[..., 1, :]), R[..., 2, :])
+    r = matrix_entries(R)
+    return np.asarray(dot(cross(r[0:3], r[3:6]), r[6:9]))
 
 
 def check_rotation(R: np.ndarray, name: str, tol: float) -> None:
     """Raise unless every matrix of the float stack ``R`` is in SO(3) within ``tol``."""
-    err, index = _worst(orthogonality_error(R))
-    if err > tol:
+    errors = orthogonality_error(R)
+    if errors.max(initial=0.0) > tol:
+        err, index = _worst(errors)
         raise ValueError(
             f"{name} must be a rotation matrix: {name}^T {name} differs from I by {err:.1e}"
             f"{_where(index)} (tolerance {tol:.0e})"
         )
     det = determinant3(R)
-    if (det < 0).any():
+    if det.min(initial=1.0) < 0:
         index = _worst(-det)[1]
         raise ValueError(
             f"{name} must be a rotation matrix: determinant -1{_where(index)}, "
@@ -162,13 +167,17 @@ def as_rotation(R: Any, name: str = "R", tol: float = TOLERANCE) -> np.ndarray:
 
 def check_bottom_row(T: np.ndarray, name: str, tol: float) -> None:
     """Raise unless the last row of every matrix of a (..., 4, 4) stack is (0, 0, 0, 1)."""
-    err, index = _worst(np.abs(T[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1))
-    if err > tol:
+    errors = np.abs(T[..., 3, :] - _LAST_ROW).max(axis=-1)
+    if errors.max(initial=0.0) > tol:
+        index = _worst(errors)[1]
         row = np.round(T[index][3], 6).tolist()
         raise ValueError(
             f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
             f"got {row}{_where(index)}"
         )
+
+
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
 def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
@@ -182,9 +191,9 @@ def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
 def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``x`` as a (..., size) float array of unit vectors, or raise."""
     a = as_array(x, name, (size,))
-    norm = np.sqrt(np.einsum("...i,...i->...", a, a))
-    err, index = _worst(np.abs(norm - 1.0))
-    if err > tol:
+    norm = np.sqrt((a * a).sum(axis=-1))
+    if np.abs(norm - 1.0).max(initial=0.0) > tol:
+        err, index = _worst(np.abs(norm - 1.0))
         got = "the zero vector" if norm[index] == 0 else f"norm {norm[index]:.6g}"
         raise ValueError(f"{name} must be a unit vector (norm 1); got {got}{_where(index)}")
     return a
@@ -193,8 +202,8 @@ def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> 
 def as_nonzero_vector(x: Any, name: str, size: int = 3) -> np.ndarray:
     """Return ``x`` as a (..., size) float array with no zero vector in it, or raise."""
     a = as_array(x, name, (size,))
-    norm = np.sqrt(np.einsum("...i,...i->...", a, a))
-    if (norm == 0).any():
+    norm = (a * a).sum(axis=-1)
+    if norm.min(initial=1.0) == 0:
         raise ValueError(f"{name} must be a nonzero vector; got the zero vector"
                          f"{_where(_worst(norm == 0)[1])}")
     return a
@@ -206,8 +215,8 @@ def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray
     A unit screw axis has ||omega|| = 1, or omega = 0 and ||v|| = 1 (pure translation).
     """
     a = as_array(S, name, (6,))
-    w_norm = np.sqrt(np.einsum("...i,...i->...", a[..., :3], a[..., :3]))
-    v_norm = np.sqrt(np.einsum("...i,...i->...", a[..., 3:], a[..., 3:]))
+    w_norm = np.sqrt((a[..., :3] ** 2).sum(axis=-1))
+    v_norm = np.sqrt((a[..., 3:] ** 2).sum(axis=-1))
     ok = (np.abs(w_norm - 1) <= tol) | ((w_norm <= tol) & (np.abs(v_norm - 1) <= tol))
     if not ok.all():
         index = _worst(~ok)[1]
@@ -221,8 +230,9 @@ def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray
 def as_so3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``M`` as a (..., 3, 3) float array of skew-symmetric matrices, or raise."""
     a = as_array(M, name, (3, 3))
-    err, index = _worst(np.abs(a + np.swapaxes(a, -1, -2)).max(axis=(-2, -1)))
-    if err > tol:
+    errors = np.abs(a + np.swapaxes(a, -1, -2)).max(axis=(-2, -1))
+    if errors.max(initial=0.0) > tol:
+        err, index = _worst(errors)
         raise ValueError(
             f"{name} must be skew-symmetric (in so(3)): {name} + {name}^T differs from 0 "
             f"by {err:.1e}{_where(index)} (tolerance {tol:.0e})"
@@ -233,8 +243,9 @@ def as_so3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
 def as_se3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``M`` as a (..., 4, 4) float array of se(3) matrices [[w], v; 0, 0], or raise."""
     a = as_array(M, name, (4, 4))
-    err, index = _worst(np.abs(a[..., 3, :]).max(axis=-1))
-    if err > tol:
+    errors = np.abs(a[..., 3, :]).max(axis=-1)
+    if errors.max(initial=0.0) > tol:
+        err, index = _worst(errors)
         raise ValueError(
             f"{name} must be in se(3): its last row must be [0, 0, 0, 0]; "
             f"got {np.round(a[index][3], 6).tolist()}{_where(index)}"

@@ -13,7 +13,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validation import TOLERANCE, as_angles, as_array, as_nonzero_vector, as_rotation, as_unit_vector
-from .so3 import _skew, _unskew
+from ._elementwise import assemble, components, dot, matrix_entries, safe_ratio, sinc, stack, where
+from .so3 import skew_part
 
 
 def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
@@ -56,16 +57,24 @@ def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
 
 
 def _exp_so3(w: np.ndarray) -> np.ndarray:
-    theta = np.sqrt(np.einsum("...i,...i->...", w, w))
+    return assemble(rotation_entries(components(w)), w.shape[:-1], (3, 3))
+
+
+def rotation_entries(w) -> list:
+    """The row-major entries of e^{[w]} for exponential coordinates given as components."""
+    x, y, z = w
+    theta = np.sqrt(x * x + y * y + z * z)
     half = 0.5 * theta
-    safe = np.where(half > 0, half, 1.0)
-    sinc_half = np.where(half > 0, np.sin(safe) / safe, 1.0)  # sin(theta/2) / (theta/2)
-    a = sinc_half * np.cos(half)                                # sin(theta) / theta
-    b = 0.5 * sinc_half * sinc_half                             # (1 - cos(theta)) / theta^2
-    R = b[..., None, None] * (w[..., :, None] * w[..., None, :])
-    R += a[..., None, None] * _skew(w)
-    R[..., [0, 1, 2], [0, 1, 2]] += np.cos(theta)[..., None]
-    return R
+    sinc_half = sinc(half)               # sin(theta/2) / (theta/2)
+    a = sinc_half * np.cos(half)         # sin(theta) / theta
+    b = 0.5 * sinc_half * sinc_half      # (1 - cos(theta)) / theta^2, without cancellation
+    c = np.cos(theta)
+    bx, by, bz = b * x, b * y, b * z
+    bxy, bxz, byz = bx * y, bx * z, by * z
+    ax, ay, az = a * x, a * y, a * z
+    return [c + bx * x, bxy - az, bxz + ay,
+            bxy + az, c + by * y, byz - ax,
+            bxz - ay, byz + ax, c + bz * z]
 
 
 def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -144,28 +153,39 @@ def log_so3(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
 
 def _log_so3(R: np.ndarray) -> np.ndarray:
-    sin_axis = _unskew(R)                                  # sin(theta) * omega_hat
-    s = np.sqrt(np.einsum("...i,...i->...", sin_axis, sin_axis))
-    c = 0.5 * (R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0)
+    return stack([log_entries(matrix_entries(R))], R.shape[:-2])
+
+
+def log_entries(r: list) -> tuple:
+    """omega_hat * theta, as components, from the row-major entries r of rotation matrices."""
+    sin_axis = skew_part(r)                                # sin(theta) * omega_hat
+    s = np.sqrt(dot(sin_axis, sin_axis))
+    c = 0.5 * (r[0] + r[4] + r[8] - 1.0)
     theta = np.arctan2(s, c)
-    # Away from pi: omega_hat * theta = sin_axis * theta / sin(theta).
-    ratio = np.where(s > 0, theta / np.where(s > 0, s, 1.0), 1.0)
-    w = sin_axis * ratio[..., None]
+    ratio = safe_ratio(theta, s, 1.0)                     # theta / sin(theta)
     near_pi = c < 0
-    if near_pi.any():
-        w[near_pi] = _axis_near_pi(R[near_pi], sin_axis[near_pi], c[near_pi]) * theta[near_pi, None]
-    return w
+    if not np.any(near_pi):
+        return tuple(ratio * k for k in sin_axis)
+    axis = _axis_near_pi(r, sin_axis, c)
+    return tuple(where(near_pi, theta * u, ratio * k) for u, k in zip(axis, sin_axis))
 
 
-def _axis_near_pi(R: np.ndarray, sin_axis: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """Unit axes of (N, 3, 3) rotations with theta > pi/2, from their symmetric part."""
-    B = 0.5 * (R + np.swapaxes(R, -1, -2))
-    B[..., [0, 1, 2], [0, 1, 2]] -= c[..., None]          # (1 - cos) * omega_hat omega_hat^T
-    k = np.argmax(B[..., [0, 1, 2], [0, 1, 2]], axis=-1)    # the best conditioned column
-    col = np.take_along_axis(B, k[..., None, None], axis=-1)[..., 0]
-    axis = col / np.linalg.norm(col, axis=-1, keepdims=True)
-    sign = np.where(np.einsum("...i,...i->...", axis, sin_axis) < 0, -1.0, 1.0)
-    return axis * sign[..., None]
+def _axis_near_pi(r: list, sin_axis: tuple, c) -> tuple:
+    """The unit axis of rotations with theta > pi/2, from their symmetric part.
+
+    (R + R^T)/2 - cos(theta) I = (1 - cos(theta)) omega_hat omega_hat^T: its column with the
+    largest diagonal entry is the best conditioned; the sign is that of sin(theta) omega_hat.
+    """
+    d0, d1, d2 = r[0] - c, r[4] - c, r[8] - c
+    b01, b02, b12 = 0.5 * (r[1] + r[3]), 0.5 * (r[2] + r[6]), 0.5 * (r[5] + r[7])
+    use0 = (d0 >= d1) & (d0 >= d2)
+    use1 = (d1 > d0) & (d1 >= d2)
+    col = tuple(where(use0, e0, where(use1, e1, e2))
+                for e0, e1, e2 in ((d0, b01, b02), (b01, d1, b12), (b02, b12, d2)))
+    norm = np.sqrt(dot(col, col))
+    norm = where(norm > 0, norm, 1.0)                     # 0 only where the branch is unused
+    sign = where(dot(col, sin_axis) < 0, -1.0, 1.0) / norm
+    return tuple(sign * k for k in col)
 
 
 def axis_angle(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:

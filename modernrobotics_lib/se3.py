@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._elementwise import matvec
 from ._validation import (
     TOLERANCE,
     as_array,
@@ -129,7 +130,7 @@ def _transform_inverse(T: np.ndarray) -> np.ndarray:
     Rt = np.swapaxes(T[..., :3, :3], -1, -2)
     out = np.zeros(T.shape)
     out[..., :3, :3] = Rt
-    out[..., :3, 3] = -np.einsum("...ij,...j->...i", Rt, T[..., :3, 3])
+    out[..., :3, 3] = -matvec(Rt, T[..., :3, 3])
     out[..., 3, 3] = 1.0
     return out
 
@@ -248,7 +249,7 @@ def transform_point(T_ab: ArrayLike, p_b: ArrayLike, tol: float = TOLERANCE) -> 
     """
     T = as_transform(T_ab, "T_ab", tol)
     p = as_array(p_b, "p_b", (3,))
-    return np.einsum("...ij,...j->...i", T[..., :3, :3], p) + T[..., :3, 3]
+    return matvec(T[..., :3, :3], p) + T[..., :3, 3]
 
 
 def transform_vector(T_ab: ArrayLike, v_b: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -277,4 +278,4 @@ def transform_vector(T_ab: ArrayLike, v_b: ArrayLike, tol: float = TOLERANCE) ->
     """
     T = as_transform(T_ab, "T_ab", tol)
     v = as_array(v_b, "v_b", (3,))
-    return np.einsum("...ij,...j->...i", T[..., :3, :3], v)
+    return matvec(T[..., :3, :3], v)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._elementwise import assemble, components, matrix_entries, stack
 from ._validation import (
     TOLERANCE,
     as_array,
@@ -18,10 +19,6 @@ from ._validation import (
     determinant3,
     orthogonality_error,
 )
-
-# Index into (0, w1, w2, w3, -w1, -w2, -w3) that lays out [w] row by row.
-_SKEW_INDEX = np.array([0, 6, 2, 3, 0, 4, 5, 1, 0])
-
 
 def normalize(v: ArrayLike) -> np.ndarray:
     r"""The unit vector v / ||v|| of a nonzero vector of any length.
@@ -84,8 +81,8 @@ def skew(omega: ArrayLike) -> np.ndarray:
 
 
 def _skew(w: np.ndarray) -> np.ndarray:
-    padded = np.concatenate([np.zeros(w.shape[:-1] + (1,)), w, -w], axis=-1)
-    return padded[..., _SKEW_INDEX].reshape(w.shape[:-1] + (3, 3))
+    x, y, z = components(w)
+    return assemble([0.0, -z, y, z, 0.0, -x, -y, x, 0.0], w.shape[:-1], (3, 3))
 
 
 def unskew(omega_mat: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -118,10 +115,12 @@ def unskew(omega_mat: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
 def _unskew(m: np.ndarray) -> np.ndarray:
     """The vector of the skew part of ``m``: vee((m - m^T) / 2)."""
-    return 0.5 * np.stack(
-        [m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]],
-        axis=-1,
-    )
+    return stack([skew_part(matrix_entries(m))], m.shape[:-2])
+
+
+def skew_part(r: list) -> tuple:
+    """vee((R - R^T) / 2) from the row-major entries r of 3x3 matrices."""
+    return (0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1]))
 
 
 def is_rotation(R: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:

@@ -21,7 +21,19 @@ from ._validation import (
     as_transform,
     as_unit_vector,
 )
-from .rotation_exp import _exp_so3, _log_so3
+from ._elementwise import (
+    assemble,
+    components,
+    cross,
+    cross3,
+    dot,
+    matrix_entries,
+    matvec,
+    sinc,
+    stack,
+    where,
+)
+from .rotation_exp import log_entries, rotation_entries
 from .se3 import _rp_to_transform, _transform_inverse
 from .so3 import _skew, _unskew
 
@@ -164,7 +176,7 @@ def screw_axis(q: ArrayLike, s_hat: ArrayLike, h: ArrayLike) -> np.ndarray:
     pitch = _as_pitch(h)
     infinite = np.isinf(pitch)[..., None]
     finite_h = np.where(infinite[..., 0], 0.0, pitch)[..., None]
-    v = np.cross(q, s) + finite_h * s
+    v = cross3(q, s) + finite_h * s
     w, v = np.broadcast_arrays(s, v)
     return np.concatenate([np.where(infinite, 0.0, w), np.where(infinite, s, v)], axis=-1)
 
@@ -189,8 +201,8 @@ def exp_se3(S_theta: ArrayLike) -> np.ndarray:
 
     for ||omega|| = 1, and [[I, v theta], [0, 1]] for omega = 0. Computed without
     normalising, from w = omega theta and u = v theta, as
-    G(theta) v = (sin(theta)/theta) u + (1 - cos(theta))/theta^2 (w x u)
-    + (theta - sin(theta))/theta^3 (w . u) w, with series where theta is small.
+    G(theta) v = u + (1 - cos(theta))/theta^2 (w x u) + (theta - sin(theta))/theta^3 w x (w x u),
+    with series where theta is small.
 
     Parameters
     ----------
@@ -222,18 +234,21 @@ def exp_se3(S_theta: ArrayLike) -> np.ndarray:
 
 
 def _exp_se3(x: np.ndarray) -> np.ndarray:
-    w, u = x[..., :3], x[..., 3:]
-    theta = np.sqrt(np.einsum("...i,...i->...", w, w))
+    c = components(x)
+    w, u = c[0:3], c[3:6]
+    t2 = dot(w, w)
+    theta = np.sqrt(t2)
+    b = 0.5 * sinc(0.5 * theta) ** 2                      # (1 - cos(theta)) / theta^2
     small = theta < 1e-2
-    t = np.where(small, 1.0, theta)
-    t2 = theta * theta
-    sin_t = np.sin(t)
-    a = np.where(small, 1 - t2 / 6 + t2 * t2 / 120, sin_t / t)
-    b = np.where(small, 0.5 - t2 / 24 + t2 * t2 / 720, (1 - np.cos(t)) / (t * t))
-    c = np.where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - sin_t) / (t * t * t))
-    p = (a[..., None] * u + b[..., None] * np.cross(w, u)
-         + (c * np.einsum("...i,...i->...", w, u))[..., None] * w)
-    return _rp_to_transform(_exp_so3(w), p, x.shape[:-1])
+    t = where(small, 1.0, theta)
+    # (theta - sin(theta)) / theta^3, by its series where the difference would cancel.
+    g = where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - np.sin(t)) / (t * t * t))
+    wu = cross(w, u)
+    wwu = cross(w, wu)
+    p = [ui + b * k + g * m for ui, k, m in zip(u, wu, wwu)]
+    r = rotation_entries(w)
+    return assemble(r[0:3] + [p[0]] + r[3:6] + [p[1]] + r[6:9] + [p[2], 0.0, 0.0, 0.0, 1.0],
+                    x.shape[:-1], (4, 4))
 
 
 def screw_exp(S: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -296,18 +311,19 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     array([1.570796, 0.      , 0.      , 0.      , 2.356194, 2.356194])
     """
     a = as_transform(T, "T", tol)
-    w = _log_so3(a[..., :3, :3])
-    p = a[..., :3, 3]
-    theta = np.sqrt(np.einsum("...i,...i->...", w, w))
-    small = theta < 1e-2
-    t = np.where(small, 1.0, theta)
-    t2 = theta * theta
-    half = 0.5 * t
-    d = np.where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240,
-                 (1 - half * np.cos(half) / np.sin(half)) / (t * t))
-    u = (p - 0.5 * np.cross(w, p)
-         + d[..., None] * (np.einsum("...i,...i->...", w, p)[..., None] * w - t2[..., None] * p))
-    return np.concatenate([w, u], axis=-1)
+    r = matrix_entries(a)
+    w = log_entries(r[0:3] + r[4:7] + r[8:11])
+    p = (r[3], r[7], r[11])
+    t2 = dot(w, w)
+    half = 0.5 * np.sqrt(t2)
+    small = half < 5e-3
+    h = where(small, 1.0, half)
+    # (1 - (theta/2) cot(theta/2)) / theta^2, by its series where the difference would cancel.
+    d = where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240, (1 - h * np.cos(h) / np.sin(h)) / (4 * h * h))
+    wp = cross(w, p)
+    wwp = cross(w, wp)
+    u = [pi - 0.5 * k + d * m for pi, k, m in zip(p, wp, wwp)]
+    return stack([w, u], a.shape[:-2])
 
 
 def screw_axis_angle(S_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
@@ -428,6 +444,6 @@ def change_twist_frame(T_ab: ArrayLike, V_b: ArrayLike, tol: float = TOLERANCE) 
     T = as_transform(T_ab, "T_ab", tol)
     V = as_array(V_b, "V_b", (6,))
     R, p = T[..., :3, :3], T[..., :3, 3]
-    w_a = np.einsum("...ij,...j->...i", R, V[..., :3])
-    v_a = np.cross(p, w_a) + np.einsum("...ij,...j->...i", R, V[..., 3:])
+    w_a = matvec(R, V[..., :3])
+    v_a = cross3(p, w_a) + matvec(R, V[..., 3:])
     return np.concatenate([w_a, v_a], axis=-1)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._elementwise import cross3, matvec
 from ._validation import TOLERANCE, as_array, as_transform
 
 
@@ -38,7 +39,7 @@ def wrench_from_force(f: ArrayLike, r: ArrayLike) -> np.ndarray:
     """
     f = as_array(f, "f", (3,))
     r = as_array(r, "r", (3,))
-    m = np.cross(r, f)
+    m = cross3(r, f)
     return np.concatenate(np.broadcast_arrays(m, f), axis=-1)
 
 
@@ -77,8 +78,8 @@ def change_wrench_frame(T_ab: ArrayLike, F_a: ArrayLike, tol: float = TOLERANCE)
     F = as_array(F_a, "F_a", (6,))
     Rt, p = np.swapaxes(T[..., :3, :3], -1, -2), T[..., :3, 3]
     m, f = F[..., :3], F[..., 3:]
-    m_b = np.einsum("...ij,...j->...i", Rt, m - np.cross(p, f))
-    f_b = np.einsum("...ij,...j->...i", Rt, f)
+    m_b = matvec(Rt, m - cross3(p, f))
+    f_b = matvec(Rt, f)
     return np.concatenate([m_b, f_b], axis=-1)
 
 
@@ -106,5 +107,5 @@ def power(V: ArrayLike, F: ArrayLike) -> float | np.ndarray:
     >>> power([0, 0, 1, 1, 0, 0], [0, 0, 2, 3, 0, 0])
     5.0
     """
-    P = np.einsum("...i,...i->...", as_array(V, "V", (6,)), as_array(F, "F", (6,)))
+    P = (as_array(V, "V", (6,)) * as_array(F, "F", (6,))).sum(axis=-1)
     return float(P) if P.ndim == 0 else P
