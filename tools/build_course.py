@@ -78,9 +78,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true",
                         help="do not write; exit 1 if a notebook differs from its source")
+    parser.add_argument("names", nargs="*", metavar="NOTEBOOK",
+                        help="build only these notebooks (file names in course/); default all")
     args = parser.parse_args(argv)
+    unknown = sorted(set(args.names) - set(NOTEBOOKS))
+    if unknown:
+        parser.error(f"unknown notebooks {unknown}; known: {list(NOTEBOOKS)}")
     stale = []
-    for name in NOTEBOOKS:
+    for name in args.names or NOTEBOOKS:
         path = COURSE / name
         text = render(name)
         if args.check:
@@ -89,7 +94,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             path.write_text(text, encoding="utf-8")
     extra = sorted(p.name for p in COURSE.glob("*.ipynb") if p.name not in NOTEBOOKS)
-    if stale or extra:
+    if args.check and (stale or extra):
         for name in stale:
             print(f"course/{name} differs from tools/course_src/{NOTEBOOKS[name]}.py: "
                   "run tools/build_course.py")
@@ -97,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"course/{name} has no source in tools/build_course.py NOTEBOOKS")
         return 1
     if not args.check:
-        print(f"wrote {len(NOTEBOOKS)} notebooks to {COURSE.relative_to(ROOT)}/")
+        print(f"wrote {len(args.names or NOTEBOOKS)} notebook(s) to {COURSE.relative_to(ROOT)}/")
     return 0
 
 
