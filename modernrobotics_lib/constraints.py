@@ -205,6 +205,63 @@ def four_bar_pfaffian(theta: ArrayLike, lengths: ArrayLike) -> NDArray[np.float6
     return np.stack([-tail_sin, tail_cos, np.ones_like(phi)], axis=-2)
 
 
+def _four_bar_diagonal(theta1: np.ndarray, L1: float,
+                       L4: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint 2, the vector from joint 2 to joint 4 at (-L4, 0), and its length d."""
+    p2 = np.stack([L1 * np.cos(theta1), L1 * np.sin(theta1)], axis=-1)
+    diagonal = np.array([-L4, 0.0]) - p2
+    return p2, diagonal, np.hypot(diagonal[..., 0], diagonal[..., 1])
+
+
+#: Relative slack of the assembly test: rounding must not refuse a linkage at its limit angle.
+_ROUNDING = 1e-12
+
+
+def _closes(d: np.ndarray, L2: float, L3: float) -> np.ndarray:
+    slack = _ROUNDING * (L2 + L3)
+    return (d <= L2 + L3 + slack) & (d >= abs(L2 - L3) - slack)
+
+
+def four_bar_can_close(theta1: ArrayLike, lengths: ArrayLike) -> bool | NDArray[np.bool_]:
+    r"""Whether the four-bar can be assembled with crank angle θ1 (see `four_bar_configuration`).
+
+    Joint 3 must be at distance L2 from joint 2 and L3 from joint 4, so their distance d must
+    satisfy the triangle inequalities (up to a rounding slack of 1e-12 (L2 + L3), so that the
+    limit angles of a crank that cannot turn fully are accepted):
+
+    .. math:: |L_2 - L_3| \le d = \sqrt{L_1^2 + L_4^2 + 2 L_1 L_4 \cos\theta_1} \le L_2 + L_3
+
+    Parameters
+    ----------
+    theta1 : array_like
+        Angles of joint 1, in radians, any shape.
+    lengths : array_like, shape (4,)
+        Link lengths (L1, L2, L3, L4), positive.
+
+    Returns
+    -------
+    bool or ndarray of bool
+        True where `four_bar_configuration` finds closed configurations, same shape as
+        ``theta1``.
+
+    Raises
+    ------
+    ValueError
+        If ``theta1`` is not finite or ``lengths`` is not four positive numbers.
+
+    Examples
+    --------
+    With L1 = L4 = 2 and L2 = L3 = 1 the crank only swings in [2π/3, 4π/3]:
+
+    >>> four_bar_can_close([0.0, np.pi / 2, 3.0], [2, 1, 1, 2]).tolist()
+    [False, False, True]
+    """
+    theta1 = as_angles(theta1, "theta1")
+    L1, L2, L3, L4 = _as_lengths(lengths)
+    ok = _closes(_four_bar_diagonal(theta1, L1, L4)[2], L2, L3)
+    return bool(ok) if ok.ndim == 0 else ok
+
+
 def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
                            branch: int = 1) -> NDArray[np.float64]:
     r"""Close the four-bar: the joint angles (θ1, θ2, θ3, θ4) that solve g(θ) = 0 for given θ1.
@@ -226,7 +283,7 @@ def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
         Link lengths (L1, L2, L3, L4), positive.
     branch : {1, -1}, optional
         Which assembly: the sign of sin θ3 (1: joint 3 turns counterclockwise, the convex
-        assembly of a counterclockwise loop; -1: the mirrored, crossed one).
+        assembly of a counterclockwise loop; -1: joint 3 mirrored across the line p2 p4).
 
     Returns
     -------
@@ -236,8 +293,9 @@ def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
     Raises
     ------
     ValueError
-        If ``theta1`` is not finite or the linkage cannot close there (d out of range),
-        ``lengths`` is not four positive numbers, or ``branch`` is not 1 or -1.
+        If ``theta1`` is not finite or the linkage cannot close there (d out of range, see
+        `four_bar_can_close`), ``lengths`` is not four positive numbers, or ``branch`` is not
+        1 or -1.
 
     Examples
     --------
@@ -252,16 +310,15 @@ def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
     L1, L2, L3, L4 = _as_lengths(lengths)
     if isinstance(branch, (bool, np.bool_)) or branch not in (1, -1):
         raise ValueError(f"branch must be 1 or -1 (the sign of sin theta3); got {branch!r}")
-    p2 = np.stack([L1 * np.cos(theta1), L1 * np.sin(theta1)], axis=-1)
-    diagonal = np.array([-L4, 0.0]) - p2
-    d = np.hypot(diagonal[..., 0], diagonal[..., 1])
-    bad = (d > L2 + L3) | (d < abs(L2 - L3))
+    p2, diagonal, d = _four_bar_diagonal(theta1, L1, L4)
+    bad = ~_closes(d, L2, L3)
     if bad.any():
         index = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
         raise ValueError(
             f"theta1 must let the linkage close: the distance d from joint 2 to joint 4 must be "
             f"in [|L2 - L3|, L2 + L3] = [{abs(L2 - L3):.6g}, {L2 + L3:.6g}]; got "
-            f"theta1 = {theta1[index]:.6g}{_where(index)}, d = {d[index]:.6g}"
+            f"theta1 = {theta1[index]:.6g}{_where(index)}, d = {d[index]:.6g} "
+            "(mask such angles with four_bar_can_close)"
         )
     u = diagonal / d[..., None]
     along = (L2**2 - L3**2 + d**2) / (2 * d)

@@ -5,9 +5,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from modernrobotics_lib.constraints import (four_bar_configuration, four_bar_loop,
-                                            four_bar_pfaffian, pfaffian_from_constraints,
-                                            rolling_coin_pfaffian, satisfies_pfaffian)
+from modernrobotics_lib.constraints import (four_bar_can_close, four_bar_configuration,
+                                            four_bar_loop, four_bar_pfaffian,
+                                            pfaffian_from_constraints, rolling_coin_pfaffian,
+                                            satisfies_pfaffian)
 
 SQUARE = [1.0, 1.0, 1.0, 1.0]
 CRANK_ROCKER = [1.0, 3.0, 2.0, 3.0]  # Grashof, shortest link the crank: theta1 turns fully
@@ -83,6 +84,26 @@ def test_four_bar_configuration_of_the_square():
     theta = four_bar_configuration(np.pi / 2, SQUARE, branch=-1)
     np.testing.assert_allclose(four_bar_loop(theta, SQUARE), 0.0, atol=1e-12)
     assert np.sin(theta[2]) < 0
+
+
+def test_four_bar_can_close_matches_four_bar_configuration():
+    lengths = [2.0, 1.0, 1.0, 2.0]  # the crank swings in [2 pi / 3, 4 pi / 3] only
+    theta1 = np.linspace(0, 2 * np.pi, 361)
+    ok = four_bar_can_close(theta1, lengths)
+    assert ok.shape == (361,)
+    np.testing.assert_array_equal(ok, np.abs(theta1 - np.pi) <= np.pi / 3 + 1e-12)
+    for t, closes in zip(theta1[::10], ok[::10]):
+        if closes:
+            theta = four_bar_configuration(t, lengths)
+            np.testing.assert_allclose(four_bar_loop(theta, lengths), 0.0, atol=1e-12)
+        else:
+            with pytest.raises(ValueError, match=r"^theta1 must let the linkage close"):
+                four_bar_configuration(t, lengths)
+    assert four_bar_can_close(1.0, CRANK_ROCKER) is True
+    assert four_bar_can_close(0.0, lengths) is False
+    # A Grashof crank turns fully; masking is how a figure samples a non-Grashof one.
+    assert four_bar_can_close(theta1, CRANK_ROCKER).all()
+    assert four_bar_configuration(theta1[ok], lengths).shape == (int(ok.sum()), 4)
 
 
 def test_the_four_bar_c_space_is_one_dimensional():
@@ -172,6 +193,7 @@ def test_functions_do_not_modify_their_input():
     A_copy = A.copy()
     satisfies_pfaffian(A, theta)
     four_bar_configuration(theta1, lengths)
+    four_bar_can_close(theta1, lengths)
     rolling_coin_pfaffian(q, 1.0)
     pfaffian_from_constraints(lambda x: four_bar_loop(x, lengths), theta)
     for a, b in zip((theta, lengths, q, theta1, A), copies + [A_copy]):
@@ -224,6 +246,13 @@ def test_four_bar_configuration_bad_input():
         four_bar_configuration(np.inf, SQUARE)
     with pytest.raises(ValueError, match=r"^lengths must all be positive"):
         four_bar_configuration(0.0, [0, 1, 1, 1])
+
+
+def test_four_bar_can_close_bad_input():
+    with pytest.raises(ValueError, match=r"^theta1 must be finite"):
+        four_bar_can_close([0.0, np.nan], SQUARE)
+    with pytest.raises(ValueError, match=r"^lengths must all be positive"):
+        four_bar_can_close(0.0, [1, 1, 0, 1])
 
 
 def test_satisfies_pfaffian_bad_input():
