@@ -8,6 +8,23 @@ figures in :mod:`modernrobotics_lib.plotting` (matplotlib is imported only when 
 
 from ._validation import TOLERANCE
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
+from .constraints import (
+    four_bar_can_close,
+    four_bar_configuration,
+    four_bar_loop,
+    four_bar_pfaffian,
+    pfaffian_from_constraints,
+    rolling_coin_pfaffian,
+    satisfies_pfaffian,
+)
+from .dof import (
+    JOINT_FREEDOMS,
+    PLANAR_JOINTS,
+    grubler,
+    grubler_from_joints,
+    joint_constraints,
+    rigid_body_dof,
+)
 from .rotation_exp import axis_angle, exp_coords, exp_so3, log_so3, rodrigues
 from .se3 import (
     distance_to_se3,
@@ -28,6 +45,14 @@ from .so3 import (
     skew,
     unskew,
 )
+from .topology import (
+    chart_is_singular,
+    sphere_chart,
+    sphere_from_chart,
+    torus_angles,
+    torus_point,
+    wrap_angle,
+)
 from .twists import (
     adjoint,
     body_twist,
@@ -41,6 +66,7 @@ from .twists import (
     spatial_twist,
     twist_to_se3,
 )
+from .workspace import planar_2r_fk, planar_2r_ik, planar_2r_reachable, planar_2r_workspace
 from .wrenches import change_wrench_frame, power, wrench_from_force
 
 __version__ = "0.1.0"

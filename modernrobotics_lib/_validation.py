@@ -51,7 +51,7 @@ def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -
     tail = a.shape[a.ndim - len(shape):] if a.ndim >= len(shape) else None
     if tail != shape or (not batch and a.ndim != len(shape)):
         raise ValueError(
-            f"{name} must have shape {_shape_text(shape, batch)}; got {_received(a)}"
+            f"{name} must have shape {_shape_text(shape, batch)}; got {_received(x)}"
         )
     if not np.isfinite(a).all():
         bad = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
@@ -105,7 +105,7 @@ def as_nonnegative(x: Any, name: str) -> float:
 
 def as_count(x: Any, name: str, minimum: int = 0) -> int:
     """Return ``x`` as an int >= ``minimum``; integral floats and numpy integers are accepted."""
-    if isinstance(x, (bool, np.bool_)):
+    if isinstance(x, (bool, np.bool_, str, bytes)):
         raise ValueError(f"{name} must be a whole number; got {x!r}")
     try:
         value = float(x)

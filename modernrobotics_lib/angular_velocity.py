@@ -73,7 +73,7 @@ def body_angular_velocity(R: ArrayLike, R_dot: ArrayLike, tol: float = TOLERANCE
     >>> R = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
     >>> R_dot = np.array([[0, -2, 0], [2, 0, 0], [0, 0, 0]]) @ R
     >>> body_angular_velocity(R, R_dot)
-    array([ 0.,  2.,  0.])
+    array([0., 2., 0.])
     """
     Rm = as_rotation(R, "R", tol)
     dR = as_array(R_dot, "R_dot", (3, 3))

@@ -109,7 +109,7 @@ def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) ->
     >>> np.round(rodrigues([0, np.sqrt(3) / 2, 0.5], np.pi / 6), 3)
     array([[ 0.866, -0.25 ,  0.433],
            [ 0.25 ,  0.967,  0.058],
-           [-0.433,  0.058,  0.899]])
+           [-0.433,  0.058,  0.9  ]])
     """
     w = as_unit_vector(omega_hat, "omega_hat", tol=tol)
     t = as_angles(theta, "theta")

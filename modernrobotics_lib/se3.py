@@ -117,11 +117,12 @@ def transform_inverse(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
     Examples
     --------
-    >>> transform_inverse([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]])
-    array([[ 1.,  0.,  0.,  0.],
-           [ 0.,  0.,  1., -3.],
-           [ 0., -1.,  0.,  0.],
-           [ 0.,  0.,  0.,  1.]])
+    >>> T_ab = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]])
+    >>> T_ba = transform_inverse(T_ab)
+    >>> T_ba[:3, 3] + 0.0
+    array([ 0., -3.,  0.])
+    >>> np.allclose(T_ba @ T_ab, np.eye(4))
+    True
     """
     return _transform_inverse(as_transform(T, "T", tol))
 

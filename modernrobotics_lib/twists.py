@@ -125,9 +125,9 @@ def adjoint(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     Examples
     --------
     >>> adjoint([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]])[3:, :3]
-    array([[ 0.,  0.,  3.],
-           [ 3.,  0.,  0.],
-           [ 0.,  1.,  0.]])
+    array([[0., 0., 3.],
+           [3., 0., 0.],
+           [0., 0., 0.]])
     """
     a = as_transform(T, "T", tol)
     R, p = a[..., :3, :3], a[..., :3, 3]
@@ -224,7 +224,9 @@ def exp_se3(S_theta: ArrayLike) -> np.ndarray:
 
     Examples
     --------
-    >>> np.round(exp_se3([0, 0, np.pi / 2, 0, -1, 0]), 12)
+    A quarter turn about the z-parallel axis through (1, 0, 0) takes the origin to (1, -1, 0):
+
+    >>> np.round(exp_se3(np.array([0, 0, 1, 0, -1, 0]) * np.pi / 2), 12) + 0.0
     array([[ 0., -1.,  0.,  1.],
            [ 1.,  0.,  0., -1.],
            [ 0.,  0.,  1.,  0.],

@@ -34,8 +34,8 @@ def wrench_from_force(f: ArrayLike, r: ArrayLike) -> np.ndarray:
 
     Examples
     --------
-    >>> wrench_from_force([0, 0, -1], [0.25, 0, 0])
-    array([ 0.  ,  0.25,  0.  ,  0.  ,  0.  , -1.  ])
+    >>> wrench_from_force([0, 0, -10], [0.25, 0.5, 0])
+    array([ -5. ,   2.5,   0. ,   0. ,   0. , -10. ])
     """
     f = as_array(f, "f", (3,))
     r = as_array(r, "r", (3,))
