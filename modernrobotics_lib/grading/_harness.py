@@ -51,10 +51,12 @@ class Case:
 
 @dataclass(frozen=True)
 class Mistake:
-    """A known wrong formula, with the same signature as the student's function."""
+    """A known wrong formula, with the same signature as the student's function (or, with
+    ``of_expected``, a function of the expected result, for generic mistakes)."""
 
     description: str
     formula: Callable[..., Any]
+    of_expected: bool = False
 
 
 @dataclass(frozen=True)
@@ -108,33 +110,54 @@ class Exercise:
         return list(self.parts[part]())
 
     def check(self, student: Callable[..., Any], part: str) -> None:
-        """Run the cases of ``part``; raise :class:`CheckFailed` at the first wrong one."""
+        """Run every case of ``part``; raise :class:`CheckFailed` if any is wrong.
+
+        The message details one failing case and names the known mistake that explains the most
+        failing cases of the part (ties go to the mistake listed first).
+        """
         if not callable(student):
             raise CheckFailed(
                 f"{self.name} must be a function {self.signature}; got {_short(student)}"
             )
         cases = self.cases(part)
+        failures = []
         for index, case in enumerate(cases):
             expected = self.reference(*copy.deepcopy(case.args))
-            problem = self._problem(student, case, expected)
-            if problem is not None:
-                raise CheckFailed(
-                    f"{self.signature} fails {part} case {index + 1} of {len(cases)}"
-                    f"{' (' + case.note + ')' if case.note else ''}.\n{problem}"
-                ) from None
-        print(f"{self.name}: all {len(cases)} {part} cases passed")
+            failure = self._failure(student, case, expected)
+            if failure is not None:
+                failures.append((index, case, expected, failure))
+        if not failures:
+            print(f"{self.name}: all {len(cases)} {part} cases passed")
+            return
+        explained = [(m, [f for f in failures if self._explains(m, f[1], f[2], f[3].value)])
+                     for m in self._candidates()]
+        explained = [(m, fs) for m, fs in explained if fs]
+        mistake, shown = None, failures[0]
+        if explained:
+            mistake, fs = max(explained, key=lambda pair: len(pair[1]))  # first of the best
+            shown, count = fs[0], len(fs)
+        index, case, _, failure = shown
+        lines = [f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
+                 f"case {index + 1}{' (' + case.note + ')' if case.note else ''}:",
+                 failure.text]
+        if mistake is not None:
+            also = f" (it explains {count} of the {len(failures)} failing cases)" \
+                if len(failures) > 1 else ""
+            lines.append(f"likely mistake{also}: {mistake.description}")
+        raise CheckFailed("\n".join(lines) + failure.noise) from None
 
     # -- one case -------------------------------------------------------------------------------
 
-    def _problem(self, student: Callable, case: Case, expected: Any) -> str | None:
-        """None if the student's result on ``case`` is right, else the explanation."""
+    def _failure(self, student: Callable, case: Case, expected: Any) -> "Failure | None":
+        """None if the student's result on ``case`` is right, else what is wrong."""
         inputs = self._format_inputs(case)
-        run = call_quietly(student, case.args)
+        run = call_quietly(student, case.args, self.params)
         if run.error is not None:
-            return f"{inputs}\n{_describe_error(run.error)}{run.noise}"
+            return Failure(f"{inputs}\n{_describe_error(run.error)}", None, run.noise)
         if run.modified:
-            return (f"{inputs}\nYour function modified its input {', '.join(run.modified)} in "
-                    "place; work on a copy (e.g. np.array(x, dtype=float)) instead.")
+            return Failure(f"{inputs}\nYour function modified its input "
+                           f"{', '.join(run.modified)} in place; work on a copy "
+                           "(e.g. np.array(x, dtype=float)) instead.", None, run.noise)
         value, trouble = self._convert(run.result)
         if trouble is None:
             trouble = self._membership(value)
@@ -144,11 +167,7 @@ class Exercise:
         lines = [inputs, f"expected: {_format(expected)}", f"received: {shown}"]
         if trouble:
             lines.append(trouble)
-        if value is not None:
-            mistake = self._likely_mistake(case, expected, value)
-            if mistake:
-                lines.append(f"likely mistake: {mistake}")
-        return "\n".join(lines) + run.noise
+        return Failure("\n".join(lines), value, run.noise)
 
     def _format_inputs(self, case: Case) -> str:
         pairs = [f"  {p} = {_format(a, indent=len(p) + 5)}" for p, a in zip(self.params, case.args)]
@@ -209,24 +228,34 @@ class Exercise:
             return bool(self.accept(case, expected, value))
         return _same_value(self.output, expected, value)
 
-    def _likely_mistake(self, case: Case, expected: Any, value: Any) -> str | None:
-        for mistake in self.mistakes:
+    def _candidates(self) -> list[Mistake]:
+        """The exercise's known mistakes, then generic ones."""
+        generic = []
+        if self.output.kind == "array" and len(self.output.shape) == 2:
+            generic.append(Mistake("you returned the transpose of the expected matrix",
+                                   lambda expected: np.asarray(expected, dtype=float).T, True))
+        if self.output.kind == "array":
+            generic.append(Mistake("the sign of your whole result is flipped",
+                                   lambda expected: -np.asarray(expected, dtype=float), True))
+        return [*self.mistakes, *generic]
+
+    def _explains(self, mistake: Mistake, case: Case, expected: Any, value: Any) -> bool:
+        """Whether ``mistake`` gives the received ``value`` on ``case`` (and is wrong there)."""
+        if value is None:
+            return False
+        if mistake.of_expected:
+            wrong = mistake.formula(expected)
+        else:
             wrong = quiet_value(mistake.formula, case.args)
-            if wrong is None:
-                continue
-            if _same_value(self.output, wrong, value) and not _same_value(
-                self.output, wrong, expected
-            ):
-                return mistake.description
-        exp = np.asarray(expected, dtype=float) if self.output.kind == "array" else None
-        if exp is not None and exp.ndim == 2 and exp.shape[0] == exp.shape[1]:
-            if np.allclose(value, exp.T, rtol=RTOL, atol=ATOL) and not np.allclose(
-                exp, exp.T, rtol=RTOL, atol=ATOL
-            ):
-                return "you returned the transpose of the expected matrix"
-        if exp is not None and np.allclose(value, -exp, rtol=RTOL, atol=ATOL):
-            return "the sign of your whole result is flipped"
-        return None
+        return (wrong is not None and _same_value(self.output, wrong, value)
+                and not _same_value(self.output, wrong, expected))
+
+
+@dataclass
+class Failure:
+    text: str
+    value: Any
+    noise: str = ""
 
 
 # -- running the student's code quietly ---------------------------------------------------------

@@ -89,6 +89,8 @@ SE3_EXP = Exercise(
     parts={"example": _se3_exp_example, "basic": _se3_exp_basic,
            "random": _se3_exp_random, "edge": _se3_exp_edge},
     mistakes=[
+        Mistake("the translation taken as v, without θ (for ω = 0 it is v θ)",
+                lambda S, t: transform(_rot(np.asarray(S)[:3], t), np.asarray(S)[3:])),
         Mistake("the θ missing from the G(θ) term: G(θ) = I θ + (1 - cos θ)[ω] "
                 "+ (θ - sin θ)[ω]^2, not I + ...", lambda S, t: _se3_exp_terms(S, t,
                                                                                 theta_in_G=False)),
@@ -99,8 +101,6 @@ SE3_EXP = Exercise(
         Mistake("the translation taken as v θ: it is G(θ) v, with "
                 "G(θ) = I θ + (1 - cos θ)[ω] + (θ - sin θ)[ω]^2",
                 lambda S, t: _se3_exp_terms(S, t, G=False)),
-        Mistake("the translation taken as v, without θ (for ω = 0 it is v θ)",
-                lambda S, t: transform(_rot(np.asarray(S)[:3], t), np.asarray(S)[3:])),
         Mistake("the sign of sin θ in the rotation e^{[ω]θ} is flipped",
                 lambda S, t: transform(_rot(np.asarray(S)[:3], -t),
                                        _se3_exp_terms(S, t)[:3, 3])),
@@ -185,9 +185,9 @@ CHANGE_WRENCH_FRAME = Exercise(
                 lambda T, F: _adjoint(T) @ np.asarray(F, dtype=float)),
         Mistake("[Ad] of the inverse transform T_ba: F_b = [Ad_T_ab]^T F_a (T_ab, not T_ba)",
                 lambda T, F: _adjoint(_inverse(T)).T @ np.asarray(F, dtype=float)),
-        Mistake("[Ad_T_ba] instead of [Ad_T_ab]^T",
-                lambda T, F: _adjoint(_inverse(T)) @ np.asarray(F, dtype=float)),
-        Mistake("(m, f) read as (f, m): a wrench is ordered F = (m, f), moment first",
+        Mistake("the wrench read as (f, m), or [Ad_T_ba] = [Ad_T_ab]^-1 used instead of "
+                "[Ad_T_ab]^T (the two give the same numbers): a wrench is ordered F = (m, f), "
+                "moment first, and F_b = [Ad_T_ab]^T F_a",
                 lambda T, F: _swap_halves(_adjoint(T).T @ _swap_halves(F))),
         Mistake("the lower-left block of [Ad_T] is [p]R, not R[p]",
                 lambda T, F: _adjoint_wrong_block(T).T @ np.asarray(F, dtype=float)),

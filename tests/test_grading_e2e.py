@@ -1,0 +1,130 @@
+"""End to end: nbgrader's real command line grades the course in a scratch copy.
+
+One scratch course (tmp_path) gets every assignment generated from solutions/, then these
+submissions, all graded by ONE `nbgrader autograde` call on a real python3 kernel:
+
+- student `solution`: the instructor notebooks themselves -> full marks;
+- student `release`: the untouched student releases -> zero;
+- one student per bank entry (tests/banks): the release with that function's solution cell
+  replaced by the entry (the other functions of the notebook solved) -> less than full on the
+  function's cells with the named mistake in a failure message (wrong entries), full marks
+  (correct alternatives).
+
+`nbgrader export` must then write a grades.csv with the expected totals. Scores are read from the
+gradebook, never from an exit code (`nbgrader validate` exits 0 even when tests fail).
+Deselect with `-m "not slow"`.
+"""
+
+from __future__ import annotations
+
+import csv
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from banks import entries
+from modernrobotics_lib.selfcheck import ScratchCourse
+
+pytestmark = pytest.mark.slow
+
+ROOT = Path(__file__).resolve().parent.parent
+ASSIGNMENTS = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
+ENTRIES = entries()
+
+
+def _solution_sources(nb) -> dict[str, str]:
+    return {c.metadata["nbgrader"]["grade_id"]: c.source for c in nb.cells
+            if c.metadata.get("nbgrader", {}).get("solution")}
+
+
+def bank_submission(course: ScratchCourse, entry, dest: Path) -> Path:
+    """The release of ``entry``'s assignment with the entry in its function's solution cell and
+    the instructor's solution in every other solution cell."""
+    name = course.notebook_name(entry.assignment)
+    release = nbformat.read(course.root / "exercises" / entry.assignment / f"{name}.ipynb", 4)
+    solved = _solution_sources(nbformat.read(
+        course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4))
+    target = f"{entry.function}-solution"
+    assert target in solved, f"no solution cell {target} in {entry.assignment}"
+    for cell in release.cells:
+        grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+        if cell.metadata.get("nbgrader", {}).get("solution"):
+            cell.source = entry.source if grade_id == target else solved[grade_id]
+    path = dest / f"{entry.student}.ipynb"
+    nbformat.write(release, path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    started = time.perf_counter()
+    course = ScratchCourse(ROOT, tmp_path_factory.mktemp("course"))
+    course.generate("*")
+    work = tmp_path_factory.mktemp("bank")
+    for a in ASSIGNMENTS:
+        name = course.notebook_name(a)
+        course.submit("solution", a, course.root / "solutions" / a / f"{name}.ipynb")
+        course.submit("release", a, course.root / "exercises" / a / f"{name}.ipynb")
+    for entry in ENTRIES:
+        course.submit(entry.student, entry.assignment, bank_submission(course, entry, work))
+    course.autograde("*", "*")
+    course.nbgrader("export")
+    print(f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
+          f"{time.perf_counter() - started:.1f} s")
+    return course
+
+
+def test_solutions_score_full_marks(graded):
+    for a in ASSIGNMENTS:
+        r = graded.result(a, "solution")
+        assert r.max_score > 0
+        assert r.score == r.max_score, r.report()
+
+
+def test_untouched_releases_score_zero(graded):
+    for a in ASSIGNMENTS:
+        r = graded.result(a, "release")
+        assert r.score == 0, r.report()
+        assert all("NotImplementedError" in c.message for c in r.cells), r.report()
+
+
+@pytest.mark.parametrize("entry", [e for e in ENTRIES if not e.correct], ids=lambda e: e.student)
+def test_wrong_implementation_scores_less_than_full(graded, entry):
+    r = graded.result(entry.assignment, entry.student)
+    mine = [c for c in r.cells if c.grade_id.startswith(f"{entry.function}-")]
+    others = [c for c in r.cells if not c.grade_id.startswith(f"{entry.function}-")]
+    assert mine, r.report()
+    assert sum(c.score for c in mine) < sum(c.max_score for c in mine), r.report()
+    assert all(c.score == c.max_score for c in others), r.report()
+    if entry.keyword is not None:
+        assert any(entry.keyword in c.message for c in mine), r.report()
+
+
+@pytest.mark.parametrize("entry", [e for e in ENTRIES if e.correct], ids=lambda e: e.student)
+def test_correct_alternative_scores_full_marks(graded, entry):
+    r = graded.result(entry.assignment, entry.student)
+    assert r.score == r.max_score, r.report()
+
+
+def test_partial_credit_between_zero_and_full(graded):
+    for student, assignment in [("wrong-grubler-clipped-at-zero", "1.1-degrees-of-freedom"),
+                                ("wrong-rodrigues-small-angle-shortcut",
+                                 "1.7-exponential-coordinates")]:
+        r = graded.result(assignment, student)
+        assert 0 < r.score < r.max_score, r.report()
+
+
+def test_export_writes_the_expected_totals(graded):
+    with open(graded.root / "grades.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    by_key = {(row["assignment"], row["student_id"]): row for row in rows}
+    for a in ASSIGNMENTS:
+        full = graded.result(a, "solution").max_score
+        assert float(by_key[(a, "solution")]["score"]) == full
+        assert float(by_key[(a, "solution")]["max_score"]) == full
+        assert float(by_key[(a, "release")]["score"]) == 0
+    for entry in ENTRIES:
+        row = by_key[(entry.assignment, entry.student)]
+        assert float(row["score"]) == graded.result(entry.assignment, entry.student).score
