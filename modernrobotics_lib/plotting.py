@@ -435,9 +435,8 @@ def plot_2r_workspace(L1: float, L2: float, theta: Any = None, ax=None) -> PlotR
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.text(0, -1.08 * r_max, f"outer radius L1 + L2 = {_fmt(r_max)}", ha="center", fontsize=9)
-    if r_min > 0:
-        ax.text(0, 0.35 * r_min, f"inner radius |L1 - L2| = {_fmt(r_min)}", ha="center", fontsize=9)
+    ax.text(0, -1.1 * r_max, f"radii: inner |L1 - L2| = {_fmt(r_min)}, outer L1 + L2 = "
+            f"{_fmt(r_max)}", ha="center", va="center", fontsize=9)
     text = (f"workspace of the 2R arm with L1 = {_fmt(L1)}, L2 = {_fmt(L2)}: the annulus "
             f"{_fmt(r_min)} <= ||p|| <= {_fmt(r_max)} (hatched)")
     data = {"r_min": r_min, "r_max": r_max}
