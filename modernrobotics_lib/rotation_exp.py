@@ -63,12 +63,12 @@ def _exp_so3(w: np.ndarray) -> np.ndarray:
 def rotation_entries(w) -> list:
     """The row-major entries of e^{[w]} for exponential coordinates given as components."""
     x, y, z = w
-    theta = np.sqrt(x * x + y * y + z * z)
-    half = 0.5 * theta
+    t2 = x * x + y * y + z * z
+    half = 0.5 * np.sqrt(t2)
     sinc_half = sinc(half)               # sin(theta/2) / (theta/2)
     a = sinc_half * np.cos(half)         # sin(theta) / theta
     b = 0.5 * sinc_half * sinc_half      # (1 - cos(theta)) / theta^2, without cancellation
-    c = np.cos(theta)
+    c = 1.0 - b * t2                     # cos(theta)
     bx, by, bz = b * x, b * y, b * z
     bxy, bxz, byz = bx * y, bx * z, by * z
     ax, ay, az = a * x, a * y, a * z

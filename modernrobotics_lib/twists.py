@@ -320,11 +320,14 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     half = 0.5 * np.sqrt(t2)
     small = half < 5e-3
     h = where(small, 1.0, half)
+    k = h * np.cos(h) / np.sin(h)                          # (theta/2) cot(theta/2)
     # (1 - (theta/2) cot(theta/2)) / theta^2, by its series where the difference would cancel.
-    d = where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240, (1 - h * np.cos(h) / np.sin(h)) / (4 * h * h))
+    d = where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240, (1 - k) / (4 * h * h))
+    k = where(small, 1 - d * t2, k)
+    # w x (w x p) = (w . p) w - theta^2 p, regrouped so that no two terms of size |p| cancel.
     wp = cross(w, p)
-    wwp = cross(w, wp)
-    u = [pi - 0.5 * k + d * m for pi, k, m in zip(p, wp, wwp)]
+    dwp = d * dot(w, p)
+    u = [k * pi + dwp * wi - 0.5 * c for pi, wi, c in zip(p, w, wp)]
     return stack([w, u], a.shape[:-2])
 
 
