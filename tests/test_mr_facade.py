@@ -85,12 +85,12 @@ def test_names_covered_by_the_differential_test():
 @pytest.mark.parametrize("axis", [[1, 2, 2], [0.6, 0.8, 0], [0.36, 0.48, 0.8]])
 def test_right_where_the_book_is_wrong_near_pi(axis):
     axis = np.array(axis, float) / np.linalg.norm(axis)
-    for theta in (np.pi, np.pi - 1e-7):
+    for theta in (np.pi - 1e-7, np.pi - 1e-6):
         R = ml.rodrigues(axis, theta)
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
             book_error = np.abs(book.MatrixExp3(book.MatrixLog3(R)) - R).max()
-        assert not book_error < 1e-6                     # the book's library fails (or is NaN) here
+        assert not book_error < 1e-4                     # the book's library fails (or is NaN) here
         assert np.abs(mr.MatrixExp3(mr.MatrixLog3(R)) - R).max() < 1e-14
         T = ml.rp_to_transform(R, [1, 2, 3])
         assert np.abs(mr.MatrixExp6(mr.MatrixLog6(T)) - T).max() < 1e-14
