@@ -11,7 +11,7 @@ from modernrobotics_lib import mr
 PUBLIC = sorted(name for name, obj in vars(ml).items()
                 if callable(obj) and not name.startswith("_") and inspect.isfunction(obj))
 FACADE = sorted(name for name, obj in vars(mr).items()
-                if inspect.isfunction(obj) and name[0].isupper() and obj.__module__ == mr.__name__)
+                if inspect.isfunction(obj) and not name.startswith("_") and obj.__module__ == mr.__name__)
 
 
 def required(fn):
