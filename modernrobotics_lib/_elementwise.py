@@ -2,13 +2,43 @@
 
 The formulas are written on components (x, y, z of a vector, r_ij of a matrix). For a stack
 the components are arrays of the batch shape, so numpy runs each operation once over the whole
-batch; for a single item they are numpy scalars, whose arithmetic costs far less than that of
-tiny arrays. This is what makes both a batch of 10^5 and a single call fast.
+batch; for a single item they are Python floats, whose arithmetic costs far less than that of
+tiny arrays. This is what makes both a batch of 10^5 and a single call fast. The functions below
+take either kind and keep it.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+
+def _scalar(x) -> bool:
+    return isinstance(x, (float, int))
+
+
+def sqrt(x):
+    return math.sqrt(x) if _scalar(x) else np.sqrt(x)
+
+
+def sin(x):
+    return math.sin(x) if _scalar(x) else np.sin(x)
+
+
+def cos(x):
+    return math.cos(x) if _scalar(x) else np.cos(x)
+
+
+def arctan2(y, x):
+    return math.atan2(y, x) if _scalar(y) else np.arctan2(y, x)
+
+
+def absolute_max(values: list):
+    """The largest |v| over a list of scalars, or element-wise over a list of arrays."""
+    if _scalar(values[0]):
+        return max(abs(v) for v in values)
+    return np.maximum.reduce([np.abs(v) for v in values])
 
 
 def components(a: np.ndarray) -> np.ndarray:
@@ -37,22 +67,22 @@ def assemble(entries: list, batch: tuple[int, ...], shape: tuple[int, ...]) -> n
 
 def where(condition, if_true, if_false):
     """np.where that stays a scalar for scalar input."""
-    if np.ndim(condition) == 0:
+    if isinstance(condition, (bool, np.bool_)):
         return if_true if condition else if_false
     return np.where(condition, if_true, if_false)
 
 
 def sinc(x):
     """sin(x) / x, exactly 1 at x = 0 and accurate as x -> 0 (x >= 0)."""
-    if np.ndim(x) == 0:
-        return np.sin(x) / x if x else 1.0
+    if _scalar(x):
+        return math.sin(x) / x if x else 1.0
     safe = np.where(x == 0, 1.0, x)
     return np.where(x == 0, 1.0, np.sin(safe) / safe)
 
 
 def safe_ratio(num, den, limit):
     """num / den, and ``limit`` where den is 0."""
-    if np.ndim(den) == 0:
+    if _scalar(den):
         return num / den if den else limit
     return np.where(den == 0, limit, num / np.where(den == 0, 1.0, den))
 

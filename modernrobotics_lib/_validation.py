@@ -10,9 +10,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import math
+
 import numpy as np
 
-from ._elementwise import cross, dot, matrix_entries
+from ._elementwise import absolute_max, cross, dot, matrix_entries
 
 #: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
 #: the largest absolute element error accepted, e.g. of R^T R - I.
@@ -53,10 +55,18 @@ def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -
         raise ValueError(
             f"{name} must have shape {_shape_text(shape, batch)}; got {_received(x)}"
         )
-    if not np.isfinite(a).all():
+    if not _all_finite(a):
         bad = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
         raise ValueError(f"{name} must be finite; got {a[bad]}{_where(bad)}")
     return a
+
+
+def _all_finite(a: np.ndarray) -> bool:
+    # For one small item, summing its entries as Python floats is cheaper than an isfinite pass:
+    # a NaN or an infinity makes the sum non-finite (an overflowing sum falls through).
+    if a.size <= 36 and math.isfinite(sum(a.ravel().tolist())):
+        return True
+    return bool(np.isfinite(a).all())
 
 
 def _shape_text(shape: tuple[int, ...], batch: bool) -> str:
@@ -128,30 +138,41 @@ def _worst(err: np.ndarray) -> tuple[float, tuple[int, ...]]:
 
 def orthogonality_error(R: np.ndarray) -> np.ndarray:
     """max |R^T R - I| per matrix of a (..., 3, 3) stack."""
-    return np.abs(np.swapaxes(R, -1, -2) @ R - _I3).max(axis=(-2, -1))
+    return np.asarray(_orthogonality_error(matrix_entries(R)))
 
 
-_I3 = np.eye(3)
+def _orthogonality_error(r: list):
+    """max |R^T R - I| from the row-major entries of 3x3 matrices: 6 column dot products."""
+    c0, c1, c2 = (r[0], r[3], r[6]), (r[1], r[4], r[7]), (r[2], r[5], r[8])
+    return absolute_max([dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0,
+                         dot(c0, c1), dot(c0, c2), dot(c1, c2)])
 
 
 def determinant3(R: np.ndarray) -> np.ndarray:
     """det of each matrix of a (..., 3, 3) stack, as the triple product (r0 x r1) . r2."""
-    r = matrix_entries(R)
-    return np.asarray(dot(cross(r[0:3], r[3:6]), r[6:9]))
+    return np.asarray(_determinant3(matrix_entries(R)))
 
 
-def check_rotation(R: np.ndarray, name: str, tol: float) -> None:
-    """Raise unless every matrix of the float stack ``R`` is in SO(3) within ``tol``."""
-    errors = orthogonality_error(R)
-    if errors.max(initial=0.0) > tol:
-        err, index = _worst(errors)
+def _determinant3(r: list):
+    return dot(cross(r[0:3], r[3:6]), r[6:9])
+
+
+def _any_above(values, limit: float) -> bool:
+    return values > limit if isinstance(values, float) else bool((values > limit).any())
+
+
+def check_rotation(r: list, name: str, tol: float) -> None:
+    """Raise unless the 3x3 matrices with row-major entries ``r`` are in SO(3) within ``tol``."""
+    errors = _orthogonality_error(r)
+    if _any_above(errors, tol):
+        err, index = _worst(np.asarray(errors))
         raise ValueError(
             f"{name} must be a rotation matrix: {name}^T {name} differs from I by {err:.1e}"
             f"{_where(index)} (tolerance {tol:.0e})"
         )
-    det = determinant3(R)
-    if det.min(initial=1.0) < 0:
-        index = _worst(-det)[1]
+    det = _determinant3(r)
+    if _any_above(-det, 0.0):
+        index = _worst(-np.asarray(det))[1]
         raise ValueError(
             f"{name} must be a rotation matrix: determinant -1{_where(index)}, "
             "a reflection, not a rotation"
@@ -161,30 +182,23 @@ def check_rotation(R: np.ndarray, name: str, tol: float) -> None:
 def as_rotation(R: Any, name: str = "R", tol: float = TOLERANCE) -> np.ndarray:
     """Return ``R`` as a (..., 3, 3) float array of rotation matrices, or raise."""
     a = as_array(R, name, (3, 3))
-    check_rotation(a, name, tol)
+    check_rotation(matrix_entries(a), name, tol)
     return a
-
-
-def check_bottom_row(T: np.ndarray, name: str, tol: float) -> None:
-    """Raise unless the last row of every matrix of a (..., 4, 4) stack is (0, 0, 0, 1)."""
-    errors = np.abs(T[..., 3, :] - _LAST_ROW).max(axis=-1)
-    if errors.max(initial=0.0) > tol:
-        index = _worst(errors)[1]
-        row = np.round(T[index][3], 6).tolist()
-        raise ValueError(
-            f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
-            f"got {row}{_where(index)}"
-        )
-
-
-_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
 def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
     """Return ``T`` as a (..., 4, 4) float array of matrices in SE(3), or raise."""
     a = as_array(T, name, (4, 4))
-    check_bottom_row(a, name, tol)
-    check_rotation(a[..., :3, :3], f"the rotation part of {name}", tol)
+    r = matrix_entries(a)
+    errors = absolute_max([r[12], r[13], r[14], r[15] - 1.0])
+    if _any_above(errors, tol):
+        index = _worst(np.asarray(errors))[1]
+        row = np.round(a[index][3], 6).tolist()
+        raise ValueError(
+            f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
+            f"got {row}{_where(index)}"
+        )
+    check_rotation(r[0:3] + r[4:7] + r[8:11], f"the rotation part of {name}", tol)
     return a
 
 

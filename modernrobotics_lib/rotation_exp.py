@@ -13,7 +13,19 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validation import TOLERANCE, as_angles, as_array, as_nonzero_vector, as_rotation, as_unit_vector
-from ._elementwise import assemble, components, dot, matrix_entries, safe_ratio, sinc, stack, where
+from ._elementwise import (
+    arctan2,
+    assemble,
+    components,
+    cos,
+    dot,
+    matrix_entries,
+    safe_ratio,
+    sinc,
+    sqrt,
+    stack,
+    where,
+)
 from .so3 import skew_part
 
 
@@ -64,9 +76,9 @@ def rotation_entries(w) -> list:
     """The row-major entries of e^{[w]} for exponential coordinates given as components."""
     x, y, z = w
     t2 = x * x + y * y + z * z
-    half = 0.5 * np.sqrt(t2)
+    half = 0.5 * sqrt(t2)
     sinc_half = sinc(half)               # sin(theta/2) / (theta/2)
-    a = sinc_half * np.cos(half)         # sin(theta) / theta
+    a = sinc_half * cos(half)            # sin(theta) / theta
     b = 0.5 * sinc_half * sinc_half      # (1 - cos(theta)) / theta^2, without cancellation
     c = 1.0 - b * t2                     # cos(theta)
     bx, by, bz = b * x, b * y, b * z
@@ -159,12 +171,12 @@ def _log_so3(R: np.ndarray) -> np.ndarray:
 def log_entries(r: list) -> tuple:
     """omega_hat * theta, as components, from the row-major entries r of rotation matrices."""
     sin_axis = skew_part(r)                                # sin(theta) * omega_hat
-    s = np.sqrt(dot(sin_axis, sin_axis))
+    s = sqrt(dot(sin_axis, sin_axis))
     c = 0.5 * (r[0] + r[4] + r[8] - 1.0)
-    theta = np.arctan2(s, c)
+    theta = arctan2(s, c)
     ratio = safe_ratio(theta, s, 1.0)                     # theta / sin(theta)
     near_pi = c < 0
-    if not np.any(near_pi):
+    if not (near_pi if isinstance(near_pi, bool) else near_pi.any()):
         return tuple(ratio * k for k in sin_axis)
     axis = _axis_near_pi(r, sin_axis, c)
     return tuple(where(near_pi, theta * u, ratio * k) for u, k in zip(axis, sin_axis))
@@ -182,7 +194,7 @@ def _axis_near_pi(r: list, sin_axis: tuple, c) -> tuple:
     use1 = (d1 > d0) & (d1 >= d2)
     col = tuple(where(use0, e0, where(use1, e1, e2))
                 for e0, e1, e2 in ((d0, b01, b02), (b01, d1, b12), (b02, b12, d2)))
-    norm = np.sqrt(dot(col, col))
+    norm = sqrt(dot(col, col))
     norm = where(norm > 0, norm, 1.0)                     # 0 only where the branch is unused
     sign = where(dot(col, sin_axis) < 0, -1.0, 1.0) / norm
     return tuple(sign * k for k in col)

@@ -15,7 +15,6 @@ from ._validation import (
     as_array,
     as_rotation,
     as_transform,
-    check_bottom_row,
     determinant3,
     orthogonality_error,
 )

@@ -24,12 +24,15 @@ from ._validation import (
 from ._elementwise import (
     assemble,
     components,
+    cos,
     cross,
     cross3,
     dot,
     matrix_entries,
     matvec,
+    sin,
     sinc,
+    sqrt,
     stack,
     where,
 )
@@ -239,12 +242,12 @@ def _exp_se3(x: np.ndarray) -> np.ndarray:
     c = components(x)
     w, u = c[0:3], c[3:6]
     t2 = dot(w, w)
-    theta = np.sqrt(t2)
+    theta = sqrt(t2)
     b = 0.5 * sinc(0.5 * theta) ** 2                      # (1 - cos(theta)) / theta^2
     small = theta < 1e-2
     t = where(small, 1.0, theta)
     # (theta - sin(theta)) / theta^3, by its series where the difference would cancel.
-    g = where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - np.sin(t)) / (t * t * t))
+    g = where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - sin(t)) / (t * t * t))
     wu = cross(w, u)
     wwu = cross(w, wu)
     p = [ui + b * k + g * m for ui, k, m in zip(u, wu, wwu)]
@@ -317,10 +320,10 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     w = log_entries(r[0:3] + r[4:7] + r[8:11])
     p = (r[3], r[7], r[11])
     t2 = dot(w, w)
-    half = 0.5 * np.sqrt(t2)
+    half = 0.5 * sqrt(t2)
     small = half < 5e-3
     h = where(small, 1.0, half)
-    k = h * np.cos(h) / np.sin(h)                          # (theta/2) cot(theta/2)
+    k = h * cos(h) / sin(h)                          # (theta/2) cot(theta/2)
     # (1 - (theta/2) cot(theta/2)) / theta^2, by its series where the difference would cancel.
     d = where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240, (1 - k) / (4 * h * h))
     k = where(small, 1 - d * t2, k)
