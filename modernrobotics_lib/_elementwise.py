@@ -58,7 +58,8 @@ def matrix_entries(M: np.ndarray) -> list:
 def assemble(entries: list, batch: tuple[int, ...], shape: tuple[int, ...]) -> np.ndarray:
     """A C-contiguous (*batch, *shape) array from its entries in row-major order."""
     if not batch:
-        return np.array(entries, dtype=np.float64).reshape(shape)
+        out = np.array(entries, dtype=np.float64)
+        return out if len(shape) == 1 else out.reshape(shape)
     out = np.empty(batch + (len(entries),))
     for k, entry in enumerate(entries):
         out[..., k] = entry

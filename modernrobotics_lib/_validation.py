@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ._elementwise import absolute_max, cross, dot, matrix_entries
+from ._elementwise import absolute_max, components, cross, dot, matrix_entries, sqrt
 
 #: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
 #: the largest absolute element error accepted, e.g. of R^T R - I.
@@ -205,9 +205,11 @@ def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
 def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``x`` as a (..., size) float array of unit vectors, or raise."""
     a = as_array(x, name, (size,))
-    norm = np.sqrt((a * a).sum(axis=-1))
-    if np.abs(norm - 1.0).max(initial=0.0) > tol:
-        err, index = _worst(np.abs(norm - 1.0))
+    c = components(a)
+    norm = sqrt(sum(k * k for k in c))
+    if _any_above(abs(norm - 1.0), tol):
+        norm = np.asarray(norm)
+        index = _worst(np.abs(norm - 1.0))[1]
         got = "the zero vector" if norm[index] == 0 else f"norm {norm[index]:.6g}"
         raise ValueError(f"{name} must be a unit vector (norm 1); got {got}{_where(index)}")
     return a
@@ -229,11 +231,12 @@ def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray
     A unit screw axis has ||omega|| = 1, or omega = 0 and ||v|| = 1 (pure translation).
     """
     a = as_array(S, name, (6,))
-    w_norm = np.sqrt((a[..., :3] ** 2).sum(axis=-1))
-    v_norm = np.sqrt((a[..., 3:] ** 2).sum(axis=-1))
-    ok = (np.abs(w_norm - 1) <= tol) | ((w_norm <= tol) & (np.abs(v_norm - 1) <= tol))
-    if not ok.all():
-        index = _worst(~ok)[1]
+    c = components(a)
+    w_norm, v_norm = sqrt(dot(c[0:3], c[0:3])), sqrt(dot(c[3:6], c[3:6]))
+    ok = (abs(w_norm - 1) <= tol) | ((w_norm <= tol) & (abs(v_norm - 1) <= tol))
+    if not (ok if isinstance(ok, bool) else ok.all()):
+        w_norm, v_norm = np.asarray(w_norm), np.asarray(v_norm)
+        index = _worst(~np.asarray(ok))[1]
         raise ValueError(
             f"{name} must be a screw axis with ||omega|| = 1, or omega = 0 and ||v|| = 1; "
             f"got ||omega|| = {w_norm[index]:.6g}, ||v|| = {v_norm[index]:.6g}{_where(index)}"
@@ -244,25 +247,31 @@ def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray
 def as_so3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``M`` as a (..., 3, 3) float array of skew-symmetric matrices, or raise."""
     a = as_array(M, name, (3, 3))
-    errors = np.abs(a + np.swapaxes(a, -1, -2)).max(axis=(-2, -1))
-    if errors.max(initial=0.0) > tol:
-        err, index = _worst(errors)
+    check_skew(matrix_entries(a), name, tol)
+    return a
+
+
+def check_skew(r: list, name: str, tol: float) -> None:
+    """Raise unless the 3x3 matrices with row-major entries ``r`` satisfy M + M^T = 0."""
+    errors = absolute_max([2 * r[0], 2 * r[4], 2 * r[8], r[1] + r[3], r[2] + r[6], r[5] + r[7]])
+    if _any_above(errors, tol):
+        err, index = _worst(np.asarray(errors))
         raise ValueError(
             f"{name} must be skew-symmetric (in so(3)): {name} + {name}^T differs from 0 "
             f"by {err:.1e}{_where(index)} (tolerance {tol:.0e})"
         )
-    return a
 
 
 def as_se3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
     """Return ``M`` as a (..., 4, 4) float array of se(3) matrices [[w], v; 0, 0], or raise."""
     a = as_array(M, name, (4, 4))
-    errors = np.abs(a[..., 3, :]).max(axis=-1)
-    if errors.max(initial=0.0) > tol:
-        err, index = _worst(errors)
+    r = matrix_entries(a)
+    errors = absolute_max(r[12:16])
+    if _any_above(errors, tol):
+        index = _worst(np.asarray(errors))[1]
         raise ValueError(
             f"{name} must be in se(3): its last row must be [0, 0, 0, 0]; "
             f"got {np.round(a[index][3], 6).tolist()}{_where(index)}"
         )
-    as_so3_matrix(a[..., :3, :3], f"the rotation part of {name}", tol)
+    check_skew(r[0:3] + r[4:7] + r[8:11], f"the rotation part of {name}", tol)
     return a
