@@ -8,9 +8,8 @@ received, e.g. ``R must be a rotation matrix: R^T R differs from I by 3.2e-02 (t
 
 from __future__ import annotations
 
-from typing import Any
-
 import math
+from typing import Any
 
 import numpy as np
 

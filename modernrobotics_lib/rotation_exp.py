@@ -12,7 +12,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import TOLERANCE, as_angles, as_array, as_nonzero_vector, as_rotation, as_unit_vector
 from ._elementwise import (
     arctan2,
     assemble,
@@ -26,6 +25,7 @@ from ._elementwise import (
     stack,
     where,
 )
+from ._validation import TOLERANCE, as_angles, as_array, as_nonzero_vector, as_rotation, as_unit_vector
 from .so3 import skew_part
 
 

@@ -20,6 +20,7 @@ from ._validation import (
     orthogonality_error,
 )
 
+
 def normalize(v: ArrayLike) -> np.ndarray:
     r"""The unit vector v / ||v|| of a nonzero vector of any length.
 

@@ -11,16 +11,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import (
-    TOLERANCE,
-    as_angles,
-    as_array,
-    as_nonzero_vector,
-    as_screw_axis,
-    as_se3_matrix,
-    as_transform,
-    as_unit_vector,
-)
 from ._elementwise import (
     assemble,
     components,
@@ -36,8 +26,18 @@ from ._elementwise import (
     stack,
     where,
 )
+from ._validation import (
+    TOLERANCE,
+    as_angles,
+    as_array,
+    as_nonzero_vector,
+    as_screw_axis,
+    as_se3_matrix,
+    as_transform,
+    as_unit_vector,
+)
 from .rotation_exp import log_entries, rotation_entries
-from .se3 import _rp_to_transform, _transform_inverse
+from .se3 import _transform_inverse
 from .so3 import _skew, _unskew
 
 

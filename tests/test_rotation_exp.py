@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 from hypothesis import given
-from strategies import edge_angles, rotations, unit_axes
 from scipy.spatial.transform import Rotation
+from strategies import edge_angles, rotations, unit_axes
 
 import modernrobotics_lib as ml
 
