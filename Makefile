@@ -15,8 +15,11 @@ $(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $@
 
+# Jupyter refuses to run as root unless told to (containers, CI machines).
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
+
 lab: $(STAMP)
-	$(BIN)/jupyter lab --notebook-dir=. course/index.ipynb
+	$(BIN)/jupyter lab --notebook-dir=. $(ROOT_FLAG) course/index.ipynb
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
