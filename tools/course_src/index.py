@@ -17,13 +17,13 @@ CELLS = [
         | section | notebook | you learn | exercise |
         |---|---|---|---|
         | 1.1 | [Degrees of freedom of a rigid body](1.1-degrees-of-freedom.ipynb) | C-space, dof, joints, Grübler's formula | [1.1](../exercises/1.1-degrees-of-freedom/degrees_of_freedom.ipynb) |
-        | 1.2 | [Configuration-space topology](1.2-configuration-space-topology.ipynb) | $S^1$, $S^2$, $T^2$; charts, atlases, implicit representations | |
-        | 1.3 | [Holonomic constraints](1.3-holonomic-constraints.ipynb) | loop closure, Pfaffian constraints, the rolling coin | |
-        | 1.4 | [Task space and workspace](1.4-task-space-and-workspace.ipynb) | the 2R arm's annulus, two elbows per point | |
-        | 1.5 | [Rotation matrices](1.5-rotation-matrices.ipynb) | $SO(3)$, subscript cancellation, fixed vs body rotations | |
-        | 1.6 | [Angular velocities](1.6-angular-velocities.ipynb) | $[\omega]$, $\omega_s$ and $\omega_b$ | |
+        | 1.2 | [Configuration-space topology](1.2-configuration-space-topology.ipynb) | $S^1$, $S^2$, $T^2$; charts, atlases, implicit representations | [1.2](../exercises/1.2-configuration-space/configuration_space.ipynb) |
+        | 1.3 | [Holonomic constraints](1.3-holonomic-constraints.ipynb) | loop closure, Pfaffian constraints, the rolling coin | [1.3](../exercises/1.3-constraints/constraints.ipynb) |
+        | 1.4 | [Task space and workspace](1.4-task-space-and-workspace.ipynb) | the 2R arm's annulus, two elbows per point | [1.4](../exercises/1.4-workspace/workspace.ipynb) |
+        | 1.5 | [Rotation matrices](1.5-rotation-matrices.ipynb) | $SO(3)$, subscript cancellation, fixed vs body rotations | [1.5](../exercises/1.5-rotation-matrices/rotation_matrices.ipynb) |
+        | 1.6 | [Angular velocities](1.6-angular-velocities.ipynb) | $[\omega]$, $\omega_s$ and $\omega_b$ | [1.6](../exercises/1.6-angular-velocity/angular_velocity.ipynb) |
         | 1.7 | [Exponential coordinates of rotation](1.7-exponential-coordinates-of-rotation.ipynb) | Rodrigues' formula, the matrix logarithm | [1.7](../exercises/1.7-exponential-coordinates/exponential_coordinates.ipynb) |
-        | 1.8 | [Homogeneous transformation matrices](1.8-homogeneous-transformation-matrices.ipynb) | $SE(3)$, changing frames, displacing frames | |
+        | 1.8 | [Homogeneous transformation matrices](1.8-homogeneous-transformation-matrices.ipynb) | $SE(3)$, changing frames, displacing frames | [1.8](../exercises/1.8-homogeneous-transforms/homogeneous_transforms.ipynb) |
         | 1.9 | [Twists and wrenches](1.9-twists-and-wrenches.ipynb) | twists, the adjoint, screw axes, wrenches, power | [1.9](../exercises/1.9-twists-and-wrenches/twists_and_wrenches.ipynb) |
 
         Sections 1.1–1.4 are about configurations of whole robots; 1.5–1.9 about the motion of one

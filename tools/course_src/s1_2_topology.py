@@ -136,7 +136,7 @@ CELLS = [
         * Explicit coordinates are minimal but have singularities (the longitude at the poles);
           use an atlas of charts, or an implicit representation with constraints.
     """),
-    check_yourself("1.2", "1.1-degrees-of-freedom", "degrees_of_freedom.ipynb",
-                   "There is no separate exercise for this section: test yourself on the degrees "
-                   "of freedom that set the dimension of each C-space above."),
+    check_yourself("1.2", "1.2-configuration-space", "configuration_space.ipynb",
+                   "Write the latitude-longitude chart of the sphere yourself, and a test for the "
+                   "points where it is singular."),
 ]

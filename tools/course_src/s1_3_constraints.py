@@ -185,7 +185,6 @@ CELLS = [
         * A Pfaffian constraint that is not integrable, like rolling without slipping, is
           nonholonomic: it restricts velocities but not the reachable configurations.
     """),
-    check_yourself("1.3", "1.1-degrees-of-freedom", "degrees_of_freedom.ipynb",
-                   "There is no separate exercise for this section: check that Grübler's count "
-                   "for the four-bar (1 dof) matches the dimension n - k = 4 - 3 found here."),
+    check_yourself("1.3", "1.3-constraints", "constraints.ipynb",
+                   "Write the Pfaffian matrix A(q) of the rolling coin yourself."),
 ]

@@ -107,8 +107,6 @@ CELLS = [
           $|L_1 - L_2| \le \|p\| \le L_1 + L_2$.
         * The map from C-space to workspace is many-to-one: two elbow solutions per inner point.
     """),
-    check_yourself("1.4", "1.1-degrees-of-freedom", "degrees_of_freedom.ipynb",
-                   "There is no separate exercise for this section: before you open the next "
-                   "chapter, predict the workspace of a 2R arm with L1 = L2 and check it with "
-                   "`workspace.planar_2r_workspace`."),
+    check_yourself("1.4", "1.4-workspace", "workspace.ipynb",
+                   "Decide yourself which points a 2R arm can reach."),
 ]

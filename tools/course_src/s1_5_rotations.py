@@ -154,7 +154,6 @@ CELLS = [
         * $R\,R_{sb}$ rotates about an axis of the fixed frame, $R_{sb}\,R$ about an axis of the
           body frame.
     """),
-    check_yourself("1.5", "1.7-exponential-coordinates", "exponential_coordinates.ipynb",
-                   "The exercise of section 1.7 builds Rot(omega_hat, theta) and checks that the "
-                   "result is in SO(3); it uses everything in this notebook."),
+    check_yourself("1.5", "1.5-rotation-matrices", "rotation_matrices.ipynb",
+                   "Write the test for membership in SO(3) yourself, tolerances included."),
 ]

@@ -142,7 +142,7 @@ CELLS = [
         * $[\omega_s] = \dot R R^{\mathsf T}$ (fixed frame), $[\omega_b] = R^{\mathsf T}\dot R$
           (body frame), $\omega_b = R^{\mathsf T}\omega_s$.
     """),
-    check_yourself("1.6", "1.7-exponential-coordinates", "exponential_coordinates.ipynb",
-                   "There is no separate exercise for this section; the exercise of section 1.7 "
-                   "uses the skew-symmetric matrix [omega] of this notebook."),
+    check_yourself("1.6", "1.6-angular-velocity", "angular_velocity.ipynb",
+                   "Write the skew-symmetric matrix [omega] and the spatial angular velocity "
+                   "omega_s from R and R_dot yourself."),
 ]

@@ -172,5 +172,6 @@ CELLS = [
           $\theta = \pi$ two.
     """),
     check_yourself("1.7", "1.7-exponential-coordinates", "exponential_coordinates.ipynb",
-                   "Write Rodrigues' formula yourself and reproduce the worked example."),
+                   "Write Rodrigues' formula and the matrix logarithm yourself, the cases "
+                   "theta = 0 and theta = pi included, and reproduce the worked example."),
 ]

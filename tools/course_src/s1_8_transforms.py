@@ -138,7 +138,7 @@ CELLS = [
           $T_{sb}\,T$: translate by $p$ in $\{b\}$, then rotate about $\hat\omega$ in the new
           body frame.
     """),
-    check_yourself("1.8", "1.9-twists-and-wrenches", "twists_and_wrenches.ipynb",
-                   "There is no separate exercise for this section; the exercise of section 1.9 "
-                   "builds transformation matrices in SE(3) from screw motions."),
+    check_yourself("1.8", "1.8-homogeneous-transforms", "homogeneous_transforms.ipynb",
+                   "Write the inverse of a transformation matrix yourself, without a general "
+                   "matrix inverse."),
 ]

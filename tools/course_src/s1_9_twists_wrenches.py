@@ -276,6 +276,7 @@ CELLS = [
           $\mathcal V^{\mathsf T}\mathcal F$ is the same in every frame.
     """),
     check_yourself("1.9", "1.9-twists-and-wrenches", "twists_and_wrenches.ipynb",
-                   "Write the exponential of a screw motion and the change of frame of a wrench "
-                   "yourself, and reproduce the apple example."),
+                   "Write the screw axis of {q, s_hat, h}, the adjoint, the exponential of a "
+                   "screw motion and the change of frame of a wrench yourself, and reproduce "
+                   "the apple example."),
 ]
