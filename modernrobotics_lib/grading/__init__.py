@@ -20,37 +20,54 @@ from __future__ import annotations
 from typing import Callable
 
 from ._harness import CheckFailed, Exercise
+from .configuration import (CHART_IS_SINGULAR, PLANAR_2R_REACHABLE, ROLLING_COIN_PFAFFIAN,
+                            SPHERE_CHART)
 from .dof import GRUBLER
-from .motions import CHANGE_WRENCH_FRAME, SE3_EXP
-from .rotations import RODRIGUES
-
-#: Every checked exercise, by the name of the function the student writes.
-EXERCISES: dict[str, Exercise] = {
-    e.name: e for e in (GRUBLER, RODRIGUES, SE3_EXP, CHANGE_WRENCH_FRAME)
-}
+from .motions import ADJOINT, CHANGE_WRENCH_FRAME, SCREW_AXIS, SE3_EXP, TRANSFORM_INVERSE
+from .rotations import IS_ROTATION, LOG_SO3, RODRIGUES, SKEW, SPATIAL_ANGULAR_VELOCITY
 
 PARTS = ("example", "basic", "random", "edge")
 
-
-def check_grubler(grubler: Callable, part: str = "example") -> None:
-    """Check ``grubler(m, N, joint_freedoms)`` (section 1.1) on the cases of ``part``."""
-    GRUBLER.check(grubler, part)
-
-
-def check_rodrigues(rodrigues: Callable, part: str = "example") -> None:
-    """Check ``rodrigues(omega_hat, theta)`` (section 1.7) on the cases of ``part``."""
-    RODRIGUES.check(rodrigues, part)
-
-
-def check_se3_exp(se3_exp: Callable, part: str = "example") -> None:
-    """Check ``se3_exp(S, theta)`` (section 1.9) on the cases of ``part``."""
-    SE3_EXP.check(se3_exp, part)
+#: Every checked exercise by the name of the function the student writes, with its section.
+SECTIONS: dict[str, str] = {
+    "grubler": "1.1", "sphere_chart": "1.2", "chart_is_singular": "1.2",
+    "rolling_coin_pfaffian": "1.3", "planar_2r_reachable": "1.4", "is_rotation": "1.5",
+    "skew": "1.6", "spatial_angular_velocity": "1.6", "rodrigues": "1.7", "log_so3": "1.7",
+    "transform_inverse": "1.8", "se3_exp": "1.9", "change_wrench_frame": "1.9", "adjoint": "1.9",
+    "screw_axis": "1.9",
+}
+EXERCISES: dict[str, Exercise] = {e.name: e for e in (
+    GRUBLER, SPHERE_CHART, CHART_IS_SINGULAR, ROLLING_COIN_PFAFFIAN, PLANAR_2R_REACHABLE,
+    IS_ROTATION, SKEW, SPATIAL_ANGULAR_VELOCITY, RODRIGUES, LOG_SO3, TRANSFORM_INVERSE, SE3_EXP,
+    CHANGE_WRENCH_FRAME, ADJOINT, SCREW_AXIS)}
 
 
-def check_change_wrench_frame(change_wrench_frame: Callable, part: str = "example") -> None:
-    """Check ``change_wrench_frame(T_ab, F_a)`` (section 1.9) on the cases of ``part``."""
-    CHANGE_WRENCH_FRAME.check(change_wrench_frame, part)
+def _check_function(exercise: Exercise) -> Callable[..., None]:
+    def check(student: Callable, part: str = "example") -> None:
+        exercise.check(student, part)
+
+    check.__name__ = check.__qualname__ = f"check_{exercise.name}"
+    check.__doc__ = (f"Check the student's ``{exercise.signature}`` (section "
+                     f"{SECTIONS[exercise.name]}) on the cases of ``part``, one of {PARTS}; "
+                     "return None or raise CheckFailed.")
+    return check
 
 
-__all__ = ["CheckFailed", "EXERCISES", "PARTS", "check_change_wrench_frame", "check_grubler",
-           "check_rodrigues", "check_se3_exp"]
+check_grubler = _check_function(GRUBLER)
+check_sphere_chart = _check_function(SPHERE_CHART)
+check_chart_is_singular = _check_function(CHART_IS_SINGULAR)
+check_rolling_coin_pfaffian = _check_function(ROLLING_COIN_PFAFFIAN)
+check_planar_2r_reachable = _check_function(PLANAR_2R_REACHABLE)
+check_is_rotation = _check_function(IS_ROTATION)
+check_skew = _check_function(SKEW)
+check_spatial_angular_velocity = _check_function(SPATIAL_ANGULAR_VELOCITY)
+check_rodrigues = _check_function(RODRIGUES)
+check_log_so3 = _check_function(LOG_SO3)
+check_transform_inverse = _check_function(TRANSFORM_INVERSE)
+check_se3_exp = _check_function(SE3_EXP)
+check_change_wrench_frame = _check_function(CHANGE_WRENCH_FRAME)
+check_adjoint = _check_function(ADJOINT)
+check_screw_axis = _check_function(SCREW_AXIS)
+
+__all__ = ["CheckFailed", "EXERCISES", "PARTS", "SECTIONS",
+           *(f"check_{name}" for name in EXERCISES)]

@@ -112,8 +112,8 @@ class Exercise:
     def check(self, student: Callable[..., Any], part: str) -> None:
         """Run every case of ``part``; raise :class:`CheckFailed` if any is wrong.
 
-        The message details one failing case and names the known mistake that explains the most
-        failing cases of the part (ties go to the mistake listed first).
+        The message details the first failing case and names the likely mistake, if a known one
+        gives the received value there.
         """
         if not callable(student):
             raise CheckFailed(
@@ -129,21 +129,23 @@ class Exercise:
         if not failures:
             print(f"{self.name}: all {len(cases)} {part} cases passed")
             return
-        explained = [(m, [f for f in failures if self._explains(m, f[1], f[2], f[3].value)])
-                     for m in self._candidates()]
-        explained = [(m, fs) for m, fs in explained if fs]
-        mistake, shown = None, failures[0]
-        if explained:
-            mistake, fs = max(explained, key=lambda pair: len(pair[1]))  # first of the best
-            shown, count = fs[0], len(fs)
-        index, case, _, failure = shown
+        index, case, expected, failure = failures[0]
         lines = [f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
                  f"case {index + 1}{' (' + case.note + ')' if case.note else ''}:",
                  failure.text]
-        if mistake is not None:
-            also = f" (it explains {count} of the {len(failures)} failing cases)" \
-                if len(failures) > 1 else ""
-            lines.append(f"likely mistake{also}: {mistake.description}")
+        # Of the known mistakes that give the received value on the case shown, name the one
+        # that explains the most failing cases of the part (ties: the one listed first).
+        best, best_count = None, 0
+        for mistake in self._candidates():
+            if not self._explains(mistake, case, expected, failure.value):
+                continue
+            count = sum(1 for _, c, e, f in failures if self._explains(mistake, c, e, f.value))
+            if count > best_count:
+                best, best_count = mistake, count
+        if best is not None:
+            also = (f" (it explains {best_count} of the {len(failures)} failing cases)"
+                    if len(failures) > 1 else "")
+            lines.append(f"likely mistake{also}: {best.description}")
         raise CheckFailed("\n".join(lines) + failure.noise) from None
 
     # -- one case -------------------------------------------------------------------------------

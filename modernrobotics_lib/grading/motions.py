@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..twists import adjoint as _adjoint_ref
+from ..twists import screw_axis as _screw_axis_ref
 from ..twists import screw_exp as _screw_exp
 from ..wrenches import change_wrench_frame as _change_wrench_frame
 from ._harness import Case, Exercise, Mistake, array
@@ -208,3 +210,171 @@ def _flip_p(T) -> np.ndarray:
     T = np.array(T, dtype=float)
     T[:3, 3] *= -1
     return T
+
+
+# -- 1.8 the inverse of a transform -------------------------------------------------------------
+
+
+def _inverse_example():
+    return [Case((transform(_rot([0, 0, 1.0], np.pi / 2), [1.0, 2, 3]),),
+                 "90° about z, then p = (1, 2, 3)")]
+
+
+def _inverse_basic():
+    return [
+        Case((transform(np.eye(3), [4.0, -1, 0.5]),), "a pure translation"),
+        Case((transform(_rot(unit([1, 1, 1]), 2.0), [0, 0, 0]),), "a pure rotation"),
+        Case((np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
+             "the car's T_sb, book example"),
+    ]
+
+
+def _inverse_random():
+    return [Case((T,), "random transform") for T in random_transforms(np.random.default_rng(79),
+                                                                        12)]
+
+
+def _inverse_edge():
+    rng = np.random.default_rng(83)
+    return [
+        Case((np.eye(4),), "the identity"),
+        Case((transform(_rot(unit([0, 1, 1]), np.pi), [10.0, -20, 30]),), "a half turn"),
+        Case((transform(random_rotations(rng, 1)[0], [1e3, -2e3, 5e2]),), "a far origin"),
+    ]
+
+
+TRANSFORM_INVERSE = Exercise(
+    name="transform_inverse",
+    params=("T",),
+    reference=lambda T: _inverse(T),
+    output=array(4, 4, group="SE3"),
+    parts={"example": _inverse_example, "basic": _inverse_basic,
+           "random": _inverse_random, "edge": _inverse_edge},
+    mistakes=[
+        Mistake("-R p instead of -R^T p: T^-1 = [[R^T, -R^T p], [0, 1]]",
+                lambda T: transform(np.asarray(T)[:3, :3].T,
+                                    -np.asarray(T)[:3, :3] @ np.asarray(T)[:3, 3])),
+        Mistake("the minus sign of -R^T p forgotten",
+                lambda T: transform(np.asarray(T)[:3, :3].T,
+                                    np.asarray(T)[:3, :3].T @ np.asarray(T)[:3, 3])),
+        Mistake("the translation only negated, -p: it must also be rotated, -R^T p",
+                lambda T: transform(np.asarray(T)[:3, :3].T, -np.asarray(T)[:3, 3])),
+        Mistake("R not transposed: the rotation block of T^-1 is R^T",
+                lambda T: transform(np.asarray(T)[:3, :3],
+                                    -np.asarray(T)[:3, :3].T @ np.asarray(T)[:3, 3])),
+    ],
+)
+
+
+# -- 1.9 the adjoint and the screw axis ---------------------------------------------------------
+
+
+def _adjoint_example():
+    return [Case((np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
+                 "90° about x, p = (0, 0, 3)")]
+
+
+def _adjoint_basic():
+    return [
+        Case((np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
+             "the car's T_sb, book example"),
+        Case((transform(np.eye(3), [1.0, 2, 3]),), "a pure translation"),
+        Case((transform(_rot([0, 0, 1.0], 0.7), [0, 0, 0]),), "a pure rotation"),
+    ]
+
+
+def _adjoint_random():
+    return [Case((T,), "random transform") for T in random_transforms(np.random.default_rng(89),
+                                                                        10)]
+
+
+def _adjoint_edge():
+    return [Case((np.eye(4),), "the identity"),
+            Case((transform(_rot(unit([1, -1, 0]), np.pi), [0, -2.0, 5]),), "a half turn")]
+
+
+def _adjoint_variant(T, block="pR", where="lower"):
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3] = R
+    Ad[3:, 3:] = R
+    B = _K(p) @ R if block == "pR" else R @ _K(p)
+    if where == "lower":
+        Ad[3:, :3] = B
+    else:
+        Ad[:3, 3:] = B
+    return Ad
+
+
+ADJOINT = Exercise(
+    name="adjoint",
+    params=("T",),
+    reference=lambda T: _adjoint_ref(T),
+    output=array(6, 6),
+    parts={"example": _adjoint_example, "basic": _adjoint_basic,
+           "random": _adjoint_random, "edge": _adjoint_edge},
+    mistakes=[
+        Mistake("R[p] instead of [p]R in the lower-left block",
+                lambda T: _adjoint_variant(T, block="Rp")),
+        Mistake("[p]R in the upper-right block: [Ad_T] = [[R, 0], [[p]R, R]] for twists "
+                "ordered (ω, v)", lambda T: _adjoint_variant(T, where="upper")),
+        Mistake("the sign of the [p]R block is flipped (check the signs of [p])",
+                lambda T: _adjoint(_flip_p(T))),
+    ],
+)
+
+
+def _screw_example():
+    return [Case((np.array([3.0, 0, 0]), np.array([0, 0, 1.0]), 2.0),
+                 "q = (3, 0, 0), ŝ = z, h = 2, book example")]
+
+
+def _screw_basic():
+    return [
+        Case((np.array([0, 0, 0.0]), np.array([0, 0, 1.0]), 0.0), "a revolute joint at the origin"),
+        Case((np.array([0, 2.0, 0]), np.array([1.0, 0, 0]), 0.0), "a revolute axis off the origin"),
+        Case((np.array([1.0, 1, 0]), unit([0, 1, 1]), 0.5), "a general screw"),
+    ]
+
+
+def _screw_random():
+    rng = np.random.default_rng(97)
+    return [Case((rng.uniform(-3, 3, size=3), s, float(rng.uniform(-2, 2))), "random screw")
+            for s in random_axes(rng, 10)]
+
+
+def _screw_edge():
+    return [
+        Case((np.array([1.0, 2, 3]), unit([1, 0, 1]), np.inf), "h = inf: a pure translation"),
+        Case((np.array([0, 0, 0.0]), np.array([0, -1.0, 0]), np.inf), "h = inf at the origin"),
+        Case((unit([1, 1, 1]) * 4, unit([1, 1, 1]), 1.0), "q on the axis through the origin"),
+        Case((np.array([5.0, -5, 0]), np.array([0, 0, 1.0]), -3.0), "a negative pitch"),
+    ]
+
+
+def _screw_variant(q, s, h, sign=-1.0, pitch=True, swap=False):
+    q, s = np.asarray(q, dtype=float), np.asarray(s, dtype=float)
+    if np.isinf(h):
+        w, v = np.zeros(3), s
+    else:
+        w, v = s, sign * np.cross(s, q) + (h * s if pitch else 0.0)
+    return np.concatenate([v, w] if swap else [w, v])
+
+
+SCREW_AXIS = Exercise(
+    name="screw_axis",
+    params=("q", "s_hat", "h"),
+    reference=lambda q, s_hat, h: _screw_axis_ref(q, s_hat, h),
+    output=array(6),
+    parts={"example": _screw_example, "basic": _screw_basic, "random": _screw_random,
+           "edge": _screw_edge},
+    mistakes=[
+        Mistake("the sign of ŝ × q: v = -ŝ × q + h ŝ (= q × ŝ + h ŝ)",
+                lambda q, s, h: _screw_variant(q, s, h, sign=1.0)),
+        Mistake("the pitch term h ŝ left out of v", lambda q, s, h: _screw_variant(q, s, h,
+                                                                                pitch=False)),
+        Mistake("(v, ω) order: a screw axis is S = (ω, v), angular part first",
+                lambda q, s, h: _screw_variant(q, s, h, swap=True)),
+    ],
+)

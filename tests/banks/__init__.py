@@ -5,7 +5,9 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass
 
-MODULES = ("grubler", "rodrigues", "se3_exp", "change_wrench_frame")
+MODULES = ("grubler", "sphere_chart", "chart_is_singular", "rolling_coin_pfaffian",
+           "planar_2r_reachable", "is_rotation", "skew", "spatial_angular_velocity", "rodrigues",
+           "log_so3", "transform_inverse", "se3_exp", "change_wrench_frame", "adjoint", "screw_axis")
 
 
 @dataclass(frozen=True)
