@@ -234,6 +234,14 @@ def plot_frames(frames: Mapping[str, Any], title: str | None = None, length: flo
     PlotResult
         ``text`` lists every frame's origin, axes and axis-angle.
     """
+    fig, _, lines = _frames_figure(frames, title, length, styles, extra_points)
+    text = "\n".join(([title] if title else []) + lines)
+    _show(fig)
+    return PlotResult(fig, text, {"frames": {k: _as_frame(v, k) for k, v in frames.items()}})
+
+
+def _frames_figure(frames, title=None, length=1.0, styles=None, extra_points=None):
+    """A new 3-D figure with labelled triads, not shown yet: (figure, axes, frame texts)."""
     plt = _pyplot()
     if not frames:
         raise ValueError("frames must name at least one frame; got an empty mapping")
@@ -250,9 +258,7 @@ def plot_frames(frames: Mapping[str, Any], title: str | None = None, length: flo
     _set_equal_3d(ax, np.array(points))
     if title:
         ax.set_title(title)
-    text = "\n".join(([title] if title else []) + lines)
-    _show(fig)
-    return PlotResult(fig, text, {"frames": {k: _as_frame(v, k) for k, v in frames.items()}})
+    return fig, ax, lines
 
 
 def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResult:
@@ -282,34 +288,17 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     R_new = R @ R_sb
     frames = {"s": np.eye(3)} if R_start is None else {"s": np.eye(3), "b": R_sb}
     frames["b'"] = R_new
-    result = _frames_with_axis(frames, w, f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
-                               {"s": ":", "b": "--", "b'": "-"})
+    axis_line = np.stack([-0.4 * w, 1.4 * w])
+    fig, ax, lines = _frames_figure(frames, f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
+                                    styles={"s": ":", "b": "--", "b'": "-"},
+                                    extra_points=axis_line)
+    ax.plot(*axis_line.T, color=ACCENT, linestyle="--", linewidth=1.5)
+    ax.text(*(1.5 * w), r"$\hat\omega$", fontsize=12)
     text = (f"rotation about omega_hat = {_fmt(w)} by theta = {np.degrees(theta):.1f} deg\n"
             f"Rot(omega_hat, theta) =\n{np.array2string(np.round(R, 3) + 0.0, precision=3)}\n"
-            + result.text)
-    result.text = text
-    result.data.update(R=R, R_sb_new=R_new)
-    return result
-
-
-def _frames_with_axis(frames, axis, title, styles) -> PlotResult:
-    """plot_frames plus a dashed line along ``axis`` through the origin (not shown yet)."""
-    plt = _pyplot()
-    fig = plt.figure(figsize=(5.5, 5.5))
-    ax = fig.add_subplot(projection="3d")
-    lines, points = [], [np.zeros(3)]
-    for label, T in frames.items():
-        Tf = _as_frame(T, label)
-        lines.append(draw_frame(ax, Tf, label, 1.0, styles.get(label, "-")))
-        points.extend([Tf[:3, 3] + Tf[:3, i] for i in range(3)])
-    end = 1.4 * axis
-    ax.plot(*np.stack([-0.4 * axis, end]).T, color=ACCENT, linestyle="--", linewidth=1.5)
-    ax.text(*(1.5 * axis), r"$\hat\omega$", fontsize=12)
-    points.append(end)
-    _set_equal_3d(ax, np.array(points))
-    ax.set_title(title)
+            + "\n".join(lines))
     _show(fig)
-    return PlotResult(fig, "\n".join(lines), {})
+    return PlotResult(fig, text, {"R": R, "R_sb_new": R_new})
 
 
 # --------------------------------------------------------------------------------------------
