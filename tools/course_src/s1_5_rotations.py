@@ -85,6 +85,8 @@ CELLS = [
         $$
 
         where $p_b$ is a vector written in $\{b\}$ and $p_a$ the same vector written in $\{a\}$.
+        So $R_{sb}$ takes coordinates in $\{b\}$ to coordinates in $\{s\}$ ($R_{sb}\,p_b = p_s$);
+        $R_{bs} = R_{sb}^{\mathsf T}$ goes the other way.
 
         **3. Rotating a vector or a frame.** $R = \operatorname{Rot}(\hat\omega, \theta)$ is the
         operation "rotate by $\theta$ about the unit axis $\hat\omega$" (its formula comes in
