@@ -43,12 +43,13 @@ CELLS = [
     """),
     code("""
         R_sb = mr.rodrigues([1, 0, 0], np.pi / 2)            # 90 deg about x
-        T_sb = mr.rp_to_transform(R_sb, [0, 2, 0])
+        p_sb = np.array([1.0, 2.0, 0.0])                     # origin of {b} in {s}
+        T_sb = mr.rp_to_transform(R_sb, p_sb)
         T_bs = mr.transform_inverse(T_sb)
         print("T_sb =\\n", T_sb)
         print("T_bs = T_sb^-1 =\\n", T_bs)
         np.testing.assert_allclose(T_bs[:3, :3], R_sb.T)
-        np.testing.assert_allclose(T_bs[:3, 3], -R_sb.T @ [0, 2, 0])
+        np.testing.assert_allclose(T_bs[:3, 3], -R_sb.T @ p_sb)
         np.testing.assert_allclose(T_sb @ T_bs, np.eye(4), atol=1e-12)
     """),
     md(r"""
@@ -76,7 +77,7 @@ CELLS = [
         print("v_a =", v_a, " v_s =", v_s)
         np.testing.assert_allclose(T_sa @ T_ab, T_sb, atol=1e-12)          # T_sa T_ab = T_sb
         np.testing.assert_allclose(mr.transform_point(T_sa, v_a), v_s, atol=1e-12)
-        np.testing.assert_allclose(v_s, [0, 1, 0], atol=1e-12)
+        np.testing.assert_allclose(v_s, [1, 1, 0], atol=1e-12)   # 1 along z_b = -y_s from p_sb
     """),
     md(r"""
         **3. Displacing a frame.** A displacement $T = (\operatorname{Rot}(\hat\omega,\theta), p)$
@@ -110,20 +111,20 @@ CELLS = [
         T_sb2 = T_sb @ T          # body frame
         print("T_sb' = T T_sb =\\n", T_sb1)
         print("T_sb'' = T_sb T =\\n", T_sb2)
-        np.testing.assert_allclose(T_sb1[:3, 3], [-2, 0, 1], atol=1e-12)  # Rot moved the origin
-        np.testing.assert_allclose(T_sb2[:3, 3], [0, 1, 0], atol=1e-12)   # p along z_b = -y_s
+        np.testing.assert_allclose(T_sb1[:3, 3], [-2, 1, 1], atol=1e-12)  # Rot moved the origin
+        np.testing.assert_allclose(T_sb2[:3, 3], [1, 1, 0], atol=1e-12)   # p along z_b = -y_s
         np.testing.assert_allclose(T_sb2[:3, :3], R_sb @ Rot[:3, :3], atol=1e-12)
     """),
     md(r"""
-        The figure shows the four frames. $\{b'\}$ swung about the $z_s$-axis, from $(0, 2, 0)$ to
-        $(-2, 0, 0)$, and rose by 1 along $z_s$; $\{b''\}$ moved 1 along its own $z_b$-axis (which
+        The figure shows the four frames. $\{b'\}$ swung about the $z_s$-axis, from $(1, 2, 0)$ to
+        $(-2, 1, 0)$, and rose by 1 along $z_s$; $\{b''\}$ moved 1 along its own $z_b$-axis (which
         points along $-y_s$) and turned about that same axis. The text lists every frame's origin
         and axes.
     """),
     code("""
         plotting.plot_frames({"s": np.eye(4), "b": T_sb, "b'": T_sb1, "b''": T_sb2},
                              title="fixed-frame {b'} and body-frame {b''} displacements",
-                             styles={"s": ":", "b": "-", "b'": "--", "b''": "-."})
+                             length=0.6, styles={"s": ":", "b": "-", "b'": "--", "b''": "-."})
     """),
     md(r"""
         > **Erratum for the course notes.** The notes print the fixed-frame displacement with its
