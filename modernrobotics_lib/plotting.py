@@ -262,7 +262,10 @@ def _frames_figure(frames, title=None, length=1.0, styles=None, extra_points=Non
 
 
 def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResult:
-    """A frame rotated about a fixed axis: {s}, the axis omega_hat and {b'} = Rot(omega_hat, theta) R.
+    """A frame rotated about a fixed axis: the axis omega_hat, the frame before and after.
+
+    Without ``R_start`` the frame starts as {s}; with it, the figure shows {b} (dashed) and the
+    rotated {b'} (solid), the plot's own x, y, z axes being those of {s}.
 
     Parameters
     ----------
@@ -286,7 +289,7 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     R_sb = np.eye(3) if R_start is None else _as_frame(R_start, "R_start")[:3, :3]
     R = rodrigues(w, theta)
     R_new = R @ R_sb
-    frames = {"s": np.eye(3)} if R_start is None else {"s": np.eye(3), "b": R_sb}
+    frames = {"s": np.eye(3)} if R_start is None else {"b": R_sb}   # the plot's axes are {s}
     frames["b'"] = R_new
     axis_line = np.stack([-0.4 * w, 1.4 * w])
     fig, ax, lines = _frames_figure(frames, f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",

@@ -89,7 +89,7 @@ CELLS = [
         take $R$ and $\dot R$; here $\dot R$ comes from a central difference.
     """),
     code("""
-        R0 = mr.rodrigues([1, 0, 0], np.pi / 4)
+        R0 = mr.exp_so3([0.6, 0.3, 0.0])                 # a tilted starting orientation
         def R_of(t):
             return mr.rodrigues([0, 0, 1], 2 * t) @ R0
 
