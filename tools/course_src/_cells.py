@@ -30,8 +30,11 @@ def check_yourself(section: str, assignment: str, notebook: str, what: str) -> t
         {what}
 
         Open the exercise [`exercises/{assignment}/{notebook}`](../exercises/{assignment}/{notebook})
-        (section {section}). It is autograded: the visible test cell tells you at once whether your
-        answer to the worked example is right, and the hidden tests check the cases that matter.
-        Self-study without nbgrader: the instructor version with the solution is
-        [`solutions/{assignment}/{notebook}`](../solutions/{assignment}/{notebook}).
+        (section {section}). Its visible test cells tell you at once whether your answer to the
+        worked example is right. To grade your copy against the hidden tests as well, without an
+        instructor, run from the repository root (see the README, "Self-check for self-study"):
+
+        ```bash
+        .venv/bin/python -m modernrobotics_lib.selfcheck exercises/{assignment}/{notebook}
+        ```
     """)
