@@ -29,12 +29,14 @@ def check_yourself(section: str, assignment: str, notebook: str, what: str) -> t
 
         {what}
 
-        Open the exercise [`exercises/{assignment}/{notebook}`](../exercises/{assignment}/{notebook})
-        (section {section}). Its visible test cells tell you at once whether your answer to the
-        worked example is right. To grade your copy against the hidden tests as well, without an
-        instructor, run from the repository root (see the README, "Self-check for self-study"):
+        The exercise is [`exercises/{assignment}/{notebook}`](../exercises/{assignment}/{notebook})
+        (section {section}). Copy it into a folder of your own first and work in the copy (README,
+        "For students"); its visible test cells tell you at once whether your answer to the worked
+        example is right. To grade your copy against the hidden tests as well, without an
+        instructor, run from the repository root (README, "Self-check for self-study"):
 
         ```bash
-        .venv/bin/python -m modernrobotics_lib.selfcheck exercises/{assignment}/{notebook}
+        mkdir -p my-work && cp exercises/{assignment}/{notebook} my-work/
+        .venv/bin/python -m modernrobotics_lib.selfcheck my-work/{notebook}
         ```
     """)
