@@ -585,7 +585,8 @@ def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int
     PlotResult
         ``data["branches"]``: {1: (k, 4), -1: (k, 4)} closed configurations at the k sampled
         crank angles that can be assembled; ``data["theta"]``: the drawn configuration (4,),
-        or None if theta1 cannot be assembled.
+        or None if theta1 cannot be assembled; ``data["share"]``: the fraction of crank angles
+        that can be assembled.
     """
     plt = _pyplot()
     if len(lengths) != 4:
@@ -633,7 +634,8 @@ def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int
     else:
         text += f"\ntheta1 = {_fmt(theta1)} cannot be assembled: no linkage drawn"
     _show(fig)
-    return PlotResult(fig, text, {"branches": branches, "theta": drawn, "lengths": lengths})
+    return PlotResult(fig, text, {"branches": branches, "theta": drawn, "lengths": lengths,
+                                  "share": share})
 
 
 def rolling_coin_path(r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0),

@@ -160,7 +160,7 @@ def test_plot_four_bar_cspace_configurations_close_the_loop():
 def test_plot_four_bar_cspace_crank_angle_that_cannot_close():
     # L1 = 3 long crank: at theta1 = 0 joint 2 is 5.5 from joint 4, beyond L2 + L3 = 4
     result = plotting.plot_four_bar_cspace((3, 2, 2, 2.5), n=91, theta1=0.0)
-    assert result.data["theta"] is None
+    assert result.data["theta"] is None and 0 < result.data["share"] < 1
     assert "cannot be assembled" in result.text
     with pytest.raises(ValueError, match="4 link lengths"):
         plotting.plot_four_bar_cspace((1, 2, 3))

@@ -56,6 +56,33 @@ CELLS = [
         plotting.plot_four_bar_cspace(lengths, theta1=1.0)
     """),
     md(r"""
+        With these lengths the shortest link, the crank, turns all the way round (the linkage is
+        a *Grashof crank-rocker*: shortest plus longest $\le$ the sum of the other two), and the
+        two branches are two separate closed curves. Make the crank the longest link instead and
+        it can only rock between two limit angles, where the coupler and the rocker line up
+        ($d = L_2 + L_3$ for the distance $d$ from joint 2 to joint 4). At a limit the two
+        assemblies coincide, so the branches join there into a single closed curve.
+    """),
+    code("""
+        long_crank = (3.0, 2.0, 2.0, 2.5)
+        L1, L2, L3, L4 = long_crank
+        # d^2 = L1^2 + L4^2 + 2 L1 L4 cos(theta1) reaches (L2 + L3)^2 at the limit angle
+        limit = np.arccos(((L2 + L3) ** 2 - L1 ** 2 - L4 ** 2) / (2 * L1 * L4))
+        inside = limit + 1e-9
+        branch_1 = constraints.four_bar_configuration(inside, long_crank, branch=1)
+        branch_2 = constraints.four_bar_configuration(inside, long_crank, branch=-1)
+        print(f"the crank rocks between {limit:.4f} and {2 * np.pi - limit:.4f} rad")
+        print("at the limit, branch 1: ", branch_1)
+        print("              branch -1:", branch_2)
+        np.testing.assert_allclose(branch_1, branch_2, atol=1e-3)
+        try:
+            constraints.four_bar_configuration(limit - 0.1, long_crank)
+        except ValueError as err:
+            print("beyond the limit:", str(err)[:60], "...")
+        else:
+            raise AssertionError("the linkage should not close beyond its limit angle")
+    """),
+    md(r"""
         The library closes the loop for a given crank angle with
         `constraints.four_bar_configuration`; `constraints.four_bar_loop` evaluates $g$.
     """),
