@@ -21,10 +21,9 @@ import csv
 import time
 from pathlib import Path
 
-import nbformat
 import pytest
 
-from banks import entries
+from banks import entries, submission
 from modernrobotics_lib.selfcheck import ScratchCourse
 
 pytestmark = pytest.mark.slow
@@ -32,29 +31,6 @@ pytestmark = pytest.mark.slow
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENTS = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
 ENTRIES = entries()
-
-
-def _solution_sources(nb) -> dict[str, str]:
-    return {c.metadata["nbgrader"]["grade_id"]: c.source for c in nb.cells
-            if c.metadata.get("nbgrader", {}).get("solution")}
-
-
-def bank_submission(course: ScratchCourse, entry, dest: Path) -> Path:
-    """The release of ``entry``'s assignment with the entry in its function's solution cell and
-    the instructor's solution in every other solution cell."""
-    name = course.notebook_name(entry.assignment)
-    release = nbformat.read(course.root / "exercises" / entry.assignment / f"{name}.ipynb", 4)
-    solved = _solution_sources(nbformat.read(
-        course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4))
-    target = f"{entry.function}-solution"
-    assert target in solved, f"no solution cell {target} in {entry.assignment}"
-    for cell in release.cells:
-        grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
-        if cell.metadata.get("nbgrader", {}).get("solution"):
-            cell.source = entry.source if grade_id == target else solved[grade_id]
-    path = dest / f"{entry.student}.ipynb"
-    nbformat.write(release, path)
-    return path
 
 
 @pytest.fixture(scope="module")
@@ -68,7 +44,7 @@ def graded(tmp_path_factory):
         course.submit("solution", a, course.root / "solutions" / a / f"{name}.ipynb")
         course.submit("release", a, course.root / "exercises" / a / f"{name}.ipynb")
     for entry in ENTRIES:
-        course.submit(entry.student, entry.assignment, bank_submission(course, entry, work))
+        course.submit(entry.student, entry.assignment, submission(course, entry, work))
     course.autograde("*", "*")
     course.nbgrader("export")
     print(f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
@@ -128,3 +104,12 @@ def test_export_writes_the_expected_totals(graded):
     for entry in ENTRIES:
         row = by_key[(entry.assignment, entry.student)]
         assert float(row["score"]) == graded.result(entry.assignment, entry.student).score
+
+
+def test_feedback_shows_the_points_and_the_named_mistake(graded):
+    student, assignment = "wrong-grubler-clipped-at-zero", "1.1-degrees-of-freedom"
+    graded.nbgrader("generate_feedback", assignment, f"--student={student}", "--force")
+    (html,) = (graded.root / "feedback" / student / assignment).glob("*.html")
+    text = html.read_text(encoding="utf-8")
+    assert "clipped to 0" in text
+    assert "Score: 2.0 / 6.0" in text or "2.0 / 6.0" in text
