@@ -33,7 +33,7 @@ def _random():
     for _ in range(12):
         m = int(rng.choice([3, 6]))
         N = int(rng.integers(2, 12))
-        J = int(rng.integers(1, 15))
+        J = int(rng.integers(N - 1, 2 * N))  # from a serial chain to an overconstrained one
         freedoms = [int(f) for f in rng.integers(1, m, size=J)]
         cases.append(Case((m, N, freedoms), f"{'planar' if m == 3 else 'spatial'}, random"))
     return cases
