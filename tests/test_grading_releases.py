@@ -159,3 +159,17 @@ def test_releases_hold_no_solution_and_no_hidden_test(path):
             assert "raise NotImplementedError()" in cell.source
         if cell.cell_type == "code":
             assert cell.outputs == []
+
+
+def test_the_course_configuration():
+    from traitlets.config import PyFileConfigLoader
+
+    config = PyFileConfigLoader("nbgrader_config.py", path=str(ROOT)).load_config()
+    assert config.CourseDirectory.root == str(ROOT)
+    assert config.CourseDirectory.source_directory == "solutions"
+    assert config.CourseDirectory.release_directory == "exercises"
+    assert config.ExecutePreprocessor.kernel_name == "python3"
+    assert 0 < config.ExecutePreprocessor.timeout <= 60
+    ignored = (ROOT / ".gitignore").read_text().split()
+    for state in ("gradebook.db", "submitted/", "autograded/", "feedback/"):
+        assert state in ignored
