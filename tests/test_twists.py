@@ -85,10 +85,11 @@ def test_pure_translation_exp_and_log():
 def test_log_inverts_exp(axis, v, theta):
     x = np.concatenate([axis, v]) * theta
     got = ml.log_se3(ml.exp_se3(x))
+    atol = 1e-14 * max(1, np.abs(x).max())   # a few ulps of the largest entry
     if np.pi - theta < 1e-15:      # theta = pi: compare the transforms, both logs are right
-        np.testing.assert_allclose(ml.exp_se3(got), ml.exp_se3(x), atol=1e-14)
+        np.testing.assert_allclose(ml.exp_se3(got), ml.exp_se3(x), rtol=0, atol=atol)
     else:
-        np.testing.assert_allclose(got, x, rtol=0, atol=1e-14 * max(1, np.abs(x).max()))
+        np.testing.assert_allclose(got, x, rtol=0, atol=atol)
 
 
 @given(transforms)
