@@ -13,9 +13,10 @@ A check (see :class:`Exercise`) runs the student's function on the cases of one 
    applies, membership of SO(3) or SE(3);
 4. compares it with the reference.
 
-The first failing case raises :class:`CheckFailed` (an ``AssertionError``) whose message shows the
-input, the expected and the received value, and names the likely mistake when the received value
-matches one of the exercise's known wrong formulas. Nothing is printed to stderr.
+A part with a failing case raises :class:`CheckFailed` (an ``AssertionError``) whose message
+shows the input, the expected and the received value of the first failing case, and names the
+likely mistake when the received value matches one of the exercise's known wrong formulas (the
+one that explains the most failing cases of the part). Nothing is printed to stderr.
 """
 
 from __future__ import annotations
@@ -96,7 +97,6 @@ class Exercise:
     parts: dict[str, Callable[[], Sequence[Case]]]
     mistakes: Sequence[Mistake] = ()
     accept: Callable[[Case, Any, Any], bool] | None = None
-    points: dict[str, int] = field(default_factory=dict)
 
     @property
     def signature(self) -> str:
