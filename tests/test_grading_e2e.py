@@ -1,7 +1,8 @@
 """End to end: nbgrader's real command line grades the course in a scratch copy.
 
-One scratch course (tmp_path) gets every assignment generated from solutions/, then these
-submissions, all graded by ONE `nbgrader autograde` call on a real python3 kernel:
+Scratch courses (tmp_path) get every assignment generated from solutions/, then these
+submissions, graded by `nbgrader autograde "*"` on a real python3 kernel (the assignments are
+split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
@@ -19,6 +20,7 @@ from __future__ import annotations
 
 import csv
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -33,23 +35,48 @@ ASSIGNMENTS = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir(
 ENTRIES = entries()
 
 
+class Graded:
+    """The graded course, split by assignment over two scratch courses graded in parallel
+    (two nbgrader processes on two cores; each course has its own gradebook)."""
+
+    def __init__(self, courses: list[ScratchCourse], owner: dict[str, ScratchCourse]):
+        self.courses, self.owner = courses, owner
+
+    def result(self, assignment: str, student: str):
+        return self.owner[assignment].result(assignment, student)
+
+
+def _split(assignments: list[str]) -> list[list[str]]:
+    """Two groups of assignments with about as many notebooks to grade each."""
+    load = {a: 2 + sum(e.assignment == a for e in ENTRIES) for a in assignments}
+    groups: list[list[str]] = [[], []]
+    for a in sorted(assignments, key=lambda a: -load[a]):
+        min(groups, key=lambda g: sum(load[x] for x in g)).append(a)
+    return groups
+
+
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     started = time.perf_counter()
-    course = ScratchCourse(ROOT, tmp_path_factory.mktemp("course"))
-    course.generate("*")
     work = tmp_path_factory.mktemp("bank")
-    for a in ASSIGNMENTS:
-        name = course.notebook_name(a)
-        course.submit("solution", a, course.root / "solutions" / a / f"{name}.ipynb")
-        course.submit("release", a, course.root / "exercises" / a / f"{name}.ipynb")
-    for entry in ENTRIES:
-        course.submit(entry.student, entry.assignment, submission(course, entry, work))
-    course.autograde("*", "*")
-    course.nbgrader("export")
+    courses, owner = [], {}
+    for group in _split(ASSIGNMENTS):
+        course = ScratchCourse(ROOT, tmp_path_factory.mktemp("course"))
+        courses.append(course)
+        course.generate("*")
+        for a in group:
+            owner[a] = course
+            name = course.notebook_name(a)
+            course.submit("solution", a, course.root / "solutions" / a / f"{name}.ipynb")
+            course.submit("release", a, course.root / "exercises" / a / f"{name}.ipynb")
+        for entry in ENTRIES:
+            if entry.assignment in group:
+                course.submit(entry.student, entry.assignment, submission(course, entry, work))
+    with ThreadPoolExecutor(max_workers=len(courses)) as pool:
+        list(pool.map(lambda c: (c.autograde("*", "*"), c.nbgrader("export")), courses))
     print(f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
           f"{time.perf_counter() - started:.1f} s")
-    return course
+    return Graded(courses, owner)
 
 
 def test_solutions_score_full_marks(graded):
@@ -93,9 +120,12 @@ def test_partial_credit_between_zero_and_full(graded):
 
 
 def test_export_writes_the_expected_totals(graded):
-    with open(graded.root / "grades.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    by_key = {(row["assignment"], row["student_id"]): row for row in rows}
+    by_key = {}
+    for course in graded.courses:
+        with open(course.root / "grades.csv", newline="") as f:
+            for row in csv.DictReader(f):
+                if graded.owner[row["assignment"]] is course:
+                    by_key[(row["assignment"], row["student_id"])] = row
     for a in ASSIGNMENTS:
         full = graded.result(a, "solution").max_score
         assert float(by_key[(a, "solution")]["score"]) == full
@@ -108,8 +138,9 @@ def test_export_writes_the_expected_totals(graded):
 
 def test_feedback_shows_the_points_and_the_named_mistake(graded):
     student, assignment = "wrong-grubler-clipped-at-zero", "1.1-degrees-of-freedom"
-    graded.nbgrader("generate_feedback", assignment, f"--student={student}", "--force")
-    (html,) = (graded.root / "feedback" / student / assignment).glob("*.html")
+    course = graded.owner[assignment]
+    course.nbgrader("generate_feedback", assignment, f"--student={student}", "--force")
+    (html,) = (course.root / "feedback" / student / assignment).glob("*.html")
     text = html.read_text(encoding="utf-8")
     assert "clipped to 0" in text
     assert "Score: 2.0 / 6.0" in text or "2.0 / 6.0" in text
