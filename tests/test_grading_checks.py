@@ -131,7 +131,10 @@ def test_warnings_and_stderr_of_the_student_never_reach_stderr(capfd):
         np.float64(1.0) / np.float64(0.0)  # RuntimeWarning: divide by zero
         return RIGHT_RODRIGUES(w, t)
 
-    assert check_rodrigues(noisy, "edge") is None
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert check_rodrigues(noisy, "edge") is None
+    assert caught == []
     assert capfd.readouterr().err == ""
 
     def noisy_and_wrong(w, t):
@@ -176,3 +179,20 @@ def test_the_log_refuses_an_angle_beyond_pi():
 ])
 def test_grubler_mistakes_are_named(wrong, mistake):
     assert mistake in failure(check_grubler, wrong, "basic")
+
+
+def test_a_complex_result_is_judged_by_value_and_silently():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert check_rodrigues(lambda w, t: RIGHT_RODRIGUES(w, t) + 0j, "basic") is None
+        message = failure(check_rodrigues, lambda w, t: RIGHT_RODRIGUES(w, t) + 1e-3j)
+    assert "complex" in message
+    assert caught == []
+
+
+def test_a_ragged_result_is_explained_silently():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        message = failure(check_rodrigues, lambda w, t: [[1, 0, 0], [0, 1], [0]])
+    assert "Expected an array of numbers of shape (3, 3)" in message
+    assert caught == []

@@ -119,6 +119,13 @@ class Exercise:
             raise CheckFailed(
                 f"{self.name} must be a function {self.signature}; got {_short(student)}"
             )
+        with warnings.catch_warnings():
+            # The grader's own conversions of odd results (complex, ragged, ...) stay silent;
+            # the student's warnings are recorded separately by call_quietly.
+            warnings.simplefilter("ignore")
+            self._check(student, part)
+
+    def _check(self, student: Callable[..., Any], part: str) -> None:
         cases = self.cases(part)
         failures = []
         for index, case in enumerate(cases):
@@ -196,7 +203,13 @@ class Exercise:
                 return None, "Expected a finite number."
             return number, None
         try:
-            value = np.asarray(result, dtype=np.float64)
+            value = np.asarray(result)
+            if np.iscomplexobj(value):
+                if np.abs(value.imag).max(initial=0.0) > ATOL:
+                    return None, ("Your result is complex; the answer is real (np.real drops a "
+                                  "rounding-size imaginary part).")
+                value = value.real
+            value = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError):
             return None, (f"Expected an array of numbers of shape {out.shape}; received "
                           f"{_short(result)}.")
