@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -112,7 +113,7 @@ class ScratchCourse:
                               capture_output=True, text=True)
         if check and proc.returncode != 0:
             raise GradingError(f"nbgrader {' '.join(args)} failed ({proc.returncode}):\n"
-                               f"{proc.stderr[-3000:]}")
+                               f"{_explain(proc.stderr)}")
         return proc
 
     def generate(self, assignment: str = "*") -> None:
@@ -163,6 +164,17 @@ class ScratchCourse:
                 result.cells.append(CellResult(g.name, float(g.score or 0.0), float(g.max_score),
                                                messages.get(g.name, "")))
         return result
+
+
+def _explain(stderr: str) -> str:
+    """nbgrader's log, led by a plain explanation of the failures it words misleadingly."""
+    duplicated = sorted(set(re.findall(r"Cell with id '([^']+)' exists multiple times", stderr)))
+    if duplicated:
+        return (f"the notebook holds more than one copy of the graded cell(s) "
+                f"{', '.join(duplicated)}: delete the copies (nbgrader then wrongly blames an old "
+                "metadata format)")
+    errors = [line for line in stderr.splitlines() if "ERROR" in line or "Error" in line]
+    return "\n".join(errors[-10:]) if errors else stderr[-3000:]
 
 
 def _messages(nb) -> dict[str, str]:

@@ -86,3 +86,17 @@ def test_a_notebook_of_unknown_name_needs_the_assignment(tmp_path):
     path = with_solution(tmp_path, "pass\n", name="renamed.ipynb")
     proc = selfcheck(path)
     assert proc.returncode == 2 and "--assignment" in proc.stderr
+
+
+def test_a_duplicated_graded_cell_is_explained(tmp_path):
+    nb = nbformat.read(RELEASE, 4)
+    index = next(i for i, c in enumerate(nb.cells)
+                 if c.metadata.get("nbgrader", {}).get("grade_id") == "grubler-example")
+    copy = nbformat.from_dict(nb.cells[index])
+    copy.id = "a-copy"
+    nb.cells.insert(index + 1, copy)
+    path = tmp_path / RELEASE.name
+    nbformat.write(nb, path)
+    proc = selfcheck(path)
+    assert proc.returncode == 2
+    assert "more than one copy of the graded cell(s) grubler-example" in proc.stderr
