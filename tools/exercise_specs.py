@@ -448,6 +448,47 @@ def rolling_coin_pfaffian(q, r):
     edge_text="heading π, large rolling angles, tiny and big coins",
 )
 
+FOUR_BAR = Function(
+    name="four_bar_pfaffian",
+    params="theta, lengths",
+    instructions=r"""
+## Exercise: the four-bar's Pfaffian constraint
+
+Place joint 1 of a planar four-bar linkage at the origin, with the ground link (link 4) along
+the x-axis. Link $i$ has length $L_i$ and $\theta_i$ is the angle of joint $i$, link $i$
+relative to link $i - 1$ (link 0 is link 4), so link $i$ points at the absolute angle
+$\phi_i = \theta_1 + \dots + \theta_i$. The loop closes when
+
+$$g(\theta) = \begin{bmatrix} \sum_{i=1}^{4} L_i\cos\phi_i \\ \sum_{i=1}^{4} L_i\sin\phi_i \\
+\phi_4 - 2\pi \end{bmatrix} = 0 ,$$
+
+three holonomic constraints on four angles: a one-dimensional C-space. Differentiating,
+$A(\theta)\dot\theta = 0$ with $A = \partial g / \partial\theta$. Since $\theta_j$ turns link
+$j$ and every link after it ($\partial\phi_i/\partial\theta_j = 1$ for $i \ge j$):
+
+$$A_{1j} = -\sum_{i=j}^{4} L_i\sin\phi_i, \qquad A_{2j} = \sum_{i=j}^{4} L_i\cos\phi_i,
+\qquad A_{3j} = 1 .$$
+
+Write `four_bar_pfaffian(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4)$ and
+`lengths` $= (L_1, \dots, L_4)$ are numpy arrays of shape (4,); return $A(\theta)$, shape
+(3, 4). ($A$ is defined for every $\theta$, closed or not; `np.cumsum` gives the $\phi_i$.)
+""",
+    solution='''
+def four_bar_pfaffian(theta, lengths):
+    """The Pfaffian matrix A(theta) = dg/dtheta of the four-bar's loop closure."""
+    ### BEGIN SOLUTION
+    phi = np.cumsum(theta)
+    L = np.asarray(lengths, dtype=float)
+    A = np.ones((3, 4))
+    for j in range(4):
+        A[0, j] = -np.sum(L[j:] * np.sin(phi[j:]))
+        A[1, j] = np.sum(L[j:] * np.cos(phi[j:]))
+    return A
+    ### END SOLUTION
+''',
+    edge_text="θ = 0, a linkage folded flat, angles beyond 2π, very unequal links",
+)
+
 CONSTRAINTS = Assignment(
     name="1.3-constraints",
     notebook="constraints",
@@ -458,7 +499,7 @@ Holonomic constraints $g(\theta) = 0$ restrict the configuration and reduce the 
 C-space; differentiating them gives velocity constraints $A(\theta)\dot\theta = 0$ in Pfaffian
 form. Some Pfaffian constraints are not the derivative of any $g$: they are nonholonomic.
 """ + HOW,
-    functions=(ROLLING_COIN,),
+    functions=(FOUR_BAR, ROLLING_COIN),
 )
 
 # -- 1.4 --------------------------------------------------------------------------------------

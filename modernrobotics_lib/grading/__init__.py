@@ -20,8 +20,8 @@ from __future__ import annotations
 from typing import Callable
 
 from ._harness import CheckFailed, Exercise
-from .configuration import (CHART_IS_SINGULAR, PLANAR_2R_REACHABLE, ROLLING_COIN_PFAFFIAN,
-                            SPHERE_CHART)
+from .configuration import (CHART_IS_SINGULAR, FOUR_BAR_PFAFFIAN, PLANAR_2R_REACHABLE,
+                            ROLLING_COIN_PFAFFIAN, SPHERE_CHART)
 from .dof import GRUBLER
 from .motions import ADJOINT, CHANGE_WRENCH_FRAME, SCREW_AXIS, SE3_EXP, TRANSFORM_INVERSE
 from .rotations import IS_ROTATION, LOG_SO3, RODRIGUES, SKEW, SPATIAL_ANGULAR_VELOCITY
@@ -31,13 +31,13 @@ PARTS = ("example", "basic", "random", "edge")
 #: Every checked exercise by the name of the function the student writes, with its section.
 SECTIONS: dict[str, str] = {
     "grubler": "1.1", "sphere_chart": "1.2", "chart_is_singular": "1.2",
-    "rolling_coin_pfaffian": "1.3", "planar_2r_reachable": "1.4", "is_rotation": "1.5",
+    "four_bar_pfaffian": "1.3", "rolling_coin_pfaffian": "1.3", "planar_2r_reachable": "1.4", "is_rotation": "1.5",
     "skew": "1.6", "spatial_angular_velocity": "1.6", "rodrigues": "1.7", "log_so3": "1.7",
     "transform_inverse": "1.8", "se3_exp": "1.9", "change_wrench_frame": "1.9", "adjoint": "1.9",
     "screw_axis": "1.9",
 }
 EXERCISES: dict[str, Exercise] = {e.name: e for e in (
-    GRUBLER, SPHERE_CHART, CHART_IS_SINGULAR, ROLLING_COIN_PFAFFIAN, PLANAR_2R_REACHABLE,
+    GRUBLER, SPHERE_CHART, CHART_IS_SINGULAR, FOUR_BAR_PFAFFIAN, ROLLING_COIN_PFAFFIAN, PLANAR_2R_REACHABLE,
     IS_ROTATION, SKEW, SPATIAL_ANGULAR_VELOCITY, RODRIGUES, LOG_SO3, TRANSFORM_INVERSE, SE3_EXP,
     CHANGE_WRENCH_FRAME, ADJOINT, SCREW_AXIS)}
 
@@ -56,6 +56,7 @@ def _check_function(exercise: Exercise) -> Callable[..., None]:
 check_grubler = _check_function(GRUBLER)
 check_sphere_chart = _check_function(SPHERE_CHART)
 check_chart_is_singular = _check_function(CHART_IS_SINGULAR)
+check_four_bar_pfaffian = _check_function(FOUR_BAR_PFAFFIAN)
 check_rolling_coin_pfaffian = _check_function(ROLLING_COIN_PFAFFIAN)
 check_planar_2r_reachable = _check_function(PLANAR_2R_REACHABLE)
 check_is_rotation = _check_function(IS_ROTATION)

@@ -1,10 +1,11 @@
-"""Checks of sections 1.2-1.4: a chart of the sphere, the rolling coin's Pfaffian constraint,
-the planar 2R arm's workspace."""
+"""Checks of sections 1.2-1.4: a chart of the sphere, the four-bar's and the rolling coin's
+Pfaffian constraints, the planar 2R arm's workspace."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..constraints import four_bar_pfaffian as _four_bar_pfaffian
 from ..constraints import rolling_coin_pfaffian as _rolling_coin_pfaffian
 from ..topology import chart_is_singular as _chart_is_singular
 from ..topology import sphere_chart as _sphere_chart
@@ -247,5 +248,69 @@ PLANAR_2R_REACHABLE = Exercise(
                 "x^2 + y^2 with the squared radii",
                 lambda p, L1, L2: _reach(np.array([p[0] ** 2 + p[1] ** 2, 0.0]),
                                          abs(L1 - L2), L1 + L2)),
+    ],
+)
+
+
+# -- 1.3 the four-bar's Pfaffian constraint -----------------------------------------------------
+
+
+def _four_bar_example():
+    return [Case((np.full(4, np.pi / 2), np.ones(4)), "a unit square, every joint at π/2")]
+
+
+def _four_bar_basic():
+    return [
+        Case((np.array([np.pi / 3, 2 * np.pi / 3, np.pi / 3, 2 * np.pi / 3]), np.ones(4)),
+             "a rhombus"),
+        Case((np.array([0.5, 1.0, 1.5, 2 * np.pi - 3.0]), np.array([1.0, 2, 1.5, 2.5])),
+             "unequal links"),
+        Case((np.array([1.2, 0.9, 2.0, 0.4]), np.array([0.5, 1, 1, 1.2])), "an open chain "
+                                                                            "(A is defined for "
+                                                                            "any θ)"),
+    ]
+
+
+def _four_bar_random():
+    rng = np.random.default_rng(101)
+    return [Case((rng.uniform(-np.pi, np.pi, size=4), rng.uniform(0.2, 3, size=4)),
+                 "random angles and lengths") for _ in range(10)]
+
+
+def _four_bar_edge():
+    return [
+        Case((np.zeros(4), np.ones(4)), "θ = 0: the links folded along x"),
+        Case((np.array([np.pi, 0, np.pi, 0]), np.array([2.0, 1, 2, 1])), "folded flat"),
+        Case((np.array([7.0, -8.0, 13.0, 0.1]), np.array([1.0, 1, 1, 1])), "angles beyond 2π"),
+        Case((np.full(4, np.pi / 2), np.array([1e-3, 1e3, 1.0, 2.0])), "very unequal links"),
+    ]
+
+
+def _four_bar_variant(theta, lengths, *, tail=True, sign=-1.0, only_own=False):
+    theta, L = np.asarray(theta, dtype=float), np.asarray(lengths, dtype=float)
+    phi = np.cumsum(theta)
+    A = np.ones((3, 4))
+    for j in range(4):
+        links = [j] if only_own else (range(j, 4) if tail else range(0, j + 1))
+        A[0, j] = sign * sum(L[i] * np.sin(phi[i]) for i in links)
+        A[1, j] = sum(L[i] * np.cos(phi[i]) for i in links)
+    return A
+
+
+FOUR_BAR_PFAFFIAN = Exercise(
+    name="four_bar_pfaffian",
+    params=("theta", "lengths"),
+    reference=lambda theta, lengths: _four_bar_pfaffian(theta, lengths),
+    output=array(3, 4),
+    parts={"example": _four_bar_example, "basic": _four_bar_basic,
+           "random": _four_bar_random, "edge": _four_bar_edge},
+    mistakes=[
+        Mistake("the sums run over i <= j: θ_j turns link j and every link after it, so "
+                "A_1j = -Σ_{i >= j} L_i sin φ_i",
+                lambda t, L: _four_bar_variant(t, L, tail=False)),
+        Mistake("only link j's own term: θ_j moves links j, j + 1, ..., 4, so sum over i >= j",
+                lambda t, L: _four_bar_variant(t, L, only_own=True)),
+        Mistake("the sign of the first row: ∂(L cos φ)/∂θ = -L sin φ",
+                lambda t, L: _four_bar_variant(t, L, sign=1.0)),
     ],
 )

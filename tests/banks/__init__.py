@@ -5,7 +5,8 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass
 
-MODULES = ("grubler", "sphere_chart", "chart_is_singular", "rolling_coin_pfaffian",
+MODULES = ("grubler", "sphere_chart", "chart_is_singular", "four_bar_pfaffian",
+           "rolling_coin_pfaffian",
            "planar_2r_reachable", "is_rotation", "skew", "spatial_angular_velocity", "rodrigues",
            "log_so3", "transform_inverse", "se3_exp", "change_wrench_frame", "adjoint", "screw_axis")
 
