@@ -9,11 +9,11 @@ import pytest
 
 matplotlib.use("Agg")  # in this test module only: no display needed
 
-import matplotlib.colors as mcolors  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.colors as mcolors
+import matplotlib.pyplot as plt
 
-from modernrobotics_lib import constraints, plotting, rodrigues, screw_exp  # noqa: E402
-from modernrobotics_lib.plotting import AXIS_COLORS  # noqa: E402
+from modernrobotics_lib import constraints, plotting, rodrigues, screw_exp
+from modernrobotics_lib.plotting import AXIS_COLORS
 
 T_CAR = [[-1, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]
 OMEGA = [0, np.sqrt(3) / 2, 0.5]
@@ -124,7 +124,7 @@ def test_plot_2r_workspace_annulus_and_arm():
     assert result.data["r_max"] == pytest.approx(1.6)
     np.testing.assert_allclose(result.data["tip"], [1.6, 0])
     ax = result.figure.axes[0]
-    wedge = [p for p in ax.patches if type(p).__name__ == "Wedge"][0]
+    wedge = next(p for p in ax.patches if type(p).__name__ == "Wedge")
     assert wedge.get_hatch() == "//"  # the workspace is shown by hatching, not colour alone
     assert "0.4 <= ||p|| <= 1.6" in result.text
     for label in ("joint 1", "joint 2", "tip"):
