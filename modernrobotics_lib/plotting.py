@@ -547,12 +547,10 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
 
 def _four_bar_branches(lengths, crank):
     """Closed configurations of the four-bar on both branches (1, -1) at the crank angles
-    ``crank`` that can be assembled (|L2 - L3| <= d <= L2 + L3), and the share of those angles."""
-    from .constraints import four_bar_configuration
+    ``crank`` that can be assembled, and the share of those angles."""
+    from .constraints import four_bar_can_close, four_bar_configuration
 
-    L1, L2, L3, L4 = lengths
-    d = np.sqrt(L1 ** 2 + L4 ** 2 + 2 * L1 * L4 * np.cos(crank))
-    ok = (d <= L2 + L3 - 1e-12) & (d >= abs(L2 - L3) + 1e-12)
+    ok = np.atleast_1d(four_bar_can_close(crank, lengths))
     return {b: four_bar_configuration(crank[ok], lengths, branch=b) for b in (1, -1)}, ok.mean()
 
 
