@@ -96,6 +96,18 @@ def as_angles(x: Any, name: str) -> np.ndarray:
     return a
 
 
+def as_pitch(x: Any, name: str) -> np.ndarray:
+    """Return ``x`` as a float array of screw pitches: finite, or +-inf for a pure translation."""
+    try:
+        pitch = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        pitch = np.array(np.nan)
+    if np.isnan(pitch).any():
+        raise ValueError(f"{name} must be a real number (np.inf for a pure translation); "
+                         f"got {_received(x)}")
+    return pitch
+
+
 def as_positive(x: Any, name: str) -> float:
     """Return ``x`` as a finite float > 0."""
     value = as_scalar(x, name)

@@ -31,6 +31,7 @@ from ._validation import (
     as_angles,
     as_array,
     as_nonzero_vector,
+    as_pitch,
     as_screw_axis,
     as_se3_matrix,
     as_transform,
@@ -176,22 +177,12 @@ def screw_axis(q: ArrayLike, s_hat: ArrayLike, h: ArrayLike) -> np.ndarray:
     """
     q = as_array(q, "q", (3,))
     s = as_unit_vector(s_hat, "s_hat")
-    pitch = _as_pitch(h)
+    pitch = as_pitch(h, "h")
     infinite = np.isinf(pitch)[..., None]
     finite_h = np.where(infinite[..., 0], 0.0, pitch)[..., None]
     v = cross3(q, s) + finite_h * s
     w, v = np.broadcast_arrays(s, v)
     return np.concatenate([np.where(infinite, 0.0, w), np.where(infinite, s, v)], axis=-1)
-
-
-def _as_pitch(h: ArrayLike) -> np.ndarray:
-    try:
-        pitch = np.asarray(h, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"h must be a real number (np.inf for a pure translation); got {h!r}") from None
-    if np.isnan(pitch).any():
-        raise ValueError("h must be a real number (np.inf for a pure translation); got nan")
-    return pitch
 
 
 def exp_se3(S_theta: ArrayLike) -> np.ndarray:
