@@ -23,9 +23,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
-from banks import entries, submission  # noqa: E402
+from banks import entries, submission
 
-from modernrobotics_lib.selfcheck import ScratchCourse  # noqa: E402
+from modernrobotics_lib.selfcheck import ScratchCourse
 
 
 def timed(fn, *args) -> float:

@@ -66,8 +66,8 @@ class NotebookResult:
 
     def report(self) -> str:
         width = max([len(c.grade_id) for c in self.cells] + [10])
-        lines = [f"{self.assignment}/{self.notebook}.ipynb: {_num(self.score)} / "
-                 f"{_num(self.max_score)} points"]
+        lines = [(f"{self.assignment}/{self.notebook}.ipynb: {_num(self.score)} / "
+                  f"{_num(self.max_score)} points")]
         for c in self.cells:
             lines.append(f"  {c.grade_id:<{width}}  {_num(c.score)} / {_num(c.max_score)}")
             if c.message:
@@ -108,9 +108,12 @@ class ScratchCourse:
         env = dict(os.environ)
         # nbgrader calls `alembic` by name when it creates a gradebook: it must be on PATH.
         env["PATH"] = bindir + os.pathsep + env.get("PATH", "")
-        env.pop("JUPYTER_CONFIG_DIR", None)
-        proc = subprocess.run([os.path.join(bindir, "nbgrader"), *args], cwd=self.root, env=env,
-                              capture_output=True, text=True)
+        # Pin the course and its gradebook to the scratch directory, whatever a user-wide
+        # nbgrader configuration says: an instructor's gradebook is never touched.
+        pinned = [f"--CourseDirectory.root={self.root}",
+                  f"--CourseDirectory.db_url=sqlite:///{self.root / 'gradebook.db'}"]
+        proc = subprocess.run([os.path.join(bindir, "nbgrader"), *args, *pinned], cwd=self.root,
+                              env=env, capture_output=True, text=True, check=False)
         if check and proc.returncode != 0:
             raise GradingError(f"nbgrader {' '.join(args)} failed ({proc.returncode}):\n"
                                f"{_explain(proc.stderr)}")
@@ -213,7 +216,7 @@ def selfcheck(notebook: Path, assignment: str | None = None,
         raise GradingError(f"no such notebook: {notebook}")
     try:
         nbformat.read(notebook, as_version=4)
-    except Exception as exc:
+    except (OSError, ValueError) as exc:  # nbformat's NotJSONError is a ValueError
         raise GradingError(f"{notebook} is not a readable notebook: {exc}") from None
     root = Path(course_root).resolve() if course_root else find_course_root(Path.cwd())
     assignment = assignment or identify(root, notebook)

@@ -7,8 +7,8 @@ every correct entry passes every part; nothing reaches stderr.
 
 import numpy as np
 import pytest
-
 from banks import entries
+
 from modernrobotics_lib.grading import EXERCISES, PARTS, CheckFailed
 
 POINTS = {"example": 1, "basic": 1, "random": 2, "edge": 2}
@@ -17,7 +17,7 @@ ENTRIES = entries()
 
 def load(entry):
     namespace = {"np": np}
-    exec(compile(entry.source, f"<bank {entry.student}>", "exec"), namespace)
+    exec(compile(entry.source, f"<bank {entry.student}>", "exec"), namespace)  # noqa: S102 - the bank is our own code
     return namespace[entry.function]
 
 

@@ -9,9 +9,15 @@ import warnings
 import numpy as np
 import pytest
 
-import modernrobotics_lib.grading as grading
-from modernrobotics_lib.grading import EXERCISES, PARTS, CheckFailed, check_grubler
-from modernrobotics_lib.grading import check_rodrigues, check_se3_exp
+from modernrobotics_lib import grading
+from modernrobotics_lib.grading import (
+    EXERCISES,
+    PARTS,
+    CheckFailed,
+    check_grubler,
+    check_rodrigues,
+    check_se3_exp,
+)
 
 RIGHT_RODRIGUES = grading.EXERCISES["rodrigues"].reference
 
@@ -196,3 +202,10 @@ def test_a_ragged_result_is_explained_silently():
         message = failure(check_rodrigues, lambda w, t: [[1, 0, 0], [0, 1], [0]])
     assert "Expected an array of numbers of shape (3, 3)" in message
     assert caught == []
+
+
+def test_every_exercise_has_an_exported_check():
+    names = {f"check_{name}" for name in EXERCISES}
+    assert names <= set(grading.__all__)
+    assert set(grading.__all__) - names == {"CheckFailed", "EXERCISES", "PARTS", "SECTIONS"}
+    assert set(grading.SECTIONS) == set(EXERCISES)

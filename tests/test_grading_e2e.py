@@ -24,8 +24,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
-
 from banks import entries, submission
+
 from modernrobotics_lib.selfcheck import ScratchCourse
 
 pytestmark = pytest.mark.slow

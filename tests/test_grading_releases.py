@@ -49,7 +49,7 @@ def test_no_other_files_in_the_assignment_folders():
 
 def test_sources_match_their_specs():
     proc = subprocess.run([sys.executable, str(ROOT / "tools" / "build_exercises.py"),
-                           "--check"], capture_output=True, text=True)
+                           "--check"], capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stderr
 
 

@@ -19,7 +19,7 @@ INSTRUCTOR_STATE = ("gradebook.db", "submitted", "autograded", "feedback")
 
 def selfcheck(*args, cwd=ROOT):
     return subprocess.run([sys.executable, "-m", "modernrobotics_lib.selfcheck", *map(str, args)],
-                          cwd=cwd, capture_output=True, text=True)
+                          cwd=cwd, capture_output=True, text=True, check=False)
 
 
 def with_solution(tmp_path: Path, body: str, name="degrees_of_freedom.ipynb") -> Path:

@@ -19,7 +19,7 @@ from pathlib import Path
 import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from exercise_specs import ASSIGNMENTS, Assignment, Function  # noqa: E402
+from exercise_specs import ASSIGNMENTS, Assignment, Function
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"

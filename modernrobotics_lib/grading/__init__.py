@@ -17,13 +17,24 @@ imports this package.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from ._harness import CheckFailed, Exercise
-from .configuration import (CHART_IS_SINGULAR, FOUR_BAR_PFAFFIAN, PLANAR_2R_REACHABLE,
-                            ROLLING_COIN_PFAFFIAN, SPHERE_CHART)
+from .configuration import (
+    CHART_IS_SINGULAR,
+    FOUR_BAR_PFAFFIAN,
+    PLANAR_2R_REACHABLE,
+    ROLLING_COIN_PFAFFIAN,
+    SPHERE_CHART,
+)
 from .dof import GRUBLER
-from .motions import ADJOINT, CHANGE_WRENCH_FRAME, SCREW_AXIS, SE3_EXP, TRANSFORM_INVERSE
+from .motions import (
+    ADJOINT,
+    CHANGE_WRENCH_FRAME,
+    SCREW_AXIS,
+    SE3_EXP,
+    TRANSFORM_INVERSE,
+)
 from .rotations import IS_ROTATION, LOG_SO3, RODRIGUES, SKEW, SPATIAL_ANGULAR_VELOCITY
 
 PARTS = ("example", "basic", "random", "edge")
@@ -70,5 +81,25 @@ check_change_wrench_frame = _check_function(CHANGE_WRENCH_FRAME)
 check_adjoint = _check_function(ADJOINT)
 check_screw_axis = _check_function(SCREW_AXIS)
 
-__all__ = ["CheckFailed", "EXERCISES", "PARTS", "SECTIONS",
-           *(f"check_{name}" for name in EXERCISES)]
+__all__ = [
+    "EXERCISES",
+    "PARTS",
+    "SECTIONS",
+    "CheckFailed",
+    "check_adjoint",
+    "check_change_wrench_frame",
+    "check_chart_is_singular",
+    "check_four_bar_pfaffian",
+    "check_grubler",
+    "check_is_rotation",
+    "check_log_so3",
+    "check_planar_2r_reachable",
+    "check_rodrigues",
+    "check_rolling_coin_pfaffian",
+    "check_screw_axis",
+    "check_se3_exp",
+    "check_skew",
+    "check_spatial_angular_velocity",
+    "check_sphere_chart",
+    "check_transform_inverse",
+]

@@ -26,9 +26,10 @@ import copy
 import io
 import math
 import warnings
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from numbers import Integral, Real
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -137,9 +138,9 @@ class Exercise:
             print(f"{self.name}: all {len(cases)} {part} cases passed")
             return
         index, case, expected, failure = failures[0]
-        lines = [f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
-                 f"case {index + 1}{' (' + case.note + ')' if case.note else ''}:",
-                 failure.text]
+        note = f" ({case.note})" if case.note else ""
+        lines = [(f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
+                  f"case {index + 1}{note}:"), failure.text]
         # Of the known mistakes that give the received value on the case shown, name the one
         # that explains the most failing cases of the part (ties: the one listed first).
         best, best_count = None, 0
@@ -157,7 +158,7 @@ class Exercise:
 
     # -- one case -------------------------------------------------------------------------------
 
-    def _failure(self, student: Callable, case: Case, expected: Any) -> "Failure | None":
+    def _failure(self, student: Callable, case: Case, expected: Any) -> Failure | None:
         """None if the student's result on ``case`` is right, else what is wrong."""
         inputs = self._format_inputs(case)
         run = call_quietly(student, case.args, self.params)
@@ -297,7 +298,7 @@ def call_quietly(func: Callable, args: tuple, names: Sequence[str] | None = None
         with np.errstate(all="warn"):
             try:
                 run.result = func(*mine)
-            except Exception as exc:  # the student's code may raise anything
+            except Exception as exc:  # noqa: BLE001 - the student's code may raise anything
                 run.error = exc
     labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(args))]
     run.modified = [label for label, a, b in zip(labels, mine, pristine) if not _identical(a, b)]
@@ -324,7 +325,7 @@ def _identical(a: Any, b: Any) -> bool:
             _identical(x, y) for x, y in zip(a, b))
     try:
         return bool(a == b)
-    except Exception:
+    except (TypeError, ValueError):  # e.g. an object whose == gives no truth value
         return False
 
 

@@ -291,7 +291,7 @@ def _four_bar_variant(theta, lengths, *, tail=True, sign=-1.0, only_own=False):
     phi = np.cumsum(theta)
     A = np.ones((3, 4))
     for j in range(4):
-        links = [j] if only_own else (range(j, 4) if tail else range(0, j + 1))
+        links = [j] if only_own else (range(j, 4) if tail else range(j + 1))
         A[0, j] = sign * sum(L[i] * np.sin(phi[i]) for i in links)
         A[1, j] = sum(L[i] * np.cos(phi[i]) for i in links)
     return A
