@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab test bench exercises clean
+.PHONY: lab test bench bench-grading check exercises clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,20 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
+
+bench-grading: $(STAMP)
+	$(BIN)/python benchmarks/bench_grading.py
+
+# Self-check for self-study: grade your copy of an exercise against the hidden tests.
+check: $(STAMP)
+	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
+	$(BIN)/python -m modernrobotics_lib.selfcheck $(NB)
+
+# Instructors: rebuild the source notebooks, then let nbgrader regenerate the releases.
+# nbgrader runs alembic by name, so the venv's bin must be on PATH.
+exercises: $(STAMP)
+	$(BIN)/python tools/build_exercises.py
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/nbgrader generate_assignment "*" --force
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis
