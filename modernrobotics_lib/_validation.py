@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ._elementwise import absolute_max, components, cross, dot, matrix_entries, sqrt
+from ._elementwise import absolute_max, blocks, components, cross, dot, matrix_entries, sqrt
 
 #: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
 #: the largest absolute element error accepted, e.g. of R^T R - I.
@@ -190,16 +190,40 @@ def check_rotation(r: list, name: str, tol: float) -> None:
         )
 
 
+def check_blockwise(check, a: np.ndarray, item_ndim: int) -> None:
+    """Run ``check`` on the stack ``a`` block by block (fast: the blocks stay in cache); when a
+    block fails, run it on the whole stack, so that the message names the worst item's index."""
+    parts = blocks(a, item_ndim) if a.ndim > item_ndim else [a]
+    if len(parts) == 1:
+        check(a)
+    elif not all(_passes(check, part) for part in parts):
+        check(a)  # fails again, naming the worst item of the whole stack
+
+
+def _passes(check, part: np.ndarray) -> bool:
+    try:
+        check(part)
+    except ValueError:
+        return False
+    return True
+
+
 def as_rotation(R: Any, name: str = "R", tol: float = TOLERANCE) -> np.ndarray:
     """Return ``R`` as a (..., 3, 3) float array of rotation matrices, or raise."""
     a = as_array(R, name, (3, 3))
-    check_rotation(matrix_entries(a), name, tol)
+    check_blockwise(lambda part: check_rotation(matrix_entries(part), name, tol), a, 2)
     return a
 
 
 def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
     """Return ``T`` as a (..., 4, 4) float array of matrices in SE(3), or raise."""
     a = as_array(T, name, (4, 4))
+    check_blockwise(lambda part: check_transform(part, name, tol), a, 2)
+    return a
+
+
+def check_transform(a: np.ndarray, name: str, tol: float) -> None:
+    """Raise unless every matrix of the (..., 4, 4) float stack ``a`` is in SE(3) within ``tol``."""
     r = matrix_entries(a)
     errors = absolute_max([r[12], r[13], r[14], r[15] - 1.0])
     if _any_above(errors, tol):
@@ -210,7 +234,6 @@ def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
             f"got {row}{_where(index)}"
         )
     check_rotation(r[0:3] + r[4:7] + r[8:11], f"the rotation part of {name}", tol)
-    return a
 
 
 def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> np.ndarray:

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike
 from ._elementwise import (
     arctan2,
     assemble,
+    blockwise,
     components,
     cos,
     dot,
@@ -69,6 +70,10 @@ def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
 
 
 def _exp_so3(w: np.ndarray) -> np.ndarray:
+    return blockwise(_exp_so3_block, w, 1, (3, 3))
+
+
+def _exp_so3_block(w: np.ndarray) -> np.ndarray:
     return assemble(rotation_entries(components(w)), w.shape[:-1], (3, 3))
 
 
@@ -165,6 +170,10 @@ def log_so3(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
 
 def _log_so3(R: np.ndarray) -> np.ndarray:
+    return blockwise(_log_so3_block, R, 2, (3,))
+
+
+def _log_so3_block(R: np.ndarray) -> np.ndarray:
     return stack([log_entries(matrix_entries(R))], R.shape[:-2])
 
 

@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 
 from ._elementwise import (
     assemble,
+    blockwise,
     components,
     cos,
     cross,
@@ -230,6 +231,10 @@ def exp_se3(S_theta: ArrayLike) -> np.ndarray:
 
 
 def _exp_se3(x: np.ndarray) -> np.ndarray:
+    return blockwise(_exp_se3_block, x, 1, (4, 4))
+
+
+def _exp_se3_block(x: np.ndarray) -> np.ndarray:
     c = components(x)
     w, u = c[0:3], c[3:6]
     t2 = dot(w, w)
@@ -306,7 +311,10 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     >>> np.round(log_se3([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]), 6)
     array([1.570796, 0.      , 0.      , 0.      , 2.356194, 2.356194])
     """
-    a = as_transform(T, "T", tol)
+    return blockwise(_log_se3_block, as_transform(T, "T", tol), 2, (6,))
+
+
+def _log_se3_block(a: np.ndarray) -> np.ndarray:
     r = matrix_entries(a)
     w = log_entries(r[0:3] + r[4:7] + r[8:11])
     p = (r[3], r[7], r[11])

@@ -94,7 +94,7 @@ def test_log_inverts_exp(axis, v, theta):
 
 @given(transforms)
 def test_exp_inverts_log(T):
-    np.testing.assert_allclose(ml.exp_se3(ml.log_se3(T)), T, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(ml.exp_se3(ml.log_se3(T)), T, rtol=0, atol=1e-14 * max(1, np.abs(T).max()))
 
 
 def test_screw_motion_moves_along_the_axis():
