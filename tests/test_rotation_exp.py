@@ -123,3 +123,16 @@ def test_inputs_are_not_modified():
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_batches_larger_than_a_block_match_single_calls():
+    from modernrobotics_lib._elementwise import BLOCK
+
+    rng = np.random.default_rng(8)
+    w = rng.normal(size=(BLOCK * 2 + 5, 3))
+    w[::7] *= np.pi / np.linalg.norm(w[::7], axis=1, keepdims=True)   # some at theta = pi exactly
+    R = ml.exp_so3(w)
+    logs = ml.log_so3(R)
+    for i in (0, 7, BLOCK - 1, BLOCK, BLOCK * 2 + 4):
+        np.testing.assert_array_equal(R[i], ml.exp_so3(w[i]))
+        np.testing.assert_array_equal(logs[i], ml.log_so3(R[i]))

@@ -147,3 +147,15 @@ def test_inputs_are_not_modified():
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_batches_larger_than_a_block_match_single_calls():
+    from modernrobotics_lib._elementwise import BLOCK
+
+    x = np.random.default_rng(9).normal(size=(3, BLOCK // 2 + 1, 6))
+    T = ml.exp_se3(x)
+    logs = ml.log_se3(T)
+    assert T.shape == (3, BLOCK // 2 + 1, 4, 4) and logs.shape == x.shape
+    for i, j in ((0, 0), (1, BLOCK // 2), (2, 17)):
+        np.testing.assert_array_equal(T[i, j], ml.exp_se3(x[i, j]))
+        np.testing.assert_array_equal(logs[i, j], ml.log_se3(T[i, j]))
