@@ -57,7 +57,10 @@ def blockwise(fn, a: np.ndarray, item_ndim: int, out_item: tuple[int, ...]) -> n
     batch = a.shape[:a.ndim - item_ndim]
     if math.prod(batch) <= BLOCK:
         return fn(a)
-    return np.concatenate([fn(b) for b in blocks(a, item_ndim)]).reshape(batch + out_item)
+    out = np.empty((math.prod(batch),) + out_item)
+    for start, block in zip(range(0, len(out), BLOCK), blocks(a, item_ndim), strict=True):
+        out[start:start + BLOCK] = fn(block)  # written at once, while the block is still in cache
+    return out.reshape(batch + out_item)
 
 
 def components(a: np.ndarray) -> np.ndarray:
