@@ -37,7 +37,7 @@ def arctan2(y, x):
 def absolute_max(values: list):
     """The largest |v| over a list of scalars, or element-wise over a list of arrays."""
     if _scalar(values[0]):
-        return max(abs(v) for v in values)
+        return max(map(abs, values))
     return np.maximum.reduce([np.abs(v) for v in values])
 
 

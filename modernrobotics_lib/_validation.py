@@ -154,9 +154,10 @@ def orthogonality_error(R: np.ndarray) -> np.ndarray:
 
 def _orthogonality_error(r: list):
     """max |R^T R - I| from the row-major entries of 3x3 matrices: 6 column dot products."""
-    c0, c1, c2 = (r[0], r[3], r[6]), (r[1], r[4], r[7]), (r[2], r[5], r[8])
-    return absolute_max([dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0,
-                         dot(c0, c1), dot(c0, c2), dot(c1, c2)])
+    a, b, c, d, e, f, g, h, i = r   # columns (a, d, g), (b, e, h), (c, f, i)
+    return absolute_max([a * a + d * d + g * g - 1.0, b * b + e * e + h * h - 1.0,
+                         c * c + f * f + i * i - 1.0, a * b + d * e + g * h,
+                         a * c + d * f + g * i, b * c + e * f + h * i])
 
 
 def determinant3(R: np.ndarray) -> np.ndarray:
