@@ -13,7 +13,15 @@ from typing import Any
 
 import numpy as np
 
-from ._elementwise import absolute_max, blocks, components, cross, dot, matrix_entries, sqrt
+from ._elementwise import (
+    absolute_max,
+    blocks,
+    components,
+    cross,
+    dot,
+    matrix_entries,
+    sqrt,
+)
 
 #: Default tolerance of the membership checks (SO(3), SE(3), unit vectors, so(3), se(3)):
 #: the largest absolute element error accepted, e.g. of R^T R - I.
@@ -147,9 +155,29 @@ def _worst(err: np.ndarray) -> tuple[float, tuple[int, ...]]:
     return float(err[index]), tuple(int(i) for i in index)
 
 
-def orthogonality_error(R: np.ndarray) -> np.ndarray:
-    """max |R^T R - I| per matrix of a (..., 3, 3) stack."""
-    return np.asarray(_orthogonality_error(matrix_entries(R)))
+def in_so3(R: np.ndarray, tol: float) -> np.ndarray:
+    """Per matrix of a float (..., 3, 3) stack: R^T R = I within ``tol`` and det R > 0."""
+    return np.asarray(_in_so3(matrix_entries(R), tol))
+
+
+def in_se3(T: np.ndarray, tol: float) -> np.ndarray:
+    """Per matrix of a float (..., 4, 4) stack: last row (0, 0, 0, 1) and rotation part in SO(3)."""
+    r = matrix_entries(T)
+    return np.asarray((_last_row_error(r) <= tol) & _in_so3(rotation_block(r), tol))
+
+
+def _in_so3(r: list, tol: float):
+    return (_orthogonality_error(r) <= tol) & (_determinant3(r) > 0)
+
+
+def rotation_block(r: list) -> list:
+    """The entries of the 3x3 block of 4x4 matrices, from their 16 row-major entries."""
+    return r[0:3] + r[4:7] + r[8:11]
+
+
+def _last_row_error(r: list):
+    """max |last row - (0, 0, 0, 1)| from the 16 row-major entries of 4x4 matrices."""
+    return absolute_max([r[12], r[13], r[14], r[15] - 1.0])
 
 
 def _orthogonality_error(r: list):
@@ -226,7 +254,7 @@ def as_transform(T: Any, name: str = "T", tol: float = TOLERANCE) -> np.ndarray:
 def check_transform(a: np.ndarray, name: str, tol: float) -> None:
     """Raise unless every matrix of the (..., 4, 4) float stack ``a`` is in SE(3) within ``tol``."""
     r = matrix_entries(a)
-    errors = absolute_max([r[12], r[13], r[14], r[15] - 1.0])
+    errors = _last_row_error(r)
     if _any_above(errors, tol):
         index = _worst(np.asarray(errors))[1]
         row = np.round(a[index][3], 6).tolist()
@@ -234,7 +262,7 @@ def check_transform(a: np.ndarray, name: str, tol: float) -> None:
             f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
             f"got {row}{_where(index)}"
         )
-    check_rotation(r[0:3] + r[4:7] + r[8:11], f"the rotation part of {name}", tol)
+    check_rotation(rotation_block(r), f"the rotation part of {name}", tol)
 
 
 def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> np.ndarray:
@@ -308,5 +336,5 @@ def as_se3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
             f"{name} must be in se(3): its last row must be [0, 0, 0, 0]; "
             f"got {np.round(a[index][3], 6).tolist()}{_where(index)}"
         )
-    check_skew(r[0:3] + r[4:7] + r[8:11], f"the rotation part of {name}", tol)
+    check_skew(rotation_block(r), f"the rotation part of {name}", tol)
     return a

@@ -16,7 +16,7 @@ from ._validation import (
     as_rotation,
     as_transform,
     determinant3,
-    orthogonality_error,
+    in_se3,
 )
 from .so3 import project_to_so3
 
@@ -157,10 +157,7 @@ def is_transform(T: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:
     >>> is_transform(np.eye(4))
     True
     """
-    a = as_array(T, "T", (4, 4))
-    R = a[..., :3, :3]
-    row_ok = np.abs(a[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1) <= tol
-    ok = row_ok & (orthogonality_error(R) <= tol) & (determinant3(R) > 0)
+    ok = in_se3(as_array(T, "T", (4, 4)), tol)
     return bool(ok) if ok.ndim == 0 else ok
 
 

@@ -17,7 +17,7 @@ from ._validation import (
     as_rotation,
     as_so3_matrix,
     determinant3,
-    orthogonality_error,
+    in_so3,
 )
 
 
@@ -148,8 +148,7 @@ def is_rotation(R: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:
     >>> is_rotation(-np.eye(3))
     False
     """
-    a = as_array(R, "R", (3, 3))
-    ok = (orthogonality_error(a) <= tol) & (determinant3(a) > 0)
+    ok = in_so3(as_array(R, "R", (3, 3)), tol)
     return bool(ok) if ok.ndim == 0 else ok
 
 

@@ -37,6 +37,7 @@ from ._validation import (
     as_se3_matrix,
     as_transform,
     as_unit_vector,
+    rotation_block,
 )
 from .rotation_exp import log_entries, rotation_entries
 from .se3 import _transform_inverse
@@ -316,7 +317,7 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
 def _log_se3_block(a: np.ndarray) -> np.ndarray:
     r = matrix_entries(a)
-    w = log_entries(r[0:3] + r[4:7] + r[8:11])
+    w = log_entries(rotation_block(r))
     p = (r[3], r[7], r[11])
     t2 = dot(w, w)
     half = 0.5 * sqrt(t2)
