@@ -33,7 +33,7 @@ bench-grading: $(STAMP)
 # Self-check for self-study: grade your copy of an exercise against the hidden tests.
 check: $(STAMP)
 	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
-	$(BIN)/python -m modernrobotics_lib.selfcheck $(NB)
+	$(BIN)/python -m course_tools.selfcheck $(NB)
 
 # Instructors: rebuild the source notebooks, then let nbgrader regenerate the releases.
 # nbgrader runs alembic by name, so the venv's bin must be on PATH.

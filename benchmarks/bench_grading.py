@@ -25,7 +25,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from banks import entries, submission
 
-from modernrobotics_lib.selfcheck import ScratchCourse
+from course_tools.selfcheck import ScratchCourse
 
 
 def timed(fn, *args) -> float:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from banks import entries
 
-from modernrobotics_lib.grading import EXERCISES, PARTS, CheckFailed
+from course_tools.grading import EXERCISES, PARTS, CheckFailed
 
 POINTS = {"example": 1, "basic": 1, "random": 2, "edge": 2}
 ENTRIES = entries()

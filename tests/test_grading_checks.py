@@ -9,8 +9,8 @@ import warnings
 import numpy as np
 import pytest
 
-from modernrobotics_lib import grading
-from modernrobotics_lib.grading import (
+from course_tools import grading
+from course_tools.grading import (
     EXERCISES,
     PARTS,
     CheckFailed,
@@ -76,7 +76,7 @@ def test_a_wrong_shape_is_explained():
 
 
 def test_a_column_vector_gets_a_hint():
-    from modernrobotics_lib.grading.motions import CHANGE_WRENCH_FRAME
+    from course_tools.grading.motions import CHANGE_WRENCH_FRAME
     message = failure(grading.check_change_wrench_frame,
                       lambda T, F: CHANGE_WRENCH_FRAME.reference(T, F).reshape(6, 1))
     assert "column or row vector" in message

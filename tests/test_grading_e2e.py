@@ -26,7 +26,7 @@ from pathlib import Path
 import pytest
 from banks import entries, submission
 
-from modernrobotics_lib.selfcheck import ScratchCourse
+from course_tools.selfcheck import ScratchCourse
 
 pytestmark = pytest.mark.slow
 

@@ -13,8 +13,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from modernrobotics_lib.grading import EXERCISES, PARTS
-from modernrobotics_lib.selfcheck import ScratchCourse
+from course_tools.grading import EXERCISES, PARTS
+from course_tools.selfcheck import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCES = sorted((ROOT / "solutions").glob("*/*.ipynb"))

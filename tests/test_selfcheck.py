@@ -18,7 +18,7 @@ INSTRUCTOR_STATE = ("gradebook.db", "submitted", "autograded", "feedback")
 
 
 def selfcheck(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "modernrobotics_lib.selfcheck", *map(str, args)],
+    return subprocess.run([sys.executable, "-m", "course_tools.selfcheck", *map(str, args)],
                           cwd=cwd, capture_output=True, text=True, check=False)
 
 

@@ -50,7 +50,7 @@ def function_cells(f: Function) -> list:
         _cell("code", f.solution, f"{name}-solution",
               _meta(f"{name}-solution", grade=False, solution=True, locked=False)),
         _cell("markdown", _testing_text(f), f"{name}-testing"),
-        _cell("code", f"from modernrobotics_lib.grading import {f.check}\n\n"
+        _cell("code", f"from course_tools.grading import {f.check}\n\n"
               f"{f.check}({name}, \"example\")", f"{name}-example",
               _meta(f"{name}-example", grade=True, solution=False, locked=True,
                     points=f.points["example"])),
@@ -62,7 +62,7 @@ def function_cells(f: Function) -> list:
             "code",
             f"# Hidden tests ({points} point{'s' if points > 1 else ''}): {what}.\n"
             "### BEGIN HIDDEN TESTS\n"
-            f"from modernrobotics_lib.grading import {f.check}\n\n"
+            f"from course_tools.grading import {f.check}\n\n"
             f"{f.check}({name}, \"{part}\")\n"
             "### END HIDDEN TESTS",
             f"{name}-{part}",

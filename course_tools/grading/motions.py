@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..twists import adjoint as _adjoint_ref
-from ..twists import screw_axis as _screw_axis_ref
-from ..twists import screw_exp as _screw_exp
-from ..wrenches import change_wrench_frame as _change_wrench_frame
+from modernrobotics_lib.twists import adjoint as _adjoint_ref
+from modernrobotics_lib.twists import screw_axis as _screw_axis_ref
+from modernrobotics_lib.twists import screw_exp as _screw_exp
+from modernrobotics_lib.wrenches import change_wrench_frame as _change_wrench_frame
 from ._harness import Case, Exercise, Mistake, array
 from .rotations import _K, random_axes, random_rotations, unit
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..dof import grubler as _grubler
+from modernrobotics_lib.dof import grubler as _grubler
 from ._harness import COUNT, Case, Exercise, Mistake
 
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constraints import four_bar_pfaffian as _four_bar_pfaffian
-from ..constraints import rolling_coin_pfaffian as _rolling_coin_pfaffian
-from ..topology import chart_is_singular as _chart_is_singular
-from ..topology import sphere_chart as _sphere_chart
-from ..workspace import planar_2r_reachable as _planar_2r_reachable
+from modernrobotics_lib.constraints import four_bar_pfaffian as _four_bar_pfaffian
+from modernrobotics_lib.constraints import rolling_coin_pfaffian as _rolling_coin_pfaffian
+from modernrobotics_lib.topology import chart_is_singular as _chart_is_singular
+from modernrobotics_lib.topology import sphere_chart as _sphere_chart
+from modernrobotics_lib.workspace import planar_2r_reachable as _planar_2r_reachable
 from ._harness import BOOL, Case, Exercise, Mistake, array
 from .rotations import random_axes, unit
 

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..angular_velocity import spatial_angular_velocity as _spatial_ref
-from ..rotation_exp import log_so3 as _log_ref
-from ..rotation_exp import rodrigues as _rodrigues
-from ..so3 import is_rotation as _is_rotation_ref
-from ..so3 import skew as _skew_ref
+from modernrobotics_lib.angular_velocity import spatial_angular_velocity as _spatial_ref
+from modernrobotics_lib.rotation_exp import log_so3 as _log_ref
+from modernrobotics_lib.rotation_exp import rodrigues as _rodrigues
+from modernrobotics_lib.so3 import is_rotation as _is_rotation_ref
+from modernrobotics_lib.so3 import skew as _skew_ref
 from ._harness import BOOL, Case, Exercise, Mistake, array
 
 
