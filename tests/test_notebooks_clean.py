@@ -1,28 +1,23 @@
 """Every committed notebook is clean, and the course notebooks are what their sources build.
 
 Clean: valid nbformat 4, kernel python3, no outputs and no execution counts. The course notebooks
-in course/ must equal what tools/build_course.py writes from tools/course_src/ (edit the source,
-then run the script), and every link of theirs to a file of the repository must resolve.
+course/*.ipynb must equal what course_tools.build_course writes from their sources course/*.md
+(edit the .md, then run ``python -m course_tools.build_course``), and every link of theirs to a
+file of the repository must resolve.
 """
 
-import importlib.util
 import re
 from pathlib import Path
 
 import nbformat
 import pytest
 
+from course_tools import build_course
+
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted(p for folder in ("course", "solutions", "exercises")
                    for p in (ROOT / folder).rglob("*.ipynb")
                    if ".ipynb_checkpoints" not in p.parts)
-
-
-def _builder():
-    spec = importlib.util.spec_from_file_location("build_course", ROOT / "tools" / "build_course.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: str(p.relative_to(ROOT)))
@@ -39,13 +34,39 @@ def test_notebook_is_clean(path):
 
 
 def test_course_notebooks_are_built_from_their_sources():
-    builder = _builder()
-    committed = sorted(p.name for p in (ROOT / "course").glob("*.ipynb"))
-    assert committed == sorted(builder.NOTEBOOKS), "course/ and tools/build_course.py disagree"
-    for name in builder.NOTEBOOKS:
-        text = (ROOT / "course" / name).read_text(encoding="utf-8")
-        assert text == builder.render(name), (
-            f"course/{name} differs from its source; run .venv/bin/python tools/build_course.py")
+    committed = sorted(p.stem for p in (ROOT / "course").glob("*.ipynb"))
+    assert committed == sorted(build_course.sources()), "course/*.ipynb and course/*.md disagree"
+    for stem in build_course.sources():
+        text = (ROOT / "course" / f"{stem}.ipynb").read_text(encoding="utf-8")
+        assert text == build_course.render(stem), (
+            f"course/{stem}.ipynb differs from course/{stem}.md; "
+            "run .venv/bin/python -m course_tools.build_course")
+
+
+def test_build_check_names_stale_and_orphaned_notebooks(tmp_path, monkeypatch, capsys):
+    for name in ("index.md", "index.ipynb", "1.5-rotation-matrices.md"):
+        (tmp_path / name).write_bytes((ROOT / "course" / name).read_bytes())
+    (tmp_path / "orphan.ipynb").write_text("{}", encoding="utf-8")
+    monkeypatch.setattr(build_course, "COURSE", tmp_path)
+    assert build_course.main(["--check"]) == 1
+    report = capsys.readouterr().out
+    assert "course/1.5-rotation-matrices.ipynb is missing" in report
+    assert "course/orphan.ipynb has no source" in report
+    assert "index" not in report
+    assert build_course.main(["1.5-rotation-matrices.md"]) == 0
+    assert (tmp_path / "1.5-rotation-matrices.ipynb").read_bytes() == (
+        ROOT / "course" / "1.5-rotation-matrices.ipynb").read_bytes()
+
+
+def test_cell_ids_follow_the_cell_source(tmp_path, monkeypatch):
+    monkeypatch.setattr(build_course, "COURSE", tmp_path)
+    cell = "```{code-cell} ipython3\nx = 1\n```\n"
+    (tmp_path / "a.md").write_text(f"# A\n\n{cell}\n{cell}", encoding="utf-8")
+    ids = [c.id for c in build_course.build("a").cells]
+    assert len(set(ids)) == 3, f"ids not unique: {ids}"
+    (tmp_path / "a.md").write_text(f"# A, edited\n\n{cell}\n{cell}", encoding="utf-8")
+    edited = [c.id for c in build_course.build("a").cells]
+    assert edited[0] != ids[0] and edited[1:] == ids[1:], (ids, edited)
 
 
 def test_course_links_resolve():
