@@ -3,7 +3,8 @@
 Clean: valid nbformat 4, kernel python3, no outputs and no execution counts. The course notebooks
 course/*.ipynb must equal what course_tools.build_course writes from their sources course/*.md
 (edit the .md, then run ``python -m course_tools.build_course``), and every link of theirs to a
-file of the repository must resolve.
+file of the repository must resolve. The sources share one setup cell, import the library as
+``ml`` and use none of its deprecated names.
 """
 
 import re
@@ -18,6 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted(p for folder in ("course", "solutions", "exercises")
                    for p in (ROOT / folder).rglob("*.ipynb")
                    if ".ipynb_checkpoints" not in p.parts)
+CHAPTERS = [stem for stem in build_course.sources() if stem != "index"]
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: str(p.relative_to(ROOT)))
@@ -67,6 +69,43 @@ def test_cell_ids_follow_the_cell_source(tmp_path, monkeypatch):
     (tmp_path / "a.md").write_text(f"# A, edited\n\n{cell}\n{cell}", encoding="utf-8")
     edited = [c.id for c in build_course.build("a").cells]
     assert edited[0] != ids[0] and edited[1:] == ids[1:], (ids, edited)
+
+
+def test_every_chapter_starts_with_the_same_setup_cell():
+    setups = {}
+    for stem in CHAPTERS:
+        cells = build_course.build(stem).cells
+        setups[stem] = next(cell.source for cell in cells if cell.cell_type == "code")
+    first = setups[CHAPTERS[0]]
+    assert "import modernrobotics_lib as ml\n" in first
+    different = [stem for stem, source in setups.items() if source != first]
+    assert not different, f"setup cell differs from {CHAPTERS[0]}'s in {different}"
+
+
+#: Old library names that now raise a DeprecationWarning (old -> new).
+DEPRECATED = {
+    "rodrigues": "rotation_from_axis_angle",
+    "exp_so3": "rotation_from_exp_coords",
+    "log_so3": "exp_coords_from_rotation",
+    "axis_angle": "axis_angle_from_exp_coords",
+    "exp_coords": "exp_coords_from_axis_angle",
+    "screw_exp": "transform_from_screw_axis",
+    "exp_se3": "transform_from_exp_coords",
+    "log_se3": "exp_coords_from_transform",
+    "screw_axis_angle": "screw_axis_angle_from_exp_coords",
+    "pfaffian_from_constraints": "numerical_jacobian",
+}
+
+
+@pytest.mark.parametrize("stem", build_course.sources())
+def test_course_uses_the_current_library_names(stem):
+    text = (ROOT / "course" / f"{stem}.md").read_text(encoding="utf-8")
+    assert not re.search(r"\bimport modernrobotics_lib as mr\b|\bmr\.[a-z_]", text), (
+        f"course/{stem}.md: import the library as ml (mr is the book-name facade)")
+    old = {name: new for name, new in DEPRECATED.items() if re.search(rf"\b{name}\b", text)}
+    assert not old, f"course/{stem}.md uses deprecated names; rename (old -> new) {old}"
+    assert not re.search(r"torus_(point|angles)\([^)]*\b[Rr]=", text), (
+        f"course/{stem}.md: torus_point/torus_angles take major_radius=/minor_radius=")
 
 
 def test_course_links_resolve():
