@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ._elementwise import (
+from ._kernels import (
     absolute_max,
     blocks,
     components,
@@ -28,7 +28,7 @@ from ._elementwise import (
 TOLERANCE = 1e-6
 
 
-def _received(x: Any) -> str:
+def received(x: Any) -> str:
     """A short description of a received value, for error messages."""
     if isinstance(x, np.ndarray):
         return f"an array of shape {x.shape}"
@@ -41,7 +41,8 @@ def _received(x: Any) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _where(index: tuple[int, ...]) -> str:
+def at_index(index: tuple[int, ...]) -> str:
+    """`` (at index i)`` for an item of a batch, for error messages; empty for a single item."""
     return f" (at index {index[0] if len(index) == 1 else index})" if index else ""
 
 
@@ -55,23 +56,27 @@ def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -
     except (TypeError, ValueError):
         raise ValueError(
             f"{name} must be an array of real numbers of shape {_shape_text(shape, batch)}; "
-            f"got {_received(x)}"
+            f"got {received(x)}"
         ) from None
     tail = a.shape[a.ndim - len(shape):] if a.ndim >= len(shape) else None
     if tail != shape or (not batch and a.ndim != len(shape)):
         raise ValueError(
-            f"{name} must have shape {_shape_text(shape, batch)}; got {_received(x)}"
+            f"{name} must have shape {_shape_text(shape, batch)}; got {received(x)}"
         )
     if not _all_finite(a):
         bad = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
-        raise ValueError(f"{name} must be finite; got {a[bad]}{_where(bad)}")
+        raise ValueError(f"{name} must be finite; got {a[bad]}{at_index(bad)}")
     return a
 
 
+#: Arrays of up to this many entries (one 6x6 matrix, the largest single item of the library) are
+#: checked for NaN and inf by summing them as Python floats, cheaper than an isfinite pass there.
+SMALL_ITEM_ENTRIES = 36
+
+
 def _all_finite(a: np.ndarray) -> bool:
-    # For one small item, summing its entries as Python floats is cheaper than an isfinite pass:
-    # a NaN or an infinity makes the sum non-finite (an overflowing sum falls through).
-    if a.size <= 36 and math.isfinite(sum(a.ravel().tolist())):
+    # A NaN or an infinity makes the sum non-finite (an overflowing sum falls through).
+    if a.size <= SMALL_ITEM_ENTRIES and math.isfinite(sum(a.ravel().tolist())):
         return True
     return bool(np.isfinite(a).all())
 
@@ -86,7 +91,7 @@ def as_scalar(x: Any, name: str) -> float:
     try:
         value = float(np.asarray(x, dtype=np.float64).item())
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number; got {_received(x)}") from None
+        raise ValueError(f"{name} must be a real number; got {received(x)}") from None
     if not np.isfinite(value):
         raise ValueError(f"{name} must be finite; got {value}")
     return value
@@ -98,7 +103,7 @@ def as_angles(x: Any, name: str) -> np.ndarray:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a real number or an array of them; "
-                         f"got {_received(x)}") from None
+                         f"got {received(x)}") from None
     if not np.isfinite(a).all():
         raise ValueError(f"{name} must be finite; got {a[~np.isfinite(a)].flat[0]}")
     return a
@@ -112,7 +117,7 @@ def as_pitch(x: Any, name: str) -> np.ndarray:
         pitch = np.array(np.nan)
     if np.isnan(pitch).any():
         raise ValueError(f"{name} must be a real number (np.inf for a pure translation); "
-                         f"got {_received(x)}")
+                         f"got {received(x)}")
     return pitch
 
 
@@ -139,7 +144,7 @@ def as_count(x: Any, name: str, minimum: int = 0) -> int:
     try:
         value = float(x)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a whole number; got {_received(x)}") from None
+        raise ValueError(f"{name} must be a whole number; got {received(x)}") from None
     if not value.is_integer():
         raise ValueError(f"{name} must be a whole number; got {x!r}")
     if value < minimum:
@@ -208,13 +213,13 @@ def check_rotation(r: list, name: str, tol: float) -> None:
         err, index = _worst(np.asarray(errors))
         raise ValueError(
             f"{name} must be a rotation matrix: {name}^T {name} differs from I by {err:.1e}"
-            f"{_where(index)} (tolerance {tol:.0e})"
+            f"{at_index(index)} (tolerance {tol:.0e})"
         )
     det = _determinant3(r)
     if _any_above(-det, 0.0):
         index = _worst(-np.asarray(det))[1]
         raise ValueError(
-            f"{name} must be a rotation matrix: determinant -1{_where(index)}, "
+            f"{name} must be a rotation matrix: determinant -1{at_index(index)}, "
             "a reflection, not a rotation"
         )
 
@@ -260,7 +265,7 @@ def check_transform(a: np.ndarray, name: str, tol: float) -> None:
         row = np.round(a[index][3], 6).tolist()
         raise ValueError(
             f"{name} must be a transformation matrix: its last row must be [0, 0, 0, 1]; "
-            f"got {row}{_where(index)}"
+            f"got {row}{at_index(index)}"
         )
     check_rotation(rotation_block(r), f"the rotation part of {name}", tol)
 
@@ -274,7 +279,7 @@ def as_unit_vector(x: Any, name: str, size: int = 3, tol: float = TOLERANCE) -> 
         norm = np.asarray(norm)
         index = _worst(np.abs(norm - 1.0))[1]
         got = "the zero vector" if norm[index] == 0 else f"norm {norm[index]:.6g}"
-        raise ValueError(f"{name} must be a unit vector (norm 1); got {got}{_where(index)}")
+        raise ValueError(f"{name} must be a unit vector (norm 1); got {got}{at_index(index)}")
     return a
 
 
@@ -284,7 +289,7 @@ def as_nonzero_vector(x: Any, name: str, size: int = 3) -> np.ndarray:
     norm = (a * a).sum(axis=-1)
     if norm.min(initial=1.0) == 0:
         raise ValueError(f"{name} must be a nonzero vector; got the zero vector"
-                         f"{_where(_worst(norm == 0)[1])}")
+                         f"{at_index(_worst(norm == 0)[1])}")
     return a
 
 
@@ -302,7 +307,7 @@ def as_screw_axis(S: Any, name: str = "S", tol: float = TOLERANCE) -> np.ndarray
         index = _worst(~np.asarray(ok))[1]
         raise ValueError(
             f"{name} must be a screw axis with ||omega|| = 1, or omega = 0 and ||v|| = 1; "
-            f"got ||omega|| = {w_norm[index]:.6g}, ||v|| = {v_norm[index]:.6g}{_where(index)}"
+            f"got ||omega|| = {w_norm[index]:.6g}, ||v|| = {v_norm[index]:.6g}{at_index(index)}"
         )
     return a
 
@@ -321,7 +326,7 @@ def check_skew(r: list, name: str, tol: float) -> None:
         err, index = _worst(np.asarray(errors))
         raise ValueError(
             f"{name} must be skew-symmetric (in so(3)): {name} + {name}^T differs from 0 "
-            f"by {err:.1e}{_where(index)} (tolerance {tol:.0e})"
+            f"by {err:.1e}{at_index(index)} (tolerance {tol:.0e})"
         )
 
 
@@ -334,7 +339,7 @@ def as_se3_matrix(M: Any, name: str, tol: float = TOLERANCE) -> np.ndarray:
         index = _worst(np.asarray(errors))[1]
         raise ValueError(
             f"{name} must be in se(3): its last row must be [0, 0, 0, 0]; "
-            f"got {np.round(a[index][3], 6).tolist()}{_where(index)}"
+            f"got {np.round(a[index][3], 6).tolist()}{at_index(index)}"
         )
     check_skew(rotation_block(r), f"the rotation part of {name}", tol)
     return a

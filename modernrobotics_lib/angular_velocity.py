@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._kernels import unskew3
 from ._validation import TOLERANCE, as_array, as_rotation, as_so3_matrix
-from .so3 import _unskew
 
 
 def spatial_angular_velocity(R: ArrayLike, R_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -45,7 +45,7 @@ def spatial_angular_velocity(R: ArrayLike, R_dot: ArrayLike, tol: float = TOLERA
     """
     Rm = as_rotation(R, "R", tol)
     dR = as_array(R_dot, "R_dot", (3, 3))
-    return _unskew(as_so3_matrix(dR @ np.swapaxes(Rm, -1, -2), "R_dot R^T", tol))
+    return unskew3(as_so3_matrix(dR @ np.swapaxes(Rm, -1, -2), "R_dot R^T", tol))
 
 
 def body_angular_velocity(R: ArrayLike, R_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -77,4 +77,4 @@ def body_angular_velocity(R: ArrayLike, R_dot: ArrayLike, tol: float = TOLERANCE
     """
     Rm = as_rotation(R, "R", tol)
     dR = as_array(R_dot, "R_dot", (3, 3))
-    return _unskew(as_so3_matrix(np.swapaxes(Rm, -1, -2) @ dR, "R^T R_dot", tol))
+    return unskew3(as_so3_matrix(np.swapaxes(Rm, -1, -2) @ dR, "R^T R_dot", tol))

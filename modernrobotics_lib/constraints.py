@@ -15,12 +15,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._validation import (
-    _received,
-    _where,
     as_angles,
     as_array,
     as_nonnegative,
     as_positive,
+    at_index,
+    received,
 )
 from .topology import wrap_angle
 
@@ -86,11 +86,11 @@ def pfaffian_from_constraints(g: Callable[[np.ndarray], ArrayLike], theta: Array
     """
     if not callable(g):
         raise ValueError(f"g must be a callable g(theta) returning the constraint values; "
-                         f"got {_received(g)}")
+                         f"got {received(g)}")
     theta = as_angles(theta, "theta")
     if theta.ndim != 1 or theta.size == 0:
         raise ValueError(f"theta must be a non-empty one-dimensional array (n,); "
-                         f"got {_received(theta)}")
+                         f"got {received(theta)}")
     if step is None:
         h = _RELATIVE_STEP * np.maximum(1.0, np.abs(theta))
     else:
@@ -317,7 +317,7 @@ def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
         raise ValueError(
             f"theta1 must let the linkage close: the distance d from joint 2 to joint 4 must be "
             f"in [|L2 - L3|, L2 + L3] = [{abs(L2 - L3):.6g}, {L2 + L3:.6g}]; got "
-            f"theta1 = {theta1[index]:.6g}{_where(index)}, d = {d[index]:.6g} "
+            f"theta1 = {theta1[index]:.6g}{at_index(index)}, d = {d[index]:.6g} "
             "(mask such angles with four_bar_can_close)"
         )
     u = diagonal / d[..., None]
@@ -371,7 +371,7 @@ def satisfies_pfaffian(A: ArrayLike, theta_dot: ArrayLike,
     A = as_angles(A, "A")
     if A.ndim < 2:
         raise ValueError(f"A must be a matrix (k, n) or an array of them (..., k, n); "
-                         f"got {_received(A)}")
+                         f"got {received(A)}")
     theta_dot = as_array(theta_dot, "theta_dot", (A.shape[-1],))
     tol = as_nonnegative(tol, "tol")
     try:

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import _received, as_count
+from ._validation import as_count, received
 
 #: Freedoms f of the common joints (a joint with f freedoms imposes c = m - f constraints).
 #: Read-only: R revolute, P prismatic, H helical, C cylindrical, U universal, S spherical.
@@ -39,7 +39,7 @@ def _as_joint(joint: Any, m: int, name: str) -> str:
     """One joint letter, upper-cased, checked to exist in a mechanism with this m."""
     if not isinstance(joint, str) or joint.upper() not in JOINT_FREEDOMS:
         raise ValueError(f"{name} must be one of the joint letters "
-                         f"{', '.join(JOINT_FREEDOMS)}; got {_received(joint)}")
+                         f"{', '.join(JOINT_FREEDOMS)}; got {received(joint)}")
     letter = joint.upper()
     if m == 3 and letter not in PLANAR_JOINTS:
         raise ValueError(
@@ -149,7 +149,7 @@ def grubler(m: int, N: int, joint_freedoms: Sequence[int]) -> int:
                          "letters")
     if not _is_sequence(joint_freedoms):
         raise ValueError(f"joint_freedoms must be a one-dimensional sequence of whole numbers; "
-                         f"got {_received(joint_freedoms)}")
+                         f"got {received(joint_freedoms)}")
     freedoms = [as_count(f, f"joint_freedoms[{i}]", minimum=1)
                 for i, f in enumerate(joint_freedoms)]
     for i, f in enumerate(freedoms):
@@ -199,7 +199,7 @@ def grubler_from_joints(m: int, N: int, joints: str | Sequence[str]) -> int:
     N = as_count(N, "N", minimum=1)
     if not isinstance(joints, str) and not _is_sequence(joints):
         raise ValueError(f"joints must be a string of joint letters or a sequence of them; "
-                         f"got {_received(joints)}")
+                         f"got {received(joints)}")
     letters = [_as_joint(joint, m, f"joints[{i}]") for i, joint in enumerate(joints)]
     return grubler(m, N, [JOINT_FREEDOMS[letter] for letter in letters])
 

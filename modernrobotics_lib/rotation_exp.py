@@ -12,22 +12,23 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._elementwise import (
-    arctan2,
+from ._kernels import (
     assemble,
     blockwise,
     components,
-    cos,
-    dot,
+    log_entries,
     matrix_entries,
-    safe_ratio,
-    sinc,
-    sqrt,
+    rotation_entries,
     stack,
-    where,
 )
-from ._validation import TOLERANCE, as_angles, as_array, as_nonzero_vector, as_rotation, as_unit_vector
-from .so3 import skew_part
+from ._validation import (
+    TOLERANCE,
+    as_angles,
+    as_array,
+    as_nonzero_vector,
+    as_rotation,
+    as_unit_vector,
+)
 
 
 def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
@@ -75,23 +76,6 @@ def _exp_so3(w: np.ndarray) -> np.ndarray:
 
 def _exp_so3_block(w: np.ndarray) -> np.ndarray:
     return assemble(rotation_entries(components(w)), w.shape[:-1], (3, 3))
-
-
-def rotation_entries(w) -> list:
-    """The row-major entries of e^{[w]} for exponential coordinates given as components."""
-    x, y, z = w
-    t2 = x * x + y * y + z * z
-    half = 0.5 * sqrt(t2)
-    sinc_half = sinc(half)               # sin(theta/2) / (theta/2)
-    a = sinc_half * cos(half)            # sin(theta) / theta
-    b = 0.5 * sinc_half * sinc_half      # (1 - cos(theta)) / theta^2, without cancellation
-    c = 1.0 - b * t2                     # cos(theta)
-    bx, by, bz = b * x, b * y, b * z
-    bxy, bxz, byz = bx * y, bx * z, by * z
-    ax, ay, az = a * x, a * y, a * z
-    return [c + bx * x, bxy - az, bxz + ay,
-            bxy + az, c + by * y, byz - ax,
-            bxz - ay, byz + ax, c + bz * z]
 
 
 def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -175,38 +159,6 @@ def _log_so3(R: np.ndarray) -> np.ndarray:
 
 def _log_so3_block(R: np.ndarray) -> np.ndarray:
     return stack([log_entries(matrix_entries(R))], R.shape[:-2])
-
-
-def log_entries(r: list) -> tuple:
-    """omega_hat * theta, as components, from the row-major entries r of rotation matrices."""
-    sin_axis = skew_part(r)                                # sin(theta) * omega_hat
-    s = sqrt(dot(sin_axis, sin_axis))
-    c = 0.5 * (r[0] + r[4] + r[8] - 1.0)
-    theta = arctan2(s, c)
-    ratio = safe_ratio(theta, s, 1.0)                     # theta / sin(theta)
-    near_pi = c < 0
-    if not (near_pi if isinstance(near_pi, bool) else near_pi.any()):
-        return tuple(ratio * k for k in sin_axis)
-    axis = _axis_near_pi(r, sin_axis, c)
-    return tuple(where(near_pi, theta * u, ratio * k) for u, k in zip(axis, sin_axis))
-
-
-def _axis_near_pi(r: list, sin_axis: tuple, c) -> tuple:
-    """The unit axis of rotations with theta > pi/2, from their symmetric part.
-
-    (R + R^T)/2 - cos(theta) I = (1 - cos(theta)) omega_hat omega_hat^T: its column with the
-    largest diagonal entry is the best conditioned; the sign is that of sin(theta) omega_hat.
-    """
-    d0, d1, d2 = r[0] - c, r[4] - c, r[8] - c
-    b01, b02, b12 = 0.5 * (r[1] + r[3]), 0.5 * (r[2] + r[6]), 0.5 * (r[5] + r[7])
-    use0 = (d0 >= d1) & (d0 >= d2)
-    use1 = (d1 > d0) & (d1 >= d2)
-    col = tuple(where(use0, e0, where(use1, e1, e2))
-                for e0, e1, e2 in ((d0, b01, b02), (b01, d1, b12), (b02, b12, d2)))
-    norm = sqrt(dot(col, col))
-    norm = where(norm > 0, norm, 1.0)                     # 0 only where the branch is unused
-    sign = where(dot(col, sin_axis) < 0, -1.0, 1.0) / norm
-    return tuple(sign * k for k in col)
 
 
 def axis_angle(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._elementwise import matvec
+from ._kernels import invert_transform, matvec
 from ._validation import (
     TOLERANCE,
     as_array,
@@ -123,16 +123,7 @@ def transform_inverse(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     >>> np.allclose(T_ba @ T_ab, np.eye(4))
     True
     """
-    return _transform_inverse(as_transform(T, "T", tol))
-
-
-def _transform_inverse(T: np.ndarray) -> np.ndarray:
-    Rt = np.swapaxes(T[..., :3, :3], -1, -2)
-    out = np.zeros(T.shape)
-    out[..., :3, :3] = Rt
-    out[..., :3, 3] = -matvec(Rt, T[..., :3, 3])
-    out[..., 3, 3] = 1.0
-    return out
+    return invert_transform(as_transform(T, "T", tol))
 
 
 def is_transform(T: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:

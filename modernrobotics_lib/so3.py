@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._elementwise import assemble, components, matrix_entries, stack
+from ._kernels import skew3, unskew3
 from ._validation import (
     TOLERANCE,
     as_array,
@@ -78,12 +78,7 @@ def skew(omega: ArrayLike) -> np.ndarray:
            [-2.,  1.,  0.]])
     """
     w = as_array(omega, "omega", (3,))
-    return _skew(w)
-
-
-def _skew(w: np.ndarray) -> np.ndarray:
-    x, y, z = components(w)
-    return assemble([0.0, -z, y, z, 0.0, -x, -y, x, 0.0], w.shape[:-1], (3, 3))
+    return skew3(w)
 
 
 def unskew(omega_mat: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -111,17 +106,7 @@ def unskew(omega_mat: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     array([1., 2., 3.])
     """
     m = as_so3_matrix(omega_mat, "omega_mat", tol)
-    return _unskew(m)
-
-
-def _unskew(m: np.ndarray) -> np.ndarray:
-    """The vector of the skew part of ``m``: vee((m - m^T) / 2)."""
-    return stack([skew_part(matrix_entries(m))], m.shape[:-2])
-
-
-def skew_part(r: list) -> tuple:
-    """vee((R - R^T) / 2) from the row-major entries r of 3x3 matrices."""
-    return (0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1]))
+    return unskew3(m)
 
 
 def is_rotation(R: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:

@@ -16,14 +16,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._validation import (
     TOLERANCE,
-    _where,
     as_angles,
     as_array,
     as_nonnegative,
     as_positive,
     as_unit_vector,
+    at_index,
 )
-
 
 
 def _pole_distance(point: np.ndarray) -> np.ndarray:
@@ -124,7 +123,7 @@ def sphere_chart(point: ArrayLike, tol: float = TOLERANCE) -> tuple[np.ndarray, 
         raise ValueError(
             "point must not be at a pole of the latitude-longitude chart, where the longitude "
             f"is undefined; got {np.round(point[index], 6).tolist()}"
-            f"{_where(tuple(int(i) for i in index))}: mask the poles with chart_is_singular"
+            f"{at_index(tuple(int(i) for i in index))}: mask the poles with chart_is_singular"
         )
     latitude = np.arctan2(point[..., 2], rho)
     longitude = np.arctan2(point[..., 1], point[..., 0])
@@ -312,7 +311,7 @@ def torus_angles(point: ArrayLike, R: float = 2.0, r: float = 1.0,
         index = np.unravel_index(np.argmax(off), off.shape)
         raise ValueError(
             f"point must lie on the torus with R = {R}, r = {r}; got "
-            f"{np.round(point[index], 6).tolist()}{_where(tuple(int(i) for i in index))}, "
+            f"{np.round(point[index], 6).tolist()}{at_index(tuple(int(i) for i in index))}, "
             f"{off[index]:.3g} away from it (tolerance {tol:.0e})"
         )
     theta1 = wrap_angle(np.arctan2(point[..., 1], point[..., 0]))

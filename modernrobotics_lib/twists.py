@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._elementwise import (
+from ._kernels import (
     assemble,
     blockwise,
     components,
@@ -19,12 +19,17 @@ from ._elementwise import (
     cross,
     cross3,
     dot,
+    invert_transform,
+    log_entries,
     matrix_entries,
     matvec,
+    rotation_entries,
     sin,
     sinc,
+    skew3,
     sqrt,
     stack,
+    unskew3,
     where,
 )
 from ._validation import (
@@ -39,9 +44,6 @@ from ._validation import (
     as_unit_vector,
     rotation_block,
 )
-from .rotation_exp import log_entries, rotation_entries
-from .se3 import _transform_inverse
-from .so3 import _skew, _unskew
 
 
 def twist_to_se3(V: ArrayLike) -> np.ndarray:
@@ -74,7 +76,7 @@ def twist_to_se3(V: ArrayLike) -> np.ndarray:
     """
     a = as_array(V, "V", (6,))
     out = np.zeros(a.shape[:-1] + (4, 4))
-    out[..., :3, :3] = _skew(a[..., :3])
+    out[..., :3, :3] = skew3(a[..., :3])
     out[..., :3, 3] = a[..., 3:]
     return out
 
@@ -105,7 +107,7 @@ def se3_to_twist(V_mat: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
 
 def _se3_to_twist(m: np.ndarray) -> np.ndarray:
-    return np.concatenate([_unskew(m[..., :3, :3]), m[..., :3, 3]], axis=-1)
+    return np.concatenate([unskew3(m[..., :3, :3]), m[..., :3, 3]], axis=-1)
 
 
 def adjoint(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -140,7 +142,7 @@ def adjoint(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     out = np.zeros(a.shape[:-2] + (6, 6))
     out[..., :3, :3] = R
     out[..., 3:, 3:] = R
-    out[..., 3:, :3] = _skew(p) @ R
+    out[..., 3:, :3] = skew3(p) @ R
     return out
 
 
@@ -392,7 +394,7 @@ def spatial_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.
     """
     Tm = as_transform(T, "T", tol)
     dT = as_array(T_dot, "T_dot", (4, 4))
-    return _se3_to_twist(as_se3_matrix(dT @ _transform_inverse(Tm), "T_dot T^-1", tol))
+    return _se3_to_twist(as_se3_matrix(dT @ invert_transform(Tm), "T_dot T^-1", tol))
 
 
 def body_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -419,7 +421,7 @@ def body_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.nda
     """
     Tm = as_transform(T, "T", tol)
     dT = as_array(T_dot, "T_dot", (4, 4))
-    return _se3_to_twist(as_se3_matrix(_transform_inverse(Tm) @ dT, "T^-1 T_dot", tol))
+    return _se3_to_twist(as_se3_matrix(invert_transform(Tm) @ dT, "T^-1 T_dot", tol))
 
 
 def change_twist_frame(T_ab: ArrayLike, V_b: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:

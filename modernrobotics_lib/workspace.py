@@ -11,9 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import TOLERANCE, _where, as_array, as_nonnegative, as_positive
+from ._validation import TOLERANCE, as_array, as_nonnegative, as_positive, at_index
 from .topology import wrap_angle
-
 
 
 def planar_2r_fk(theta: ArrayLike, L1: float, L2: float) -> NDArray[np.float64]:
@@ -181,7 +180,7 @@ def planar_2r_ik(p: ArrayLike, L1: float, L2: float,
         r_min, r_max = abs(L1 - L2), L1 + L2
         raise ValueError(
             f"p must be in the workspace {r_min:.6g} <= |p| <= {r_max:.6g}; got "
-            f"{p[index].tolist()}{_where(index)}, |p| = {np.hypot(*p[index]):.6g}"
+            f"{p[index].tolist()}{at_index(index)}, |p| = {np.hypot(*p[index]):.6g}"
         )
     cos_theta2 = (np.einsum("...i,...i->...", p, p) - L1**2 - L2**2) / (2 * L1 * L2)
     theta2 = np.arccos(np.clip(cos_theta2, -1.0, 1.0))

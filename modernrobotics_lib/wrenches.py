@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._elementwise import cross3, matvec
+from ._kernels import cross3, matvec
 from ._validation import TOLERANCE, as_array, as_transform
 
 

@@ -140,9 +140,15 @@ def test_plot_torus_cspace_path_crosses_glued_edges():
     assert flat.get_xlabel() == "theta1 (rad)" and torus.name == "3d"
 
 
-def test_break_wraps_inserts_gaps_at_the_edges():
-    out = plotting._break_wraps(np.array([[6.0, 0.0], [6.5, 0.0], [7.0, 0.0]]))
-    assert np.isnan(out[1]).all() and out.shape == (4, 2)
+def test_torus_path_is_drawn_wrapped_with_a_gap_at_each_glued_edge():
+    path = np.array([[6.0, 1.0], [6.5, 1.0], [7.0, 1.0]])  # crosses theta1 = 2 pi once
+    flat = plotting.plot_torus_cspace(path=path).figure.axes[0]
+    drawn = next(line for line in flat.lines if line.get_linestyle() == "-.")
+    x, y = drawn.get_xdata(), drawn.get_ydata()
+    assert np.isnan(x).sum() == 1  # one gap, where the path leaves the square
+    np.testing.assert_allclose(x[~np.isnan(x)], np.mod([6.0, 6.5, 7.0], 2 * np.pi))
+    assert np.all((x[~np.isnan(x)] >= 0) & (x[~np.isnan(x)] < 2 * np.pi))
+    np.testing.assert_allclose(y[~np.isnan(y)], 1.0)
 
 
 def test_plot_four_bar_cspace_configurations_close_the_loop():
@@ -166,10 +172,22 @@ def test_plot_four_bar_cspace_crank_angle_that_cannot_close():
         plotting.plot_four_bar_cspace((1, 2, 3))
 
 
-def test_rolling_coin_path_satisfies_its_pfaffian_constraint():
-    result = plotting.plot_rolling_coin(r=0.5, rates=(0.4, 2.0), t_end=5.0)
-    assert result.data["residual"] < 1e-12
+def test_rolling_coin_drawn_path_satisfies_its_pfaffian_constraint():
+    """The figure claims the drawn motion rolls without slipping: differentiate what is drawn."""
+    r, t_end = 0.5, 5.0
+    result = plotting.plot_rolling_coin(r=r, rates=(0.4, 2.0), t_end=t_end)
     q = result.data["q"]
+    x, y, _ = result.figure.axes[0].lines[0].get_data_3d()  # the dashed contact path
+    np.testing.assert_array_equal(np.c_[x, y], q[:, :2])
+    t = np.linspace(0.0, t_end, len(q))
+    q_drawn = np.c_[x, y, q[:, 2:]]
+    q_dot = np.gradient(q_drawn, t, axis=0, edge_order=2)  # central differences, error O(dt^2)
+    A = constraints.rolling_coin_pfaffian(q_drawn, r)
+    residual = np.abs(np.einsum("nij,nj->ni", A, q_dot)).max()
+    assert residual < 1e-3
+    # a coin that also drifts sideways, 0.1 per second along y, breaks the constraint
+    q_dot[:, 1] += 0.1
+    assert np.abs(np.einsum("nij,nj->ni", A, q_dot)).max() > 0.05
     # constant heading rate: the contact point runs on a circle of radius r theta_dot / phi_dot
     center = np.array([0.0, 0.5 * 2.0 / 0.4])
     np.testing.assert_allclose(np.linalg.norm(q[:, :2] - center, axis=1), 2.5)
@@ -209,6 +227,9 @@ def test_interactive_adds_sliders_in_a_live_kernel(monkeypatch):
     assert plotting.interactive_rotation([0, 0, 1], 0.5, widgets=False).widget is None
 
 
-def test_fmt_rounds_and_drops_negative_zero():
-    assert plotting._fmt([0.8660254, -1e-9, 4.0]) == "(0.866, 0, 4)"
-    assert plotting._fmt(np.inf) == "inf"
+def test_texts_round_to_three_decimals_and_never_show_negative_zero():
+    # about x by 90 deg: the entries that should be 0 come out as +-6e-17
+    text = plotting.interactive_rotation([1, 0, 0], np.pi / 2, widgets=False).text
+    assert "y_b' = (0, 0, 1)" in text and "z_b' = (0, -1, 0)" in text and "-0" not in text
+    text = plotting.plot_2r_workspace(1.0, 0.6, theta=[np.pi / 6, np.pi / 2]).text
+    assert "elbow at (0.866, 0.5)" in text

@@ -126,7 +126,7 @@ def test_bad_input_is_named_and_explained(call, match):
 
 
 def test_batches_larger_than_a_block_match_single_calls():
-    from modernrobotics_lib._elementwise import BLOCK
+    from modernrobotics_lib._kernels import BLOCK
 
     rng = np.random.default_rng(8)
     w = rng.normal(size=(BLOCK * 2 + 5, 3))

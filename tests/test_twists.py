@@ -150,7 +150,7 @@ def test_bad_input_is_named_and_explained(call, match):
 
 
 def test_batches_larger_than_a_block_match_single_calls():
-    from modernrobotics_lib._elementwise import BLOCK
+    from modernrobotics_lib._kernels import BLOCK
 
     x = np.random.default_rng(9).normal(size=(3, BLOCK // 2 + 1, 6))
     T = ml.exp_se3(x)

@@ -64,7 +64,7 @@ def test_a_ragged_list_is_explained():
 def test_a_bad_item_deep_in_a_large_batch_is_named_by_its_global_index():
     """Stacks larger than one block are checked block by block, then rechecked whole on failure."""
     import modernrobotics_lib as ml
-    from modernrobotics_lib._elementwise import BLOCK
+    from modernrobotics_lib._kernels import BLOCK
 
     R = np.broadcast_to(np.eye(3), (2, BLOCK + 10, 3, 3)).copy()
     R[1, BLOCK + 3] *= 1.01

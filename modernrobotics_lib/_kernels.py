@@ -1,4 +1,8 @@
-"""Element-wise building blocks for the formulas: one code path for one item and for a stack.
+"""The library's shared numeric kernels: element-wise building blocks and the formulas on them.
+
+Everything here trusts its input (the public functions check it at their door, through
+``_validation``), and every name here is meant to be imported by the other modules: public names
+in a private module. One code path serves one item and a stack.
 
 The formulas are written on components (x, y, z of a vector, r_ij of a matrix). For a stack
 the components are arrays of the batch shape, so numpy runs each operation once over the whole
@@ -123,6 +127,89 @@ def dot(a, b):
 def stack(vectors: list, batch: tuple[int, ...]) -> np.ndarray:
     """A (*batch, n) array from component sequences, concatenated in order."""
     return assemble([c for v in vectors for c in v], batch, (sum(len(v) for v in vectors),))
+
+
+def skew3(w: np.ndarray) -> np.ndarray:
+    """[w] for a checked (..., 3) float array: the (..., 3, 3) skew-symmetric matrices."""
+    x, y, z = components(w)
+    return assemble([0.0, -z, y, z, 0.0, -x, -y, x, 0.0], w.shape[:-1], (3, 3))
+
+
+def unskew3(m: np.ndarray) -> np.ndarray:
+    """The vector of the skew part of checked (..., 3, 3) matrices: vee((m - m^T) / 2)."""
+    return stack([skew_part(matrix_entries(m))], m.shape[:-2])
+
+
+def skew_part(r: list) -> tuple:
+    """vee((R - R^T) / 2) from the row-major entries r of 3x3 matrices."""
+    return (0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1]))
+
+
+def invert_transform(T: np.ndarray) -> np.ndarray:
+    """[[R^T, -R^T p], [0, 1]] for a checked (..., 4, 4) stack of transforms."""
+    Rt = np.swapaxes(T[..., :3, :3], -1, -2)
+    out = np.zeros(T.shape)
+    out[..., :3, :3] = Rt
+    out[..., :3, 3] = -matvec(Rt, T[..., :3, 3])
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def rotation_entries(w) -> list:
+    """The row-major entries of e^{[w]} for exponential coordinates given as components."""
+    x, y, z = w
+    t2 = x * x + y * y + z * z
+    half = 0.5 * sqrt(t2)
+    sinc_half = sinc(half)  # sin(theta/2) / (theta/2)
+    a = sinc_half * cos(half)  # sin(theta) / theta
+    b = 0.5 * sinc_half * sinc_half  # (1 - cos(theta)) / theta^2, without cancellation
+    c = 1.0 - b * t2  # cos(theta)
+    bx, by, bz = b * x, b * y, b * z
+    bxy, bxz, byz = bx * y, bx * z, by * z
+    ax, ay, az = a * x, a * y, a * z
+    return [c + bx * x, bxy - az, bxz + ay,
+            bxy + az, c + by * y, byz - ax,
+            bxz - ay, byz + ax, c + bz * z]  # fmt: skip
+
+
+#: The rotation log takes the axis from the symmetric part of R where cos(theta) is below this,
+#: i.e. for theta > pi/2: there sin(theta) = ||vee(R - R^T)|| / 2 shrinks to 0 at pi and the axis
+#: w / sin(theta) would lose all its digits, while (1 - cos(theta)) omega omega^T is >= 1 there.
+LOG_SYMMETRIC_PART_BELOW_COS = 0.0
+
+
+def log_entries(r: list) -> tuple:
+    """omega_hat * theta, as components, from the row-major entries r of rotation matrices."""
+    sin_axis = skew_part(r)  # sin(theta) * omega_hat
+    s = sqrt(dot(sin_axis, sin_axis))
+    c = 0.5 * (r[0] + r[4] + r[8] - 1.0)
+    theta = arctan2(s, c)
+    ratio = safe_ratio(theta, s, 1.0)  # theta / sin(theta)
+    near_pi = c < LOG_SYMMETRIC_PART_BELOW_COS
+    if not (near_pi if isinstance(near_pi, bool) else near_pi.any()):
+        return tuple(ratio * k for k in sin_axis)
+    axis = _axis_near_pi(r, sin_axis, c)
+    return tuple(where(near_pi, theta * u, ratio * k) for u, k in zip(axis, sin_axis))
+
+
+def _axis_near_pi(r: list, sin_axis: tuple, c) -> tuple:
+    """The unit axis of rotations with theta > pi/2, from their symmetric part.
+
+    (R + R^T)/2 - cos(theta) I = (1 - cos(theta)) omega_hat omega_hat^T: its column with the
+    largest diagonal entry is the best conditioned; the sign is that of sin(theta) omega_hat.
+    """
+    d0, d1, d2 = r[0] - c, r[4] - c, r[8] - c
+    b01, b02, b12 = 0.5 * (r[1] + r[3]), 0.5 * (r[2] + r[6]), 0.5 * (r[5] + r[7])
+    use0 = (d0 >= d1) & (d0 >= d2)
+    use1 = (d1 > d0) & (d1 >= d2)
+    col = tuple(
+        where(use0, e0, where(use1, e1, e2))
+        for e0, e1, e2 in ((d0, b01, b02), (b01, d1, b12), (b02, b12, d2))
+    )
+    norm = sqrt(dot(col, col))
+    norm = where(norm > 0, norm, 1.0)  # 0 only where the branch is unused
+    sign = where(dot(col, sin_axis) < 0, -1.0, 1.0) / norm
+    return tuple(sign * k for k in col)
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:

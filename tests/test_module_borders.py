@@ -1,0 +1,75 @@
+"""No module uses another module's private names: what others import is a public name.
+
+A leading underscore means "this module's own business". Names shared between modules are
+public names, in a private module where they are internal to the library (``_kernels``,
+``_validation``). The scan reads the source (AST) of every Python file of the library, the
+course machinery, the tests and the benchmarks.
+"""
+
+import ast
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).parents[1]
+SCANNED = ["modernrobotics_lib", "course_tools", "tests", "benchmarks"]
+
+
+def is_private(name: str) -> bool:
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def is_module(path: pathlib.Path, node: ast.ImportFrom, name: str) -> bool:
+    """Whether ``from X import name`` imports a module of this repository (a private module is
+    fine to import: its public names are the library's internal interface)."""
+    base = path.parent
+    for _ in range(node.level - 1):
+        base = base.parent
+    if node.level == 0:
+        base = ROOT
+    folder = base.joinpath(*(node.module or "").split(".")) if node.module else base
+    return (folder / f"{name}.py").exists() or (folder / name / "__init__.py").exists()
+
+
+def private_uses(path: pathlib.Path) -> list[str]:
+    """``from X import _name`` and ``module._name`` in one file, as "file:line: text"."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    imported = set()  # names bound by an import statement: modules, or names from modules
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            imported.update((a.asname or a.name).split(".")[0] for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            imported.update(a.asname or a.name for a in node.names)
+            found += [
+                f"{node.lineno}: from {'.' * node.level}{node.module or ''} import {a.name}"
+                for a in node.names
+                if is_private(a.name) and not is_module(path, node, a.name)
+            ]
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in imported
+            and is_private(node.attr)
+        ):
+            found.append(f"{node.lineno}: {node.value.id}.{node.attr}")
+    return [f"{path.relative_to(ROOT)}:{use}" for use in sorted(found)]
+
+
+@pytest.mark.parametrize("folder", SCANNED)
+def test_no_private_name_crosses_a_module_border(folder):
+    uses = [use for path in sorted((ROOT / folder).rglob("*.py")) for use in private_uses(path)]
+    assert uses == [], "private names used across modules:\n" + "\n".join(uses)
+
+
+def test_the_scan_finds_both_kinds_of_use(tmp_path, monkeypatch):
+    monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path)
+    (tmp_path / "_kernels.py").write_text("")
+    source = tmp_path / "example.py"
+    source.write_text(
+        "from .so3 import _skew, skew\nimport numpy as np\nfrom . import plotting, _kernels\n"
+        "x = plotting._fmt(1) + np.pi\nclass A:\n    def f(self):\n        return self._g\n"
+    )
+    assert private_uses(source) == ["example.py:1: from .so3 import _skew",
+                                    "example.py:4: plotting._fmt"]
