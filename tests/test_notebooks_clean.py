@@ -7,7 +7,9 @@ file of the repository must resolve. The sources share one setup cell, import th
 ``ml`` and use none of its deprecated names.
 """
 
+import importlib
 import re
+import warnings
 from pathlib import Path
 
 import nbformat
@@ -82,28 +84,36 @@ def test_every_chapter_starts_with_the_same_setup_cell():
     assert not different, f"setup cell differs from {CHAPTERS[0]}'s in {different}"
 
 
-#: Old library names that now raise a DeprecationWarning (old -> new).
-DEPRECATED = {
-    "rodrigues": "rotation_from_axis_angle",
-    "exp_so3": "rotation_from_exp_coords",
-    "log_so3": "exp_coords_from_rotation",
-    "axis_angle": "axis_angle_from_exp_coords",
-    "exp_coords": "exp_coords_from_axis_angle",
-    "screw_exp": "transform_from_screw_axis",
-    "exp_se3": "transform_from_exp_coords",
-    "log_se3": "exp_coords_from_transform",
-    "screw_axis_angle": "screw_axis_angle_from_exp_coords",
-    "pfaffian_from_constraints": "numerical_jacobian",
-}
+def _library_uses(text: str) -> dict[str, set[str]]:
+    """The attributes a course source names on the library and its modules, by module:
+    ``ml.<name>`` and ``<module>.<name>`` for each ``from modernrobotics_lib import <module>``."""
+    modules = {"ml": "modernrobotics_lib"} | {
+        module: f"modernrobotics_lib.{module}"
+        for module in re.findall(r"from modernrobotics_lib import (\w+)", text)}
+    uses: dict[str, set[str]] = {}
+    for alias, name in re.findall(r"(?<![\w/.-])(\w+)\.([A-Za-z_]\w*)", text):
+        if alias in modules:
+            uses.setdefault(modules[alias], set()).add(name)
+    return uses
 
 
 @pytest.mark.parametrize("stem", build_course.sources())
 def test_course_uses_the_current_library_names(stem):
+    """The library's module ``__getattr__`` serves each old name with a DeprecationWarning (its
+    table of old -> new names is private): every name a source uses must come without one."""
     text = (ROOT / "course" / f"{stem}.md").read_text(encoding="utf-8")
     assert not re.search(r"\bimport modernrobotics_lib as mr\b|\bmr\.[a-z_]", text), (
         f"course/{stem}.md: import the library as ml (mr is the book-name facade)")
-    old = {name: new for name, new in DEPRECATED.items() if re.search(rf"\b{name}\b", text)}
-    assert not old, f"course/{stem}.md uses deprecated names; rename (old -> new) {old}"
+    bad = []
+    for module, names in _library_uses(text).items():
+        for name in sorted(names):
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", DeprecationWarning)
+                try:
+                    getattr(importlib.import_module(module), name)
+                except (AttributeError, DeprecationWarning) as error:
+                    bad.append(f"{module}.{name}: {error}")
+    assert not bad, f"course/{stem}.md uses old or unknown library names:\n" + "\n".join(bad)
     assert not re.search(r"torus_(point|angles)\([^)]*\b[Rr]=", text), (
         f"course/{stem}.md: torus_point/torus_angles take major_radius=/minor_radius=")
 
@@ -116,4 +126,5 @@ def test_course_links_resolve():
             if cell.cell_type != "markdown":
                 continue
             for target in link.findall(cell.source):
-                assert (path.parent / target).resolve().exists(), f"{path.name}: broken link {target}"
+                assert (path.parent / target).resolve().exists(), (
+                    f"{path.name}: broken link {target}")
