@@ -68,10 +68,17 @@ def render(stem: str) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="do not write; exit 1 if an .ipynb is stale, missing or has no source")
-    parser.add_argument("names", nargs="*", metavar="NAME",
-                        help="build only these (file names in course/, .md or .ipynb); default all")
+    parser.add_argument(
+        "--check",
+        action="store_true",
+        help="do not write; exit 1 if an .ipynb is stale, missing or has no source",
+    )
+    parser.add_argument(
+        "names",
+        nargs="*",
+        metavar="NAME",
+        help="build only these (file names in course/, .md or .ipynb); default all",
+    )
     args = parser.parse_args(argv)
     known = sources()
     stems = [name.removesuffix(".md").removesuffix(".ipynb") for name in args.names] or known
@@ -85,14 +92,20 @@ def main(argv: list[str] | None = None) -> int:
         if not args.check:
             path.write_text(text, encoding="utf-8")
         elif not path.exists():
-            problems.append(f"course/{stem}.ipynb is missing: run "
-                            "python -m course_tools.build_course")
+            problems.append(
+                f"course/{stem}.ipynb is missing: run python -m course_tools.build_course"
+            )
         elif path.read_text(encoding="utf-8") != text:
-            problems.append(f"course/{stem}.ipynb differs from course/{stem}.md: run "
-                            "python -m course_tools.build_course")
+            problems.append(
+                f"course/{stem}.ipynb differs from course/{stem}.md: run "
+                "python -m course_tools.build_course"
+            )
     if args.check:
-        problems += [f"course/{p.name} has no source course/{p.stem}.md"
-                     for p in sorted(COURSE.glob("*.ipynb")) if p.stem not in known]
+        problems += [
+            f"course/{p.name} has no source course/{p.stem}.md"
+            for p in sorted(COURSE.glob("*.ipynb"))
+            if p.stem not in known
+        ]
         print("\n".join(problems) or f"course/: {len(stems)} notebook(s) up to date")
         return 1 if problems else 0
     print(f"wrote {len(stems)} notebook(s) to course/")

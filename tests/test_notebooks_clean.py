@@ -18,9 +18,12 @@ import pytest
 from course_tools import build_course
 
 ROOT = Path(__file__).resolve().parent.parent
-NOTEBOOKS = sorted(p for folder in ("course", "solutions", "exercises")
-                   for p in (ROOT / folder).rglob("*.ipynb")
-                   if ".ipynb_checkpoints" not in p.parts)
+NOTEBOOKS = sorted(
+    p
+    for folder in ("course", "solutions", "exercises")
+    for p in (ROOT / folder).rglob("*.ipynb")
+    if ".ipynb_checkpoints" not in p.parts
+)
 CHAPTERS = [stem for stem in build_course.sources() if stem != "index"]
 
 
@@ -44,7 +47,8 @@ def test_course_notebooks_are_built_from_their_sources():
         text = (ROOT / "course" / f"{stem}.ipynb").read_text(encoding="utf-8")
         assert text == build_course.render(stem), (
             f"course/{stem}.ipynb differs from course/{stem}.md; "
-            "run .venv/bin/python -m course_tools.build_course")
+            "run .venv/bin/python -m course_tools.build_course"
+        )
 
 
 def test_build_check_names_stale_and_orphaned_notebooks(tmp_path, monkeypatch, capsys):
@@ -59,7 +63,8 @@ def test_build_check_names_stale_and_orphaned_notebooks(tmp_path, monkeypatch, c
     assert "index" not in report
     assert build_course.main(["1.5-rotation-matrices.md"]) == 0
     assert (tmp_path / "1.5-rotation-matrices.ipynb").read_bytes() == (
-        ROOT / "course" / "1.5-rotation-matrices.ipynb").read_bytes()
+        ROOT / "course" / "1.5-rotation-matrices.ipynb"
+    ).read_bytes()
 
 
 def test_cell_ids_follow_the_cell_source(tmp_path, monkeypatch):
@@ -89,7 +94,8 @@ def _library_uses(text: str) -> dict[str, set[str]]:
     ``ml.<name>`` and ``<module>.<name>`` for each ``from modernrobotics_lib import <module>``."""
     modules = {"ml": "modernrobotics_lib"} | {
         module: f"modernrobotics_lib.{module}"
-        for module in re.findall(r"from modernrobotics_lib import (\w+)", text)}
+        for module in re.findall(r"from modernrobotics_lib import (\w+)", text)
+    }
     uses: dict[str, set[str]] = {}
     for alias, name in re.findall(r"(?<![\w/.-])(\w+)\.([A-Za-z_]\w*)", text):
         if alias in modules:
@@ -103,7 +109,8 @@ def test_course_uses_the_current_library_names(stem):
     table of old -> new names is private): every name a source uses must come without one."""
     text = (ROOT / "course" / f"{stem}.md").read_text(encoding="utf-8")
     assert not re.search(r"\bimport modernrobotics_lib as mr\b|\bmr\.[a-z_]", text), (
-        f"course/{stem}.md: import the library as ml (mr is the book-name facade)")
+        f"course/{stem}.md: import the library as ml (mr is the book-name facade)"
+    )
     bad = []
     for module, names in _library_uses(text).items():
         for name in sorted(names):
@@ -115,7 +122,8 @@ def test_course_uses_the_current_library_names(stem):
                     bad.append(f"{module}.{name}: {error}")
     assert not bad, f"course/{stem}.md uses old or unknown library names:\n" + "\n".join(bad)
     assert not re.search(r"torus_(point|angles)\([^)]*\b[Rr]=", text), (
-        f"course/{stem}.md: torus_point/torus_angles take major_radius=/minor_radius=")
+        f"course/{stem}.md: torus_point/torus_angles take major_radius=/minor_radius="
+    )
 
 
 def test_course_links_resolve():
@@ -127,4 +135,5 @@ def test_course_links_resolve():
                 continue
             for target in link.findall(cell.source):
                 assert (path.parent / target).resolve().exists(), (
-                    f"{path.name}: broken link {target}")
+                    f"{path.name}: broken link {target}"
+                )
