@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab test bench bench-grading check exercises clean
+.PHONY: lab test bench bench-grading check course exercises format clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -35,11 +35,20 @@ check: $(STAMP)
 	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
 	$(BIN)/python -m course_tools.selfcheck $(NB)
 
-# Instructors: rebuild the source notebooks, then let nbgrader regenerate the releases.
-# nbgrader runs alembic by name, so the venv's bin must be on PATH.
+# Authors: rebuild course/*.ipynb from their text sources course/*.md.
+course: $(STAMP)
+	$(BIN)/python -m course_tools.build_course
+
+# Instructors: rebuild the source notebooks from the declarations, then let nbgrader regenerate
+# the releases. nbgrader runs alembic by name, so the venv's bin must be on PATH.
 exercises: $(STAMP)
-	$(BIN)/python tools/build_exercises.py
+	$(BIN)/python -m course_tools.build_exercises
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/nbgrader generate_assignment "*" --force
+
+# Everyone: fix what ruff can fix and format the code (make test checks both).
+format: $(STAMP)
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

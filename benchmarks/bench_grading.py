@@ -21,11 +21,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
 
-from banks import entries, submission
-
-from course_tools.selfcheck import ScratchCourse
+from course_tools.banks import entries, submission
+from course_tools.scratch import ScratchCourse
 
 
 def timed(fn, *args) -> float:
@@ -59,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
         bank.generate("*")
         work = Path(tmp) / "work"
         work.mkdir()
-        bank_entries = entries()
+        bank_entries = entries(ROOT / "tests" / "banks")
         for entry in bank_entries:
             bank.submit(entry.student, entry.assignment, submission(bank, entry, work))
         for a in assignments:

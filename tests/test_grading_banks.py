@@ -5,14 +5,17 @@ fails at least one part of its exercise, with the named mistake in a message whe
 every correct entry passes every part; nothing reaches stderr.
 """
 
+from pathlib import Path
+
 import numpy as np
 import pytest
-from banks import entries
 
-from course_tools.grading import EXERCISES, PARTS, CheckFailed
+from course_tools.banks import bank_modules, entries
+from course_tools.exercises import EXERCISES
+from course_tools.grading import PARTS, CheckFailed
 
-POINTS = {"example": 1, "basic": 1, "random": 2, "edge": 2}
-ENTRIES = entries()
+BANKS = Path(__file__).resolve().parent / "banks"
+ENTRIES = entries(BANKS)
 
 
 def load(entry):
@@ -24,11 +27,12 @@ def load(entry):
 def grade(entry):
     """Points per part and the failure messages, as the notebook's graded cells would give."""
     func = load(entry)
+    exercise = EXERCISES[entry.function]
     points, messages = {}, []
     for part in PARTS:
         try:
-            EXERCISES[entry.function].check(func, part)
-            points[part] = POINTS[part]
+            exercise.check(func, part)
+            points[part] = exercise.points[part]
         except CheckFailed as exc:
             points[part] = 0
             messages.append(str(exc))
@@ -38,7 +42,7 @@ def grade(entry):
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if not e.correct], ids=lambda e: e.student)
 def test_wrong_implementation_loses_points_and_is_named(entry, capfd):
     points, messages = grade(entry)
-    assert sum(points.values()) < sum(POINTS.values()), f"{entry.student} scored full"
+    assert sum(points.values()) < EXERCISES[entry.function].max_score, f"{entry.student} scored full"
     if entry.keyword is not None:
         assert any(entry.keyword in m for m in messages), (
             f"no message names {entry.keyword!r}:\n" + "\n---\n".join(messages))
@@ -48,14 +52,21 @@ def test_wrong_implementation_loses_points_and_is_named(entry, capfd):
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if e.correct], ids=lambda e: e.student)
 def test_correct_alternative_scores_full(entry, capfd):
     points, messages = grade(entry)
-    assert points == POINTS, "\n---\n".join(messages)
+    assert points == dict(EXERCISES[entry.function].points), "\n---\n".join(messages)
     assert capfd.readouterr().err == ""
 
 
-def test_every_required_function_has_a_bank():
-    for name in ("grubler", "rodrigues", "se3_exp", "change_wrench_frame"):
-        wrong = [e for e in ENTRIES if e.function == name and not e.correct]
-        right = [e for e in ENTRIES if e.function == name and e.correct]
+def test_the_bank_registry_is_the_set_of_exercises():
+    # One bank module per declared exercise, named after it, and no module for anything else.
+    assert sorted(bank_modules(BANKS)) == sorted(EXERCISES)
+
+
+@pytest.mark.parametrize("name", sorted(EXERCISES))
+def test_every_exercise_has_wrong_and_right_entries(name):
+    wrong = [e for e in ENTRIES if e.function == name and not e.correct]
+    right = [e for e in ENTRIES if e.function == name and e.correct]
+    assert wrong and right, name
+    if name in ("grubler", "rodrigues", "se3_exp", "change_wrench_frame"):
         assert len(wrong) >= 3 and len(right) >= 3, name
 
 

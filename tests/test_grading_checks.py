@@ -9,17 +9,15 @@ import warnings
 import numpy as np
 import pytest
 
-from course_tools import grading
-from course_tools.grading import (
-    EXERCISES,
-    PARTS,
-    CheckFailed,
-    check_grubler,
-    check_rodrigues,
-    check_se3_exp,
-)
+import functools
 
-RIGHT_RODRIGUES = grading.EXERCISES["rodrigues"].reference
+from course_tools.exercises import ASSIGNMENTS, EXERCISES
+from course_tools.grading import PARTS, CheckFailed, check
+
+RIGHT_RODRIGUES = EXERCISES["rodrigues"].reference
+check_grubler = functools.partial(check, "grubler")
+check_rodrigues = functools.partial(check, "rodrigues")
+check_se3_exp = functools.partial(check, "se3_exp")
 
 
 def grubler(m, N, f):
@@ -34,9 +32,10 @@ def failure(check, func, part="example") -> str:
 
 @pytest.mark.parametrize("name", sorted(EXERCISES))
 @pytest.mark.parametrize("part", PARTS)
-def test_the_reference_passes_every_part(name, part, capfd):
+def test_the_reference_and_the_solution_pass_every_part(name, part, capfd):
     exercise = EXERCISES[name]
-    assert getattr(grading, f"check_{name}")(exercise.reference, part) is None
+    assert check(name, exercise.reference, part) is None
+    assert check(name, exercise.solution, part) is None
     out, err = capfd.readouterr()
     assert err == "" and "passed" in out
 
@@ -45,13 +44,13 @@ def test_the_reference_passes_every_part(name, part, capfd):
 def test_cases_are_deterministic_and_the_reference_leaves_them_alone(name):
     exercise = EXERCISES[name]
     for part in PARTS:
-        first, second = exercise.cases(part), exercise.cases(part)
+        first, second = exercise.cases_of(part), exercise.cases_of(part)
         assert len(first) >= 1
         for a, b in zip(first, second):
             for x, y in zip(a.args, b.args):
                 np.testing.assert_array_equal(np.asarray(x, dtype=float),
                                               np.asarray(y, dtype=float))
-    assert len(exercise.cases("random")) >= 10
+    assert len(exercise.cases_of("random")) >= 10
 
 
 @pytest.mark.parametrize("result", [1, np.int64(1), 1.0, np.float64(1.0), np.array(1)])
@@ -76,9 +75,9 @@ def test_a_wrong_shape_is_explained():
 
 
 def test_a_column_vector_gets_a_hint():
-    from course_tools.grading.motions import CHANGE_WRENCH_FRAME
-    message = failure(grading.check_change_wrench_frame,
-                      lambda T, F: CHANGE_WRENCH_FRAME.reference(T, F).reshape(6, 1))
+    reference = EXERCISES["change_wrench_frame"].reference
+    message = failure(functools.partial(check, "change_wrench_frame"),
+                      lambda T, F: reference(T, F).reshape(6, 1))
     assert "column or row vector" in message
 
 
@@ -126,7 +125,7 @@ def test_modifying_an_input_in_place_fails():
 def test_the_caller_s_objects_are_never_handed_to_the_student():
     seen = []
     check_grubler(lambda m, N, f: (seen.append(f), grubler(m, N, f))[1], "basic")
-    cases = EXERCISES["grubler"].cases("basic")
+    cases = EXERCISES["grubler"].cases_of("basic")
     assert all(s is not c.args[2] for s, c in zip(seen, cases))
 
 
@@ -165,7 +164,7 @@ def test_either_sign_at_pi_is_accepted_by_the_log():
         w = ref(R)
         return -w if np.isclose(np.linalg.norm(w), np.pi) else w
 
-    grading.check_log_so3(other_sign, "edge")
+    check("log_so3", other_sign, "edge")
 
 
 def test_the_log_refuses_an_angle_beyond_pi():
@@ -176,7 +175,7 @@ def test_the_log_refuses_an_angle_beyond_pi():
         theta = np.linalg.norm(w)
         return w if theta < 1e-9 else -w / theta * (2 * np.pi - theta)
 
-    failure(grading.check_log_so3, unwrapped, "basic")
+    failure(functools.partial(check, "log_so3"), unwrapped, "basic")
 
 
 @pytest.mark.parametrize("wrong, mistake", [
@@ -204,8 +203,12 @@ def test_a_ragged_result_is_explained_silently():
     assert caught == []
 
 
-def test_every_exercise_has_an_exported_check():
-    names = {f"check_{name}" for name in EXERCISES}
-    assert names <= set(grading.__all__)
-    assert set(grading.__all__) - names == {"CheckFailed", "EXERCISES", "PARTS", "SECTIONS"}
-    assert set(grading.SECTIONS) == set(EXERCISES)
+def test_an_unknown_exercise_is_refused_by_name():
+    with pytest.raises(ValueError, match="name must be an exercise, one of .*'rodrigues'.*; got 'rodriguez'"):
+        check("rodriguez", RIGHT_RODRIGUES)
+
+
+def test_exercise_names_are_unique_and_assignments_in_section_order():
+    sections = [tuple(int(n) for n in a.section.split(".")) for a in ASSIGNMENTS]
+    assert sections == sorted(sections) and len(set(sections)) == len(sections)
+    assert sum(len(a.exercises) for a in ASSIGNMENTS) == len(EXERCISES)

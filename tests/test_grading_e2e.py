@@ -24,15 +24,15 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
-from banks import entries, submission
 
-from course_tools.selfcheck import ScratchCourse
+from course_tools.banks import entries, submission
+from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENTS = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
-ENTRIES = entries()
+ENTRIES = entries(ROOT / "tests" / "banks")
 
 
 class Graded:

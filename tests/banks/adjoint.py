@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.9-twists-and-wrenches"
-FUNCTION = "adjoint"
-
 WRONG = {
     "R-p": ("R[p] instead of [p]R", '''
 def adjoint(T):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.9-twists-and-wrenches"
-FUNCTION = "change_wrench_frame"
-
 _AD = '''
 def _ad(T):
     T = np.asarray(T, dtype=float)

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.2-configuration-space"
-FUNCTION = "chart_is_singular"
-
 WRONG = {
     "north-pole-only": ("only the north pole", '''
 def chart_is_singular(p):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.3-constraints"
-FUNCTION = "four_bar_pfaffian"
-
 WRONG = {
     "head-sums": ("the sums run over i <= j", '''
 def four_bar_pfaffian(theta, lengths):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.1-degrees-of-freedom"
-FUNCTION = "grubler"
-
 WRONG = {
     "ground-forgotten": ("the ground link forgotten", '''
 def grubler(m, N, joint_freedoms):

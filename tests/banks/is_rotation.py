@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.5-rotation-matrices"
-FUNCTION = "is_rotation"
-
 WRONG = {
     "no-determinant": ("det R not checked", '''
 def is_rotation(R):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.7-exponential-coordinates"
-FUNCTION = "log_so3"
-
 WRONG = {
     "theta-missing": ("ω̂ returned without θ", '''
 def log_so3(R):

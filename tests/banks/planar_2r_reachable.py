@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.4-workspace"
-FUNCTION = "planar_2r_reachable"
-
 WRONG = {
     "abs-forgotten": ("the abs forgotten", '''
 def planar_2r_reachable(p, L1, L2):

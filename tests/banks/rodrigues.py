@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.7-exponential-coordinates"
-FUNCTION = "rodrigues"
-
 _SKEW = '''
     w1, w2, w3 = omega_hat
     K = np.array([[0, -w3, w2], [w3, 0, -w1], [-w2, w1, 0]])

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.3-constraints"
-FUNCTION = "rolling_coin_pfaffian"
-
 WRONG = {
     "sign": ("the sign of the r cos φ", '''
 def rolling_coin_pfaffian(q, r):

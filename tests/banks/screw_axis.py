@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.9-twists-and-wrenches"
-FUNCTION = "screw_axis"
-
 WRONG = {
     "cross-sign": ("the sign of ŝ × q", '''
 def screw_axis(q, s_hat, h):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.9-twists-and-wrenches"
-FUNCTION = "se3_exp"
-
 _HEAD = '''
 def se3_exp(S, theta):
     w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)

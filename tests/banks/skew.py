@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.6-angular-velocity"
-FUNCTION = "skew"
-
 WRONG = {
     "signs-flipped": ("the signs are flipped", '''
 def skew(omega):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.6-angular-velocity"
-FUNCTION = "spatial_angular_velocity"
-
 WRONG = {
     "body-velocity": ("the body angular velocity", '''
 def spatial_angular_velocity(R, R_dot):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.2-configuration-space"
-FUNCTION = "sphere_chart"
-
 WRONG = {
     "arctan-not-arctan2": ("np.arctan2(y, x)", '''
 def sphere_chart(p):

@@ -1,6 +1,3 @@
-ASSIGNMENT = "1.8-homogeneous-transforms"
-FUNCTION = "transform_inverse"
-
 WRONG = {
     "minus-R-p": ("-R p instead of -R^T p", '''
 def transform_inverse(T):

@@ -23,20 +23,33 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import functools
+import inspect
 import io
 import math
+import textwrap
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from numbers import Integral, Real
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
 
-#: Absolute tolerance of the comparison of floating-point results with the reference.
+from modernrobotics_lib import TOLERANCE
+
+#: Default absolute tolerance of the comparison with the reference: far above the rounding of
+#: any correct formula (about 1e-15 here, 1e-12 for translations of 1e3) and far below the
+#: smallest effect of a real mistake the cases provoke (1e-4 and up).
 ATOL = 1e-7
-#: Relative tolerance (matters only for large entries, e.g. translations of a few metres).
+#: Default relative tolerance (matters only for large entries, e.g. translations of a few metres).
 RTOL = 1e-7
+#: A count (Grübler's dof) is a whole number: any float within this of it is that number.
+COUNT_TOL = 1e-9
+#: The last row of a returned transform must be (0, 0, 0, 1) to within this: it is assembled
+#: from exact zeros and ones, so anything larger is a wrong row, not rounding.
+LAST_ROW_TOL = 1e-9
 
 
 class CheckFailed(AssertionError):
@@ -82,33 +95,82 @@ def array(*shape: int, group: str | None = None) -> Output:
     return Output("array", tuple(shape), group)
 
 
-@dataclass
-class Exercise:
-    """A student function to check against a reference.
+#: The parts of every exercise, in the order of their graded cells, with their default points.
+PARTS = ("example", "basic", "random", "edge")
+POINTS = MappingProxyType({"example": 1, "basic": 1, "random": 2, "edge": 2})
+#: What the cases of a part cover, as the hidden-test cells say (the edge part says its own).
+PART_TEXT = MappingProxyType({"example": "the worked example", "basic": "textbook cases",
+                              "random": "seeded random cases"})
 
-    ``parts`` maps a part name to a function returning its cases (deterministic: random parts
-    seed their own generator). ``accept(case, expected, received)`` may replace the plain
-    comparison when several answers are right (e.g. both signs of a logarithm at θ = π).
+
+@dataclass(frozen=True)
+class Exercise:
+    """One autograded task, declared once; the notebooks, the checks and the bank are derived.
+
+    ``solution`` is the reference solution as a real function: its name and parameters are the
+    ones the student writes, and its source (with the ``### BEGIN/END SOLUTION`` lines nbgrader
+    strips from the release) is the instructor's solution cell. ``reference`` gives the
+    expected values (the library). ``cases`` maps each of :data:`PARTS` to a function
+    returning that part's cases (deterministic: random parts seed their own generator).
+    ``accept(case, expected, received)`` replaces the plain comparison when several answers
+    are right; ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the
+    instructions state to the student (filled in where they say ``{{tolerance}}``).
     """
 
-    name: str
-    params: tuple[str, ...]
+    solution: Callable[..., Any]
+    instructions: str
     reference: Callable[..., Any]
     output: Output
-    parts: dict[str, Callable[[], Sequence[Case]]]
+    cases: Mapping[str, Callable[[], Sequence[Case]]]
+    edge_text: str
     mistakes: Sequence[Mistake] = ()
     accept: Callable[[Case, Any, Any], bool] | None = None
+    points: Mapping[str, int] = field(default_factory=lambda: POINTS)
+    tolerance: float | None = None
+    atol: float = ATOL
+    rtol: float = RTOL
+
+    def __post_init__(self):
+        if tuple(self.cases) != PARTS or tuple(self.points) != PARTS:
+            raise ValueError(f"{self.name}: cases and points must have the parts {PARTS} in "
+                             f"order; got {tuple(self.cases)} and {tuple(self.points)}")
+        if "{{tolerance}}" in self.instructions and self.tolerance is None:
+            raise ValueError(f"{self.name}: the instructions state a tolerance; declare it")
+
+    @property
+    def name(self) -> str:
+        return self.solution.__name__
+
+    @property
+    def params(self) -> tuple[str, ...]:
+        return tuple(inspect.signature(self.solution).parameters)
 
     @property
     def signature(self) -> str:
         return f"{self.name}({', '.join(self.params)})"
 
-    def cases(self, part: str) -> list[Case]:
-        if part not in self.parts:
-            raise ValueError(
-                f"part must be one of {', '.join(repr(p) for p in self.parts)}; got {part!r}"
-            )
-        return list(self.parts[part]())
+    @property
+    def max_score(self) -> int:
+        return sum(self.points.values())
+
+    def part_text(self, part: str) -> str:
+        return self.edge_text if part == "edge" else PART_TEXT[part]
+
+    def solution_source(self) -> str:
+        """The solution function's source, as the instructor's notebook shows it."""
+        return textwrap.dedent(inspect.getsource(self.solution)).strip("\n")
+
+    def instructions_text(self) -> str:
+        """The instructions, with the stated tolerance filled in."""
+        text = self.instructions.strip("\n")
+        if self.tolerance is not None:
+            text = text.replace("{{tolerance}}", latex_number(self.tolerance))
+        return text
+
+    def cases_of(self, part: str) -> list[Case]:
+        if part not in self.cases:
+            raise ValueError(f"part must be one of {', '.join(map(repr, PARTS))}; got {part!r}")
+        return list(self.cases[part]())
 
     def check(self, student: Callable[..., Any], part: str) -> None:
         """Run every case of ``part``; raise :class:`CheckFailed` if any is wrong.
@@ -127,7 +189,7 @@ class Exercise:
             self._check(student, part)
 
     def _check(self, student: Callable[..., Any], part: str) -> None:
-        cases = self.cases(part)
+        cases = self.cases_of(part)
         failures = []
         for index, case in enumerate(cases):
             expected = self.reference(*copy.deepcopy(case.args))
@@ -228,13 +290,13 @@ class Exercise:
             return None
         R = value[:3, :3]
         err = float(np.abs(R.T @ R - np.eye(3)).max())
-        if err > 1e-6:
+        if err > TOLERANCE:
             return f"Your result is not in {_group(group)}: R^T R differs from I by {err:.1e}."
         if np.linalg.det(R) < 0:
             return f"Your result is not in {_group(group)}: det R = -1 (a reflection)."
         if group == "SE3":
             bottom = value[3]
-            if not np.allclose(bottom, [0, 0, 0, 1], atol=1e-9):
+            if not np.allclose(bottom, [0, 0, 0, 1], atol=LAST_ROW_TOL):
                 return (f"Your result is not in SE(3): its last row is "
                         f"{_format(bottom)}, not [0, 0, 0, 1].")
         return None
@@ -242,7 +304,7 @@ class Exercise:
     def _right(self, case: Case, expected: Any, value: Any) -> bool:
         if self.accept is not None:
             return bool(self.accept(case, expected, value))
-        return _same_value(self.output, expected, value)
+        return _same_value(self.output, expected, value, self.atol, self.rtol)
 
     def _candidates(self) -> list[Mistake]:
         """The exercise's known mistakes, then generic ones."""
@@ -263,8 +325,8 @@ class Exercise:
             wrong = mistake.formula(expected)
         else:
             wrong = quiet_value(mistake.formula, case.args)
-        return (wrong is not None and _same_value(self.output, wrong, value)
-                and not _same_value(self.output, wrong, expected))
+        same = functools.partial(_same_value, self.output, atol=self.atol, rtol=self.rtol)
+        return wrong is not None and same(wrong, value) and not same(wrong, expected)
 
 
 @dataclass
@@ -329,14 +391,14 @@ def _identical(a: Any, b: Any) -> bool:
         return False
 
 
-def _same_value(out: Output, a: Any, b: Any) -> bool:
+def _same_value(out: Output, a: Any, b: Any, atol: float = ATOL, rtol: float = RTOL) -> bool:
     if a is None or b is None:
         return False
     if out.kind == "bool":
         return bool(a) == bool(b) and isinstance(b, (bool, np.bool_))
     if out.kind == "count":
         try:
-            return abs(float(a) - float(b)) < 1e-9
+            return abs(float(a) - float(b)) < COUNT_TOL
         except (TypeError, ValueError):
             return False
     try:
@@ -344,7 +406,7 @@ def _same_value(out: Output, a: Any, b: Any) -> bool:
         y = np.asarray(b, dtype=np.float64)
     except (TypeError, ValueError):
         return False
-    return x.shape == y.shape and bool(np.allclose(x, y, rtol=RTOL, atol=ATOL))
+    return x.shape == y.shape and bool(np.allclose(x, y, rtol=rtol, atol=atol))
 
 
 # -- messages -----------------------------------------------------------------------------------
@@ -407,3 +469,11 @@ def _number(v: float) -> str:
     if abs(v) < 1e-4 or abs(v) >= 1e6:
         return f"{v:.3e}"
     return f"{v:.6g}"
+
+
+def latex_number(x: float) -> str:
+    """``1e-06`` as ``$10^{-6}$``, other numbers as they are, in inline math."""
+    mantissa, _, exponent = f"{x:.0e}".partition("e")
+    if float(mantissa) == 1 and float(f"1e{exponent}") == x:
+        return f"$10^{{{int(exponent)}}}$"
+    return f"${x:g}$"

@@ -1,0 +1,95 @@
+"""Banks of student implementations, wrong and right, that test the exercises' checks.
+
+A bank is a folder of modules, one per exercise, named after the function the student writes
+(``tests/banks/rodrigues.py``). Each defines
+
+- ``WRONG``: ``{id: (keyword, source)}``, implementations modelled on real student mistakes; each
+  must score less than full, and when ``keyword`` is not None a failure message must contain it
+  (the named likely mistake);
+- ``CORRECT``: ``{id: source}``, right implementations written differently from the solution;
+  each must score full.
+
+The exercise, and so the assignment, of each module comes from its name: the registry of the
+bank is derived from the declarations in :mod:`course_tools.exercises`.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from dataclasses import dataclass
+from pathlib import Path
+
+import nbformat
+
+from .exercises import ASSIGNMENT_OF
+
+
+@dataclass(frozen=True)
+class Entry:
+    function: str
+    id: str
+    source: str
+    correct: bool
+    keyword: str | None = None
+
+    @property
+    def assignment(self) -> str:
+        return ASSIGNMENT_OF[self.function].name
+
+    @property
+    def student(self) -> str:
+        """A student id for nbgrader: one per entry."""
+        return f"{'right' if self.correct else 'wrong'}-{self.function}-{self.id}"
+
+
+def bank_modules(folder: Path) -> dict[str, Path]:
+    """Exercise name -> its bank module in ``folder``."""
+    return {p.stem: p for p in sorted(Path(folder).glob("*.py")) if not p.stem.startswith("_")}
+
+
+def _load(path: Path):
+    spec = importlib.util.spec_from_file_location(f"bank_{path.stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def entries(folder: Path) -> list[Entry]:
+    """Every entry of the bank in ``folder``; a module that names no exercise is an error."""
+    out = []
+    for name, path in bank_modules(folder).items():
+        if name not in ASSIGNMENT_OF:
+            raise ValueError(f"bank module {path} names no exercise; exercises: "
+                             f"{sorted(ASSIGNMENT_OF)}")
+        module = _load(path)
+        for key, (keyword, source) in module.WRONG.items():
+            out.append(Entry(name, key, source.strip() + "\n", False, keyword))
+        for key, source in module.CORRECT.items():
+            out.append(Entry(name, key, source.strip() + "\n", True))
+    return out
+
+
+def solution_sources(nb) -> dict[str, str]:
+    """grade_id -> source of the solution cells of a notebook."""
+    return {c.metadata["nbgrader"]["grade_id"]: c.source for c in nb.cells
+            if c.metadata.get("nbgrader", {}).get("solution")}
+
+
+def submission(course, entry: Entry, dest: Path) -> Path:
+    """Write, in the folder ``dest``, the student release of ``entry``'s assignment (taken from
+    the ScratchCourse ``course``) with the entry in its function's solution cell and the
+    instructor's solution in every other solution cell; return the notebook's path."""
+    name = course.notebook_name(entry.assignment)
+    release = nbformat.read(course.root / "exercises" / entry.assignment / f"{name}.ipynb", 4)
+    solved = solution_sources(nbformat.read(
+        course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4))
+    target = f"{entry.function}-solution"
+    if target not in solved:
+        raise KeyError(f"no solution cell {target} in {entry.assignment}")
+    for cell in release.cells:
+        meta = cell.metadata.get("nbgrader", {})
+        if meta.get("solution"):
+            cell.source = entry.source if meta["grade_id"] == target else solved[meta["grade_id"]]
+    path = Path(dest) / f"{entry.student}.ipynb"
+    nbformat.write(release, path)
+    return path

@@ -1,0 +1,126 @@
+"""Write the instructor's notebooks solutions/<assignment>/<notebook>.ipynb from the declarations.
+
+    python -m course_tools.build_exercises           # rewrite solutions/*/*.ipynb
+    python -m course_tools.build_exercises --check   # write nothing; exit 1 if one is stale
+
+The exercises are declared in :mod:`course_tools.exercises`; this only lays them out as cells
+with nbgrader's metadata: per exercise its instructions, its solution cell (the reference
+solution's source), a visible test of the worked example and one hidden test cell per other
+part. The notebooks are clean (no outputs, kernel python3) and building twice gives the same
+bytes. nbgrader then makes the student releases from them:
+``nbgrader generate_assignment "*" --force`` (``make exercises`` runs both).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import nbformat
+
+from .exercises import ASSIGNMENTS, Assignment
+from .grading.harness import PARTS, Exercise
+
+ROOT = Path(__file__).resolve().parent.parent
+SOLUTIONS = ROOT / "solutions"
+KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+
+
+def _nbgrader(grade_id: str, *, grade: bool, solution: bool, points: int | None = None) -> dict:
+    meta = {"grade": grade, "grade_id": grade_id, "locked": not solution, "schema_version": 3,
+            "solution": solution}
+    if points is not None:
+        meta["points"] = points
+    return {"nbgrader": meta}
+
+
+def _cell(kind: str, source: str, cell_id: str, metadata: dict | None = None):
+    make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
+    cell = make(source.strip("\n"), metadata=metadata or {})
+    cell.id = cell_id
+    return cell
+
+
+def test_source(exercise: Exercise, part: str) -> str:
+    """The code of the test cell of ``part``: one call of the check."""
+    call = (f"from course_tools.grading import check\n\n"
+            f'check("{exercise.name}", {exercise.name}, "{part}")')
+    if part == "example":
+        return call
+    points = exercise.points[part]
+    return (f"# Hidden tests ({points} point{'s' if points != 1 else ''}): "
+            f"{exercise.part_text(part)}.\n### BEGIN HIDDEN TESTS\n{call}\n### END HIDDEN TESTS")
+
+
+def _testing_text(exercise: Exercise) -> str:
+    p = exercise.points
+    return (f"The next cell checks `{exercise.signature}` on the worked example ({p['example']} "
+            f"point{'s' if p['example'] != 1 else ''}). The cells after it hold hidden tests, run "
+            f"when your notebook is graded: textbook cases ({p['basic']}), seeded random cases "
+            f"({p['random']}) and edge cases ({p['edge']}), {exercise.max_score} points in all. "
+            "A failing test shows the input, the expected and the received value, and names the "
+            "likely mistake when it recognises it.")
+
+
+def exercise_cells(exercise: Exercise) -> list:
+    name = exercise.name
+    cells = [
+        _cell("markdown", exercise.instructions_text(), f"{name}-instructions"),
+        _cell("code", exercise.solution_source(), f"{name}-solution",
+              _nbgrader(f"{name}-solution", grade=False, solution=True)),
+        _cell("markdown", _testing_text(exercise), f"{name}-testing"),
+    ]
+    for part in PARTS:
+        cells.append(_cell("code", test_source(exercise, part), f"{name}-{part}",
+                           _nbgrader(f"{name}-{part}", grade=True, solution=False,
+                                     points=exercise.points[part])))
+    return cells
+
+
+def notebook(assignment: Assignment) -> nbformat.NotebookNode:
+    cells = [_cell("markdown", assignment.intro_text, "intro"),
+             _cell("code", assignment.setup, "setup")]
+    for exercise in assignment.exercises:
+        cells.extend(exercise_cells(exercise))
+    nb = nbformat.v4.new_notebook(cells=cells)
+    nb.metadata = {"kernelspec": KERNELSPEC, "language_info": {"name": "python"}}
+    nbformat.validate(nb)
+    return nb
+
+
+def path_of(assignment: Assignment) -> Path:
+    return SOLUTIONS / assignment.name / f"{assignment.notebook}.ipynb"
+
+
+def render(assignment: Assignment) -> str:
+    return nbformat.writes(notebook(assignment)) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m course_tools.build_exercises",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true",
+                        help="write nothing; exit 1 if a notebook in solutions/ is stale")
+    args = parser.parse_args(argv)
+    expected = {path_of(a): render(a) for a in ASSIGNMENTS}
+    stale = [p for p, text in expected.items()
+             if not p.exists() or p.read_text(encoding="utf-8") != text]
+    extra = sorted(set(SOLUTIONS.glob("*/*.ipynb")) - set(expected))
+    if args.check:
+        for path in stale:
+            print(f"stale: {path.relative_to(ROOT)} (run python -m course_tools.build_exercises)")
+        for path in extra:
+            print(f"no declaration: {path.relative_to(ROOT)} (declare it in course_tools/exercises)")
+        return 1 if stale or extra else 0
+    for path in stale:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(expected[path], encoding="utf-8")
+        print(f"wrote {path.relative_to(ROOT)}")
+    for path in extra:
+        print(f"warning: {path.relative_to(ROOT)} has no declaration; delete it", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,76 @@
+"""Building blocks of the exercises' cases and known mistakes: axes, rotations, transforms.
+
+Written out with numpy, independently of the library where a mistake is built from them (a
+wrong formula must not depend on the code it is compared with).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from modernrobotics_lib import rotation_from_axis_angle
+
+
+def unit(v) -> np.ndarray:
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def skew_matrix(w) -> np.ndarray:
+    """[w], with [w] x = w × x."""
+    w = np.asarray(w, dtype=float)
+    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+
+
+def vee(M) -> np.ndarray:
+    """The vector w of a skew-symmetric matrix [w]."""
+    M = np.asarray(M, dtype=float)
+    return np.array([M[2, 1], M[0, 2], M[1, 0]])
+
+
+def rotation(w, theta) -> np.ndarray:
+    """Rodrigues' formula, written out."""
+    K = skew_matrix(w)
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+
+
+def transform(R, p) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = p
+    return T
+
+
+def inverse_transform(T) -> np.ndarray:
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    return transform(R.T, -R.T @ p)
+
+
+def adjoint_matrix(T) -> np.ndarray:
+    """[Ad_T] = [[R, 0], [[p]R, R]], written out."""
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3] = R
+    Ad[3:, 3:] = R
+    Ad[3:, :3] = skew_matrix(p) @ R
+    return Ad
+
+
+def random_axes(rng: np.random.Generator, n: int) -> np.ndarray:
+    v = rng.normal(size=(n, 3))
+    return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+def random_rotations(rng: np.random.Generator, n: int) -> np.ndarray:
+    return rotation_from_axis_angle(random_axes(rng, n), rng.uniform(-np.pi, np.pi, size=n))
+
+
+def random_transforms(rng: np.random.Generator, n: int) -> list[np.ndarray]:
+    return [transform(R, rng.uniform(-3, 3, size=3)) for R in random_rotations(rng, n)]
+
+
+def sphere_point(lat_deg, lon_deg) -> np.ndarray:
+    lat, lon = np.deg2rad(lat_deg), np.deg2rad(lon_deg)
+    return np.array([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)])

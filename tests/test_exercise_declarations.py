@@ -1,0 +1,78 @@
+"""The exercise declarations (course_tools/exercises) are whole, and what is derived from them
+agrees: each solution runs in its notebook's namespace, stated tolerances are filled in, and
+the README's table of exercises is the one the declarations give."""
+
+from __future__ import annotations
+
+import builtins
+import dis
+import types
+from pathlib import Path
+
+import pytest
+
+from course_tools.exercises import ASSIGNMENT_OF, ASSIGNMENTS, EXERCISES
+from course_tools.grading.harness import PARTS
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def readme_table() -> str:
+    rows = ["| section | assignment (notebook) | functions the student writes (points) |",
+            "|---|---|---|"]
+    for a in ASSIGNMENTS:
+        functions = ", ".join(f"`{e.signature}` ({e.max_score})" for e in a.exercises)
+        rows.append(f"| {a.section} | `{a.name}` (`{a.notebook}.ipynb`) | {functions} |")
+    return "\n".join(rows)
+
+
+def test_the_readme_table_is_derived_from_the_declarations():
+    table = readme_table()
+    assert table in (ROOT / "README.md").read_text(encoding="utf-8"), (
+        "README.md must hold the table of exercises as the declarations give it:\n" + table)
+
+
+def global_names(code: types.CodeType) -> set[str]:
+    """The global names a function's code (and the code nested in it) reads."""
+    names = {i.argval for i in dis.get_instructions(code) if i.opname == "LOAD_GLOBAL"}
+    for const in code.co_consts:
+        if isinstance(const, types.CodeType):
+            names |= global_names(const)
+    return names
+
+
+@pytest.mark.parametrize("name", sorted(EXERCISES))
+def test_the_solution_needs_only_what_its_notebook_defines(name):
+    exercise = EXERCISES[name]
+    namespace: dict = {}
+    exec(ASSIGNMENT_OF[name].setup, namespace)  # noqa: S102 - our own setup cell
+    missing = global_names(exercise.solution.__code__) - set(namespace) - set(dir(builtins))
+    assert not missing, f"{name}'s solution uses {missing}, which its notebook does not define"
+    # The source pasted into the notebook defines the function the check calls.
+    exec(exercise.solution_source(), namespace)  # noqa: S102
+    exercise.check(namespace[name], "example")
+
+
+@pytest.mark.parametrize("name", sorted(EXERCISES))
+def test_the_solution_cell_marks_what_the_release_strips(name):
+    source = EXERCISES[name].solution_source()
+    assert source.startswith(f"def {name}(")
+    assert source.count("### BEGIN SOLUTION") == 1 and source.count("### END SOLUTION") == 1
+
+
+@pytest.mark.parametrize("name", sorted(EXERCISES))
+def test_instructions_name_the_function_and_leave_no_placeholder(name):
+    exercise = EXERCISES[name]
+    text = exercise.instructions_text()
+    assert f"`{exercise.signature}`" in text
+    assert "{{" not in text
+    if exercise.tolerance is not None:
+        assert "{{tolerance}}" in exercise.instructions, "a declared tolerance is stated"
+
+
+@pytest.mark.parametrize("name", sorted(EXERCISES))
+def test_every_part_has_cases_and_points(name):
+    exercise = EXERCISES[name]
+    assert tuple(exercise.points) == PARTS and all(p > 0 for p in exercise.points.values())
+    for part in PARTS:
+        assert exercise.cases_of(part)
