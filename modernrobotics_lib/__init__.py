@@ -1,10 +1,14 @@
 """modernrobotics_lib: the reference library of the course "Foundations of Robot Motion".
 
 The primary API (PEP 8 names, frames in the names: ``R_sb``, ``T_ab``, ``V_s``, ``F_b``) is
-re-exported here, one module per formula family. The book's own names live in
-:mod:`modernrobotics_lib.mr`; the autograder's checks in :mod:`modernrobotics_lib.grading`;
-figures in :mod:`modernrobotics_lib.plotting` (matplotlib is imported only when it is used).
+re-exported here, one module per formula family. Names say what comes out and what goes in:
+``rotation_from_axis_angle``, ``exp_coords_from_rotation``. The book's own names live in
+:mod:`modernrobotics_lib.mr`; figures in :mod:`modernrobotics_lib.plotting` (matplotlib is
+imported only when it is used).
 """
+
+import sys
+import warnings
 
 from ._validation import TOLERANCE
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
@@ -13,7 +17,7 @@ from .constraints import (
     four_bar_configuration,
     four_bar_loop,
     four_bar_pfaffian,
-    pfaffian_from_constraints,
+    numerical_jacobian,
     rolling_coin_pfaffian,
     satisfies_pfaffian,
 )
@@ -25,7 +29,13 @@ from .dof import (
     joint_constraints,
     rigid_body_dof,
 )
-from .rotation_exp import axis_angle, exp_coords, exp_so3, log_so3, rodrigues
+from .rotation_exp import (
+    axis_angle_from_exp_coords,
+    exp_coords_from_axis_angle,
+    exp_coords_from_rotation,
+    rotation_from_axis_angle,
+    rotation_from_exp_coords,
+)
 from .se3 import (
     distance_to_se3,
     is_transform,
@@ -57,16 +67,119 @@ from .twists import (
     adjoint,
     body_twist,
     change_twist_frame,
-    exp_se3,
-    log_se3,
+    exp_coords_from_transform,
     screw_axis,
-    screw_axis_angle,
-    screw_exp,
+    screw_axis_angle_from_exp_coords,
     se3_to_twist,
     spatial_twist,
+    transform_from_exp_coords,
+    transform_from_screw_axis,
     twist_to_se3,
 )
 from .workspace import planar_2r_fk, planar_2r_ik, planar_2r_reachable, planar_2r_workspace
 from .wrenches import change_wrench_frame, power, wrench_from_force
 
 __version__ = "0.1.0"
+
+__all__ = [
+    "JOINT_FREEDOMS",
+    "PLANAR_JOINTS",
+    "TOLERANCE",
+    "adjoint",
+    "axis_angle_from_exp_coords",
+    "body_angular_velocity",
+    "body_twist",
+    "change_twist_frame",
+    "change_wrench_frame",
+    "chart_is_singular",
+    "distance_to_se3",
+    "distance_to_so3",
+    "exp_coords_from_axis_angle",
+    "exp_coords_from_rotation",
+    "exp_coords_from_transform",
+    "four_bar_can_close",
+    "four_bar_configuration",
+    "four_bar_loop",
+    "four_bar_pfaffian",
+    "grubler",
+    "grubler_from_joints",
+    "is_rotation",
+    "is_transform",
+    "joint_constraints",
+    "normalize",
+    "numerical_jacobian",
+    "planar_2r_fk",
+    "planar_2r_ik",
+    "planar_2r_reachable",
+    "planar_2r_workspace",
+    "power",
+    "project_to_se3",
+    "project_to_so3",
+    "rigid_body_dof",
+    "rolling_coin_pfaffian",
+    "rotation_from_axis_angle",
+    "rotation_from_exp_coords",
+    "rotation_inverse",
+    "rp_to_transform",
+    "satisfies_pfaffian",
+    "screw_axis",
+    "screw_axis_angle_from_exp_coords",
+    "se3_to_twist",
+    "skew",
+    "spatial_angular_velocity",
+    "spatial_twist",
+    "sphere_chart",
+    "sphere_from_chart",
+    "torus_angles",
+    "torus_point",
+    "transform_from_exp_coords",
+    "transform_from_screw_axis",
+    "transform_inverse",
+    "transform_point",
+    "transform_to_rp",
+    "transform_vector",
+    "twist_to_se3",
+    "unskew",
+    "wrap_angle",
+    "wrench_from_force",
+]
+
+#: Old name -> new name, for the names that released notebooks (course and exercises of
+#: 0be5e5d) called. Each keeps working, with a DeprecationWarning, for one release: at the top
+#: level (``mr.rodrigues`` with ``import modernrobotics_lib as mr``) and in the module that
+#: defines the new name (``constraints.pfaffian_from_constraints``).
+_DEPRECATED = {
+    "rodrigues": "rotation_from_axis_angle",
+    "exp_so3": "rotation_from_exp_coords",
+    "log_so3": "exp_coords_from_rotation",
+    "axis_angle": "axis_angle_from_exp_coords",
+    "screw_exp": "transform_from_screw_axis",
+    "exp_se3": "transform_from_exp_coords",
+    "log_se3": "exp_coords_from_transform",
+    "screw_axis_angle": "screw_axis_angle_from_exp_coords",
+    "pfaffian_from_constraints": "numerical_jacobian",
+}
+
+
+def _deprecated_getattr(module):
+    """A module ``__getattr__`` (PEP 562) that serves the deprecated names defined in it."""
+    here = {old: new for old, new in _DEPRECATED.items() if hasattr(module, new)}
+
+    def __getattr__(name):
+        if name not in here:
+            raise AttributeError(f"module {module.__name__!r} has no attribute {name!r}")
+        warnings.warn(
+            f"{name} is deprecated, use {here[name]}; {name} goes away in the next release",
+            DeprecationWarning,
+            stacklevel=2,  # the caller's line, which does the attribute access
+        )
+        return getattr(module, here[name])
+
+    return __getattr__
+
+
+__getattr__ = _deprecated_getattr(sys.modules[__name__])
+for _new in set(_DEPRECATED.values()):
+    _home = sys.modules[globals()[_new].__module__]
+    _home.__getattr__ = _deprecated_getattr(_home)
+del _new, _home

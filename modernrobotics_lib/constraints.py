@@ -39,9 +39,13 @@ def _as_lengths(lengths: ArrayLike) -> np.ndarray:
 
 
 
-def pfaffian_from_constraints(g: Callable[[np.ndarray], ArrayLike], theta: ArrayLike,
-                              step: float | None = None) -> NDArray[np.float64]:
-    r"""Pfaffian matrix A(θ) = ∂g/∂θ of holonomic constraints g(θ) = 0, by central differences.
+def numerical_jacobian(
+    g: Callable[[np.ndarray], ArrayLike], theta: ArrayLike, step: float | None = None
+) -> NDArray[np.float64]:
+    r"""The Jacobian A(θ) = ∂g/∂θ of any smooth function g, by central differences.
+
+    For holonomic constraints g(θ) = 0 it is their Pfaffian matrix A(θ): the velocities that
+    keep the constraints satisfied are those with A(θ) θ̇ = 0.
 
     .. math::
 
@@ -54,8 +58,8 @@ def pfaffian_from_constraints(g: Callable[[np.ndarray], ArrayLike], theta: Array
     Parameters
     ----------
     g : callable
-        The constraints: ``g(theta)`` takes an (n,) array and returns k finite numbers (a scalar
-        for k = 1). It is given copies, so it cannot change ``theta``.
+        The function, e.g. the constraints: ``g(theta)`` takes an (n,) array and returns k
+        finite numbers (a scalar for k = 1). It is given copies, so it cannot change ``theta``.
     theta : array_like, shape (n,)
         The configuration where A is evaluated; n >= 1.
     step : float, optional
@@ -64,7 +68,8 @@ def pfaffian_from_constraints(g: Callable[[np.ndarray], ArrayLike], theta: Array
     Returns
     -------
     ndarray, shape (k, n)
-        The Pfaffian matrix: A(θ) θ̇ = 0 for every velocity θ̇ that keeps g(θ) = 0.
+        The Jacobian; for constraints g(θ) = 0 the Pfaffian matrix: A(θ) θ̇ = 0 for every
+        velocity θ̇ that keeps g(θ) = 0.
 
     Raises
     ------
@@ -80,7 +85,7 @@ def pfaffian_from_constraints(g: Callable[[np.ndarray], ArrayLike], theta: Array
     --------
     A point on the unit circle, g(θ) = x² + y² - 1:
 
-    >>> A = pfaffian_from_constraints(lambda q: q @ q - 1, [0.6, 0.8])
+    >>> A = numerical_jacobian(lambda q: q @ q - 1, [0.6, 0.8])
     >>> A.round(8).tolist()
     [[1.2, 1.6]]
     """

@@ -48,17 +48,17 @@ def so3ToVec(so3mat: ArrayLike) -> np.ndarray:
 
 def AxisAng3(expc3: ArrayLike) -> tuple[np.ndarray, float]:
     """(omghat, theta) of exponential coordinates omghat * theta."""
-    return rotation_exp.axis_angle(expc3)
+    return rotation_exp.axis_angle_from_exp_coords(expc3)
 
 
 def MatrixExp3(so3mat: ArrayLike) -> np.ndarray:
     """The rotation matrix e^{[omghat] theta} of an so(3) matrix [omghat] theta."""
-    return rotation_exp.exp_so3(so3.unskew(so3mat))
+    return rotation_exp.rotation_from_exp_coords(so3.unskew(so3mat))
 
 
 def MatrixLog3(R: ArrayLike) -> np.ndarray:
     """The so(3) matrix [omghat] theta (not [omghat]) of a rotation matrix, theta in [0, pi]."""
-    return so3.skew(rotation_exp.log_so3(R))
+    return so3.skew(rotation_exp.exp_coords_from_rotation(R))
 
 
 def RpToTrans(R: ArrayLike, p: ArrayLike) -> np.ndarray:
@@ -98,17 +98,17 @@ def ScrewToAxis(q: ArrayLike, s: ArrayLike, h: ArrayLike) -> np.ndarray:
 
 def AxisAng6(expc6: ArrayLike) -> tuple[np.ndarray, float]:
     """(S, theta) of exponential coordinates S theta."""
-    return twists.screw_axis_angle(expc6)
+    return twists.screw_axis_angle_from_exp_coords(expc6)
 
 
 def MatrixExp6(se3mat: ArrayLike) -> np.ndarray:
     """The transform e^{[S] theta} of an se(3) matrix [S] theta."""
-    return twists.exp_se3(twists.se3_to_twist(se3mat))
+    return twists.transform_from_exp_coords(twists.se3_to_twist(se3mat))
 
 
 def MatrixLog6(T: ArrayLike) -> np.ndarray:
     """The se(3) matrix [S] theta of a transform, theta in [0, pi]."""
-    return twists.twist_to_se3(twists.log_se3(T))
+    return twists.twist_to_se3(twists.exp_coords_from_transform(T))
 
 
 def ProjectToSO3(mat: ArrayLike) -> np.ndarray:

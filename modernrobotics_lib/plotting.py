@@ -164,16 +164,16 @@ def frame_text(T: Any, label: str) -> str:
     >>> print(frame_text(np.eye(4), "s"))
     {s}: origin (0, 0, 0); x_s = (1, 0, 0), y_s = (0, 1, 0), z_s = (0, 0, 1); no rotation
     """
-    from .rotation_exp import axis_angle, log_so3
+    from .rotation_exp import axis_angle_from_exp_coords, exp_coords_from_rotation
 
     T = _as_frame(T, "T")
     R, p = T[:3, :3], T[:3, 3]
     axes = ", ".join(f"{n}_{label} = {_fmt(R[:, i])}" for i, n in enumerate(AXIS_NAMES))
-    w = log_so3(R)
+    w = exp_coords_from_rotation(R)
     if np.linalg.norm(w) < 1e-9:
         turn = "no rotation"
     else:
-        omega_hat, theta = axis_angle(w)
+        omega_hat, theta = axis_angle_from_exp_coords(w)
         turn = f"rotated about {_fmt(omega_hat)} by {np.degrees(theta):.1f} deg"
     return f"{{{label}}}: origin {_fmt(p)}; {axes}; {turn}"
 
@@ -283,12 +283,12 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     PlotResult
         ``data["R"]`` is Rot(omega_hat, theta), ``data["R_sb_new"]`` the rotated frame.
     """
-    from .rotation_exp import rodrigues
+    from .rotation_exp import rotation_from_axis_angle
 
     w = as_unit_vector(omega_hat, "omega_hat")
     theta = as_scalar(theta, "theta")
     R_sb = np.eye(3) if R_start is None else _as_frame(R_start, "R_start")[:3, :3]
-    R = rodrigues(w, theta)
+    R = rotation_from_axis_angle(w, theta)
     R_new = R @ R_sb
     frames = {"s": np.eye(3)} if R_start is None else {"b": R_sb}   # the plot's axes are {s}
     frames["b'"] = R_new
@@ -334,7 +334,7 @@ def plot_screw_motion(q: Any, s_hat: Any, h: float, theta: float, T_start: Any =
     PlotResult
         ``data`` holds ``S``, ``T_end`` and the path of the origin ``path`` (steps, 3).
     """
-    from .twists import screw_axis, screw_exp
+    from .twists import screw_axis, transform_from_screw_axis
 
     plt = _pyplot()
     q = as_array(q, "q", (3,), batch=False)
@@ -343,7 +343,7 @@ def plot_screw_motion(q: Any, s_hat: Any, h: float, theta: float, T_start: Any =
     S = screw_axis(q, s, h)
     T0 = np.eye(4) if T_start is None else as_transform(T_start, "T_start")
     thetas = np.linspace(0.0, theta, steps)
-    Ts = screw_exp(np.broadcast_to(S, (steps, 6)), thetas) @ T0
+    Ts = transform_from_screw_axis(np.broadcast_to(S, (steps, 6)), thetas) @ T0
     path = Ts[:, :3, 3]
     T_end = Ts[-1]
 
@@ -465,7 +465,7 @@ def _break_wraps(path: np.ndarray) -> np.ndarray:
 def _torus_point(theta1, theta2):
     from .topology import torus_point
 
-    return torus_point(theta1, theta2, R=2.0, r=0.8)
+    return torus_point(theta1, theta2, major_radius=2.0, minor_radius=0.8)
 
 
 def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:

@@ -31,7 +31,7 @@ from ._validation import (
 )
 
 
-def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
+def rotation_from_exp_coords(omega_theta: ArrayLike) -> np.ndarray:
     r"""The rotation matrix of exponential coordinates omega_hat * theta (Rodrigues' formula).
 
     .. math::
@@ -57,28 +57,30 @@ def exp_so3(omega_theta: ArrayLike) -> np.ndarray:
 
     See Also
     --------
-    rodrigues : the same from a unit axis and an angle.
-    log_so3 : the inverse.
+    rotation_from_axis_angle : the same from a unit axis and an angle.
+    exp_coords_from_rotation : the inverse.
 
     Examples
     --------
-    >>> np.round(exp_so3([0, 0, np.pi / 2]), 12)
+    >>> np.round(rotation_from_exp_coords([0, 0, np.pi / 2]), 12)
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    return _exp_so3(as_array(omega_theta, "omega_theta", (3,)))
+    return _rotation_from_exp_coords(as_array(omega_theta, "omega_theta", (3,)))
 
 
-def _exp_so3(w: np.ndarray) -> np.ndarray:
-    return blockwise(_exp_so3_block, w, 1, (3, 3))
+def _rotation_from_exp_coords(w: np.ndarray) -> np.ndarray:
+    return blockwise(_rotation_block_from_exp_coords, w, 1, (3, 3))
 
 
-def _exp_so3_block(w: np.ndarray) -> np.ndarray:
+def _rotation_block_from_exp_coords(w: np.ndarray) -> np.ndarray:
     return assemble(rotation_entries(components(w)), w.shape[:-1], (3, 3))
 
 
-def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def rotation_from_axis_angle(
+    omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE
+) -> np.ndarray:
     r"""Rot(omega_hat, theta): the rotation by ``theta`` radians about the unit axis ``omega_hat``.
 
     .. math::
@@ -88,7 +90,7 @@ def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) ->
     Parameters
     ----------
     omega_hat : array_like, shape (..., 3)
-        Unit rotation axes (norm 1 within 1e-6).
+        Unit rotation axes (norm 1 within ``tol``).
     theta : float or array_like, shape (...)
         Angles in radians, broadcast against the axes.
     tol : float
@@ -107,17 +109,17 @@ def rodrigues(omega_hat: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) ->
     --------
     Modern Robotics, Example 3.12: 30 degrees about (0, 0.866, 0.5) = (0, sqrt(3)/2, 1/2).
 
-    >>> np.round(rodrigues([0, np.sqrt(3) / 2, 0.5], np.pi / 6), 3)
+    >>> np.round(rotation_from_axis_angle([0, np.sqrt(3) / 2, 0.5], np.pi / 6), 3)
     array([[ 0.866, -0.25 ,  0.433],
            [ 0.25 ,  0.967,  0.058],
            [-0.433,  0.058,  0.9  ]])
     """
     w = as_unit_vector(omega_hat, "omega_hat", tol=tol)
     t = as_angles(theta, "theta")
-    return _exp_so3(w * t[..., None])
+    return _rotation_from_exp_coords(w * t[..., None])
 
 
-def log_so3(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def exp_coords_from_rotation(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     r"""The exponential coordinates omega_hat * theta of a rotation, with theta in [0, pi].
 
     theta = atan2(||w||, (tr R - 1) / 2), where w = vee(R - R^T) / 2 = sin(theta) omega_hat.
@@ -142,26 +144,26 @@ def log_so3(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
     See Also
     --------
-    exp_so3 : the inverse.
-    axis_angle : split the result into omega_hat and theta.
+    rotation_from_exp_coords : the inverse.
+    axis_angle_from_exp_coords : split the result into omega_hat and theta.
 
     Examples
     --------
-    >>> log_so3([[0, 0, 1], [1, 0, 0], [0, 1, 0]])
+    >>> exp_coords_from_rotation([[0, 0, 1], [1, 0, 0], [0, 1, 0]])
     array([1.20919958, 1.20919958, 1.20919958])
     """
-    return _log_so3(as_rotation(R, "R", tol))
+    return _exp_coords_from_rotation(as_rotation(R, "R", tol))
 
 
-def _log_so3(R: np.ndarray) -> np.ndarray:
-    return blockwise(_log_so3_block, R, 2, (3,))
+def _exp_coords_from_rotation(R: np.ndarray) -> np.ndarray:
+    return blockwise(_exp_coords_block_from_rotation, R, 2, (3,))
 
 
-def _log_so3_block(R: np.ndarray) -> np.ndarray:
+def _exp_coords_block_from_rotation(R: np.ndarray) -> np.ndarray:
     return stack([log_entries(matrix_entries(R))], R.shape[:-2])
 
 
-def axis_angle(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
+def axis_angle_from_exp_coords(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
     r"""Split exponential coordinates omega_hat * theta into the unit axis and the angle.
 
     theta = ||omega_theta|| and omega_hat = omega_theta / theta.
@@ -183,7 +185,7 @@ def axis_angle(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
 
     Examples
     --------
-    >>> axis_angle([1, 2, 3])
+    >>> axis_angle_from_exp_coords([1, 2, 3])
     (array([0.26726124, 0.53452248, 0.80178373]), 3.7416573867739413)
     """
     w = as_nonzero_vector(omega_theta, "omega_theta")
@@ -191,7 +193,7 @@ def axis_angle(omega_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
     return w / theta[..., None], (float(theta) if theta.ndim == 0 else theta)
 
 
-def exp_coords(omega_hat: ArrayLike, theta: ArrayLike) -> np.ndarray:
+def exp_coords_from_axis_angle(omega_hat: ArrayLike, theta: ArrayLike) -> np.ndarray:
     r"""Exponential coordinates omega_hat * theta from a unit axis and an angle.
 
     Parameters
@@ -211,7 +213,7 @@ def exp_coords(omega_hat: ArrayLike, theta: ArrayLike) -> np.ndarray:
 
     Examples
     --------
-    >>> exp_coords([0, 0, 1], np.pi)
+    >>> exp_coords_from_axis_angle([0, 0, 1], np.pi)
     array([0.        , 0.        , 3.14159265])
     """
     w = as_unit_vector(omega_hat, "omega_hat")

@@ -21,15 +21,15 @@ from ._validation import (
 from .so3 import project_to_so3
 
 
-def rp_to_transform(R: ArrayLike, p: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
-    r"""The transform T = [[R, p], [0, 1]] from a rotation and a position.
+def rp_to_transform(R_ab: ArrayLike, p_ab: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+    r"""The transform T_ab = [[R_ab, p_ab], [0, 1]] from a rotation and a position.
 
     Parameters
     ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices.
-    p : array_like, shape (..., 3)
-        Positions, broadcast against ``R``.
+    R_ab : array_like, shape (..., 3, 3)
+        Rotation matrices: the orientation of {b} in {a}.
+    p_ab : array_like, shape (..., 3)
+        Positions of the origin of {b} in {a}, broadcast against ``R_ab``.
     tol : float
         Tolerance of the rotation check.
 
@@ -40,7 +40,8 @@ def rp_to_transform(R: ArrayLike, p: ArrayLike, tol: float = TOLERANCE) -> np.nd
     Raises
     ------
     ValueError
-        If ``R`` is not a rotation or ``p`` not a finite 3-vector, or their batches disagree.
+        If ``R_ab`` is not a rotation or ``p_ab`` not a finite 3-vector, or their batches
+        disagree.
 
     Examples
     --------
@@ -50,13 +51,15 @@ def rp_to_transform(R: ArrayLike, p: ArrayLike, tol: float = TOLERANCE) -> np.nd
            [0., 0., 1., 3.],
            [0., 0., 0., 1.]])
     """
-    R = as_rotation(R, "R", tol)
-    p = as_array(p, "p", (3,))
+    R = as_rotation(R_ab, "R_ab", tol)
+    p = as_array(p_ab, "p_ab", (3,))
     try:
         batch = np.broadcast_shapes(R.shape[:-2], p.shape[:-1])
     except ValueError:
-        raise ValueError(f"R and p must have matching batch shapes; got R of shape {R.shape} "
-                         f"and p of shape {p.shape}") from None
+        raise ValueError(
+            f"R_ab and p_ab must have matching batch shapes; got R_ab of shape {R.shape} "
+            f"and p_ab of shape {p.shape}"
+        ) from None
     return _rp_to_transform(R, p, batch)
 
 
@@ -68,22 +71,25 @@ def _rp_to_transform(R: np.ndarray, p: np.ndarray, batch: tuple[int, ...]) -> np
     return T
 
 
-def transform_to_rp(T: ArrayLike, tol: float = TOLERANCE) -> tuple[np.ndarray, np.ndarray]:
-    r"""Split a transform T = [[R, p], [0, 1]] into R and p.
+def transform_to_rp(T_ab: ArrayLike, tol: float = TOLERANCE) -> tuple[np.ndarray, np.ndarray]:
+    r"""Split a transform T_ab = [[R_ab, p_ab], [0, 1]] into R_ab and p_ab.
 
     Parameters
     ----------
-    T : array_like, shape (..., 4, 4)
+    T_ab : array_like, shape (..., 4, 4)
+        The configuration of {b} in {a}.
+    tol : float
+        Tolerance of the SE(3) check.
 
     Returns
     -------
-    R : ndarray, shape (..., 3, 3)
-    p : ndarray, shape (..., 3)
+    R_ab : ndarray, shape (..., 3, 3)
+    p_ab : ndarray, shape (..., 3)
 
     Raises
     ------
     ValueError
-        If ``T`` is not in SE(3) within ``tol``.
+        If ``T_ab`` is not in SE(3) within ``tol``.
 
     Examples
     --------
@@ -91,28 +97,33 @@ def transform_to_rp(T: ArrayLike, tol: float = TOLERANCE) -> tuple[np.ndarray, n
     >>> p
     array([0., 0., 3.])
     """
-    T = as_transform(T, "T", tol)
+    T = as_transform(T_ab, "T_ab", tol)
     return T[..., :3, :3].copy(), T[..., :3, 3].copy()
 
 
-def transform_inverse(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def transform_inverse(T_ab: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     r"""The inverse of a transform, without a general matrix inverse.
 
     .. math::
-        T^{-1} = \begin{bmatrix} R^T & -R^T p \\ 0 & 1 \end{bmatrix}, \qquad T_{ab}^{-1} = T_{ba}
+        T_{ab}^{-1} = \begin{bmatrix} R_{ab}^T & -R_{ab}^T p_{ab} \\ 0 & 1 \end{bmatrix}
+        = T_{ba}
 
     Parameters
     ----------
-    T : array_like, shape (..., 4, 4)
+    T_ab : array_like, shape (..., 4, 4)
+        The configuration of {b} in {a}.
+    tol : float
+        Tolerance of the SE(3) check.
 
     Returns
     -------
     ndarray, shape (..., 4, 4)
+        T_ba.
 
     Raises
     ------
     ValueError
-        If ``T`` is not in SE(3) within ``tol``.
+        If ``T_ab`` is not in SE(3) within ``tol``.
 
     Examples
     --------
@@ -123,7 +134,7 @@ def transform_inverse(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     >>> np.allclose(T_ba @ T_ab, np.eye(4))
     True
     """
-    return invert_transform(as_transform(T, "T", tol))
+    return invert_transform(as_transform(T_ab, "T_ab", tol))
 
 
 def is_transform(T: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:

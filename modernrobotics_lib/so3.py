@@ -137,13 +137,15 @@ def is_rotation(R: ArrayLike, tol: float = TOLERANCE) -> bool | np.ndarray:
     return bool(ok) if ok.ndim == 0 else ok
 
 
-def rotation_inverse(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
-    r"""The inverse of a rotation matrix, its transpose: R^{-1} = R^T, so R_sb^{-1} = R_bs.
+def rotation_inverse(R_ab: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+    r"""The inverse of a rotation matrix, its transpose: R_ab^{-1} = R_ab^T = R_ba.
 
     Parameters
     ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices, within ``tol``.
+    R_ab : array_like, shape (..., 3, 3)
+        Rotation matrices (the orientation of {b} in {a}), within ``tol``.
+    tol : float
+        Tolerance of the rotation check.
 
     Returns
     -------
@@ -152,7 +154,7 @@ def rotation_inverse(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``R`` is not a stack of rotation matrices.
+        If ``R_ab`` is not a stack of rotation matrices.
 
     Examples
     --------
@@ -161,7 +163,7 @@ def rotation_inverse(R: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
            [-1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    return np.swapaxes(as_rotation(R, "R", tol), -1, -2).copy()
+    return np.swapaxes(as_rotation(R_ab, "R_ab", tol), -1, -2).copy()
 
 
 def project_to_so3(M: ArrayLike) -> np.ndarray:

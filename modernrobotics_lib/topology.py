@@ -207,34 +207,38 @@ def wrap_angle(theta: ArrayLike) -> float | NDArray[np.float64]:
     return wrapped[()]
 
 
-def _as_radii(R: ArrayLike, r: ArrayLike) -> tuple[float, float]:
-    R = as_positive(R, "R")
-    r = as_positive(r, "r")
-    if R <= r:
-        raise ValueError(f"R must be greater than r for the torus not to intersect itself; "
-                         f"got R = {R}, r = {r}")
-    return R, r
+def _as_radii(major_radius: ArrayLike, minor_radius: ArrayLike) -> tuple[float, float]:
+    major = as_positive(major_radius, "major_radius")
+    minor = as_positive(minor_radius, "minor_radius")
+    if minor >= major:
+        raise ValueError(
+            "major_radius must be greater than minor_radius for the torus not to intersect "
+            f"itself; got major_radius = {major}, minor_radius = {minor}"
+        )
+    return major, minor
 
 
-def torus_point(theta1: ArrayLike, theta2: ArrayLike, R: float = 2.0,
-                r: float = 1.0) -> NDArray[np.float64]:
+def torus_point(
+    theta1: ArrayLike, theta2: ArrayLike, major_radius: float = 2.0, minor_radius: float = 1.0
+) -> NDArray[np.float64]:
     r"""Point of a torus in R³ with angles (θ1, θ2): an embedding of T² for plotting.
 
-    θ1 turns about the z-axis (around the hole), θ2 around the tube:
+    θ1 turns about the z-axis (around the hole), θ2 around the tube; with the major radius a and
+    the minor radius b:
 
     .. math::
 
-        p = \big((R + r\cos\theta_2)\cos\theta_1,\ (R + r\cos\theta_2)\sin\theta_1,\
-        r\sin\theta_2\big)
+        p = \big((a + b\cos\theta_2)\cos\theta_1,\ (a + b\cos\theta_2)\sin\theta_1,\
+        b\sin\theta_2\big)
 
     Parameters
     ----------
     theta1, theta2 : array_like
         Angles in radians (the joint angles of a 2R arm); shapes broadcastable together.
-    R : float, optional
-        Distance from the z-axis to the centre of the tube; greater than ``r``.
-    r : float, optional
-        Radius of the tube, positive.
+    major_radius : float, optional
+        Distance a from the z-axis to the centre of the tube; greater than ``minor_radius``.
+    minor_radius : float, optional
+        Radius b of the tube, positive.
 
     Returns
     -------
@@ -244,8 +248,8 @@ def torus_point(theta1: ArrayLike, theta2: ArrayLike, R: float = 2.0,
     Raises
     ------
     ValueError
-        If the angles are not finite or do not broadcast, ``R`` or ``r`` is not positive, or
-        ``R <= r``.
+        If the angles are not finite or do not broadcast, a radius is not positive, or
+        ``major_radius <= minor_radius``.
 
     See Also
     --------
@@ -258,29 +262,36 @@ def torus_point(theta1: ArrayLike, theta2: ArrayLike, R: float = 2.0,
     """
     theta1 = as_angles(theta1, "theta1")
     theta2 = as_angles(theta2, "theta2")
-    R, r = _as_radii(R, r)
+    major, minor = _as_radii(major_radius, minor_radius)
     theta1, theta2 = _broadcast(theta1, "theta1", theta2, "theta2")
-    rho = R + r * np.cos(theta2)
-    return np.stack([rho * np.cos(theta1), rho * np.sin(theta1), r * np.sin(theta2)], axis=-1)
+    rho = major + minor * np.cos(theta2)
+    return np.stack(
+        [rho * np.cos(theta1), rho * np.sin(theta1), minor * np.sin(theta2)], axis=-1
+    )
 
 
-def torus_angles(point: ArrayLike, R: float = 2.0, r: float = 1.0,
-                 tol: float = TOLERANCE) -> tuple[np.ndarray, np.ndarray]:
+def torus_angles(
+    point: ArrayLike,
+    major_radius: float = 2.0,
+    minor_radius: float = 1.0,
+    tol: float = TOLERANCE,
+) -> tuple[np.ndarray, np.ndarray]:
     r"""Angles (θ1, θ2) in (-π, π] of points of the torus embedded by `torus_point`.
 
     .. math::
 
         \theta_1 = \operatorname{atan2}(y, x), \qquad
-        \theta_2 = \operatorname{atan2}\left(z, \sqrt{x^2 + y^2} - R\right)
+        \theta_2 = \operatorname{atan2}\left(z, \sqrt{x^2 + y^2} - a\right)
 
-    Unlike the sphere's chart this one is singular nowhere, since every point of the torus is at
-    least R - r > 0 from the z-axis; the angles only jump by 2π where they wrap.
+    with the major radius a. Unlike the sphere's chart this one is singular nowhere, since every
+    point of the torus is at least a - b > 0 (b the minor radius) from the z-axis; the angles
+    only jump by 2π where they wrap.
 
     Parameters
     ----------
     point : array_like, shape (..., 3)
         Points of the torus, within ``tol``.
-    R, r : float, optional
+    major_radius, minor_radius : float, optional
         The radii of the torus, as in `torus_point`.
     tol : float, optional
         Largest accepted distance of a point from the torus.
@@ -293,8 +304,8 @@ def torus_angles(point: ArrayLike, R: float = 2.0, r: float = 1.0,
     Raises
     ------
     ValueError
-        If ``point`` is not a (..., 3) array of points on the torus, ``R`` or ``r`` is not
-        positive, ``R <= r``, or ``tol`` is negative.
+        If ``point`` is not a (..., 3) array of points on the torus, a radius is not positive,
+        ``major_radius <= minor_radius``, or ``tol`` is negative.
 
     Examples
     --------
@@ -303,17 +314,17 @@ def torus_angles(point: ArrayLike, R: float = 2.0, r: float = 1.0,
     (0.5, 0.5)
     """
     point = as_array(point, "point", (3,))
-    R, r = _as_radii(R, r)
+    major, minor = _as_radii(major_radius, minor_radius)
     tol = as_nonnegative(tol, "tol")
     rho = np.hypot(point[..., 0], point[..., 1])
-    off = np.abs(np.hypot(rho - R, point[..., 2]) - r)
+    off = np.abs(np.hypot(rho - major, point[..., 2]) - minor)
     if (off > tol).any():
         index = np.unravel_index(np.argmax(off), off.shape)
         raise ValueError(
-            f"point must lie on the torus with R = {R}, r = {r}; got "
+            f"point must lie on the torus with major_radius = {major}, minor_radius = {minor}; got "
             f"{np.round(point[index], 6).tolist()}{at_index(tuple(int(i) for i in index))}, "
             f"{off[index]:.3g} away from it (tolerance {tol:.0e})"
         )
     theta1 = wrap_angle(np.arctan2(point[..., 1], point[..., 0]))
-    theta2 = wrap_angle(np.arctan2(point[..., 2], rho - R))
+    theta2 = wrap_angle(np.arctan2(point[..., 2], rho - major))
     return theta1, theta2

@@ -110,25 +110,29 @@ def _se3_to_twist(m: np.ndarray) -> np.ndarray:
     return np.concatenate([unskew3(m[..., :3, :3]), m[..., :3, 3]], axis=-1)
 
 
-def adjoint(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def adjoint(T_ab: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     r"""The 6x6 adjoint representation of a transform.
 
     .. math::
-        [\mathrm{Ad}_T] = \begin{bmatrix} R & 0 \\ [p]R & R \end{bmatrix},
-        \qquad \mathcal V_a = [\mathrm{Ad}_{T_{ab}}] \mathcal V_b
+        [\mathrm{Ad}_{T_{ab}}] = \begin{bmatrix} R_{ab} & 0 \\ [p_{ab}]R_{ab} & R_{ab}
+        \end{bmatrix}, \qquad \mathcal V_a = [\mathrm{Ad}_{T_{ab}}] \mathcal V_b
 
     Parameters
     ----------
-    T : array_like, shape (..., 4, 4)
+    T_ab : array_like, shape (..., 4, 4)
+        The configuration of {b} in {a}.
+    tol : float
+        Tolerance of the SE(3) check.
 
     Returns
     -------
     ndarray, shape (..., 6, 6)
+        [Ad_{T_ab}], which takes twists in {b} to twists in {a}.
 
     Raises
     ------
     ValueError
-        If ``T`` is not in SE(3) within ``tol``.
+        If ``T_ab`` is not in SE(3) within ``tol``.
 
     Examples
     --------
@@ -137,7 +141,7 @@ def adjoint(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
            [3., 0., 0.],
            [0., 0., 0.]])
     """
-    a = as_transform(T, "T", tol)
+    a = as_transform(T_ab, "T_ab", tol)
     R, p = a[..., :3, :3], a[..., :3, 3]
     out = np.zeros(a.shape[:-2] + (6, 6))
     out[..., :3, :3] = R
@@ -189,7 +193,7 @@ def screw_axis(q: ArrayLike, s_hat: ArrayLike, h: ArrayLike) -> np.ndarray:
     return np.concatenate([np.where(infinite, 0.0, w), np.where(infinite, s, v)], axis=-1)
 
 
-def exp_se3(S_theta: ArrayLike) -> np.ndarray:
+def transform_from_exp_coords(S_theta: ArrayLike) -> np.ndarray:
     r"""The transform of exponential coordinates S theta = (omega theta, v theta).
 
     .. math::
@@ -217,27 +221,27 @@ def exp_se3(S_theta: ArrayLike) -> np.ndarray:
 
     See Also
     --------
-    screw_exp : the same from a unit screw axis and theta.
-    log_se3 : the inverse.
+    transform_from_screw_axis : the same from a unit screw axis and theta.
+    exp_coords_from_transform : the inverse.
 
     Examples
     --------
     A quarter turn about the z-parallel axis through (1, 0, 0) takes the origin to (1, -1, 0):
 
-    >>> np.round(exp_se3(np.array([0, 0, 1, 0, -1, 0]) * np.pi / 2), 12) + 0.0
+    >>> np.round(transform_from_exp_coords(np.array([0, 0, 1, 0, -1, 0]) * np.pi / 2), 12) + 0.0
     array([[ 0., -1.,  0.,  1.],
            [ 1.,  0.,  0., -1.],
            [ 0.,  0.,  1.,  0.],
            [ 0.,  0.,  0.,  1.]])
     """
-    return _exp_se3(as_array(S_theta, "S_theta", (6,)))
+    return _transform_from_exp_coords(as_array(S_theta, "S_theta", (6,)))
 
 
-def _exp_se3(x: np.ndarray) -> np.ndarray:
-    return blockwise(_exp_se3_block, x, 1, (4, 4))
+def _transform_from_exp_coords(x: np.ndarray) -> np.ndarray:
+    return blockwise(_transform_block_from_exp_coords, x, 1, (4, 4))
 
 
-def _exp_se3_block(x: np.ndarray) -> np.ndarray:
+def _transform_block_from_exp_coords(x: np.ndarray) -> np.ndarray:
     c = components(x)
     w, u = c[0:3], c[3:6]
     t2 = dot(w, w)
@@ -255,7 +259,7 @@ def _exp_se3_block(x: np.ndarray) -> np.ndarray:
                     x.shape[:-1], (4, 4))
 
 
-def screw_exp(S: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def transform_from_screw_axis(S: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     r"""e^{[S] theta}: the displacement by ``theta`` along the unit screw axis ``S``.
 
     Parameters
@@ -277,14 +281,14 @@ def screw_exp(S: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndar
 
     Examples
     --------
-    >>> screw_exp([0, 0, 0, 0, 0, 1], 2.5)[:3, 3]
+    >>> transform_from_screw_axis([0, 0, 0, 0, 0, 1], 2.5)[:3, 3]
     array([0. , 0. , 2.5])
     """
     s = as_screw_axis(S, "S", tol)
-    return _exp_se3(s * as_angles(theta, "theta")[..., None])
+    return _transform_from_exp_coords(s * as_angles(theta, "theta")[..., None])
 
 
-def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+def exp_coords_from_transform(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
     r"""The exponential coordinates S theta of a transform, with theta in [0, pi].
 
     omega theta = log(R), and v theta = G^{-1}(theta) p theta, with
@@ -306,18 +310,18 @@ def log_se3(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
 
     See Also
     --------
-    exp_se3 : the inverse.
-    screw_axis_angle : split the result into S and theta.
+    transform_from_exp_coords : the inverse.
+    screw_axis_angle_from_exp_coords : split the result into S and theta.
 
     Examples
     --------
-    >>> np.round(log_se3([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]), 6)
+    >>> np.round(exp_coords_from_transform([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]), 6)
     array([1.570796, 0.      , 0.      , 0.      , 2.356194, 2.356194])
     """
-    return blockwise(_log_se3_block, as_transform(T, "T", tol), 2, (6,))
+    return blockwise(_exp_coords_block_from_transform, as_transform(T, "T", tol), 2, (6,))
 
 
-def _log_se3_block(a: np.ndarray) -> np.ndarray:
+def _exp_coords_block_from_transform(a: np.ndarray) -> np.ndarray:
     r = matrix_entries(a)
     w = log_entries(rotation_block(r))
     p = (r[3], r[7], r[11])
@@ -336,7 +340,7 @@ def _log_se3_block(a: np.ndarray) -> np.ndarray:
     return stack([w, u], a.shape[:-2])
 
 
-def screw_axis_angle(S_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
+def screw_axis_angle_from_exp_coords(S_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float]:
     r"""Split exponential coordinates S theta into the unit screw axis S and theta.
 
     theta = ||omega theta|| when that is nonzero, else ||v theta|| (a pure translation).
@@ -358,7 +362,7 @@ def screw_axis_angle(S_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float
 
     Examples
     --------
-    >>> screw_axis_angle([1, 0, 0, 1, 2, 3])
+    >>> screw_axis_angle_from_exp_coords([1, 0, 0, 1, 2, 3])
     (array([1., 0., 0., 1., 2., 3.]), 1.0)
     """
     x = as_nonzero_vector(S_theta, "S_theta", size=6)
@@ -367,15 +371,17 @@ def screw_axis_angle(S_theta: ArrayLike) -> tuple[np.ndarray, np.ndarray | float
     return x / theta[..., None], (float(theta) if theta.ndim == 0 else theta)
 
 
-def spatial_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
-    r"""The spatial twist V_s of a moving frame T = T_sb(t): [V_s] = T_dot T^{-1}.
+def spatial_twist(T_sb: ArrayLike, T_sb_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+    r"""The spatial twist V_s of a moving frame {b}: [V_s] = T_sb_dot T_sb^{-1}.
 
     Parameters
     ----------
-    T : array_like, shape (..., 4, 4)
-        The configuration T_sb.
-    T_dot : array_like, shape (..., 4, 4)
+    T_sb : array_like, shape (..., 4, 4)
+        The configuration of {b} in the fixed frame {s}.
+    T_sb_dot : array_like, shape (..., 4, 4)
         Its time derivative.
+    tol : float
+        Tolerance of the SE(3) check and of the se(3) check of the product.
 
     Returns
     -------
@@ -384,26 +390,29 @@ def spatial_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.
     Raises
     ------
     ValueError
-        If ``T`` is not in SE(3), or ``T_dot T^{-1}`` is not in se(3) (``T_dot`` is then not
-        the derivative of a motion through ``T``).
+        If ``T_sb`` is not in SE(3), or ``T_sb_dot T_sb^{-1}`` is not in se(3) (``T_sb_dot`` is
+        then not the derivative of a motion through ``T_sb``).
 
     Examples
     --------
     >>> spatial_twist(np.eye(4), twist_to_se3([0, 0, 2, 1, 0, 0]))
     array([0., 0., 2., 1., 0., 0.])
     """
-    Tm = as_transform(T, "T", tol)
-    dT = as_array(T_dot, "T_dot", (4, 4))
-    return _se3_to_twist(as_se3_matrix(dT @ invert_transform(Tm), "T_dot T^-1", tol))
+    Tm = as_transform(T_sb, "T_sb", tol)
+    dT = as_array(T_sb_dot, "T_sb_dot", (4, 4))
+    return _se3_to_twist(as_se3_matrix(dT @ invert_transform(Tm), "T_sb_dot T_sb^-1", tol))
 
 
-def body_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
-    r"""The body twist V_b of a moving frame T = T_sb(t): [V_b] = T^{-1} T_dot.
+def body_twist(T_sb: ArrayLike, T_sb_dot: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
+    r"""The body twist V_b of a moving frame {b}: [V_b] = T_sb^{-1} T_sb_dot.
 
     Parameters
     ----------
-    T : array_like, shape (..., 4, 4)
-    T_dot : array_like, shape (..., 4, 4)
+    T_sb : array_like, shape (..., 4, 4)
+        The configuration of {b} in the fixed frame {s}.
+    T_sb_dot : array_like, shape (..., 4, 4)
+        Its time derivative.
+    tol : float
 
     Returns
     -------
@@ -412,16 +421,16 @@ def body_twist(T: ArrayLike, T_dot: ArrayLike, tol: float = TOLERANCE) -> np.nda
     Raises
     ------
     ValueError
-        If ``T`` is not in SE(3), or ``T^{-1} T_dot`` is not in se(3).
+        If ``T_sb`` is not in SE(3), or ``T_sb^{-1} T_sb_dot`` is not in se(3).
 
     Examples
     --------
     >>> body_twist(np.eye(4), twist_to_se3([0, 0, 2, 1, 0, 0]))
     array([0., 0., 2., 1., 0., 0.])
     """
-    Tm = as_transform(T, "T", tol)
-    dT = as_array(T_dot, "T_dot", (4, 4))
-    return _se3_to_twist(as_se3_matrix(invert_transform(Tm) @ dT, "T^-1 T_dot", tol))
+    Tm = as_transform(T_sb, "T_sb", tol)
+    dT = as_array(T_sb_dot, "T_sb_dot", (4, 4))
+    return _se3_to_twist(as_se3_matrix(invert_transform(Tm) @ dT, "T_sb^-1 T_sb_dot", tol))
 
 
 def change_twist_frame(T_ab: ArrayLike, V_b: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:

@@ -13,15 +13,15 @@ from ._kernels import cross3, matvec
 from ._validation import TOLERANCE, as_array, as_transform
 
 
-def wrench_from_force(f: ArrayLike, r: ArrayLike) -> np.ndarray:
-    r"""The wrench F = (r x f, f) of a force ``f`` applied at the point ``r`` (same frame).
+def wrench_from_force(f_a: ArrayLike, r_a: ArrayLike) -> np.ndarray:
+    r"""The wrench F_a = (r_a x f_a, f_a) of a force f_a applied at the point r_a, both in {a}.
 
     Parameters
     ----------
-    f : array_like, shape (..., 3)
-        The force.
-    r : array_like, shape (..., 3)
-        Where it acts, from the frame's origin.
+    f_a : array_like, shape (..., 3)
+        The force, in {a}.
+    r_a : array_like, shape (..., 3)
+        Where it acts, from the origin of {a}, in {a}.
 
     Returns
     -------
@@ -30,15 +30,15 @@ def wrench_from_force(f: ArrayLike, r: ArrayLike) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``f`` or ``r`` is not a finite 3-vector.
+        If ``f_a`` or ``r_a`` is not a finite 3-vector.
 
     Examples
     --------
     >>> wrench_from_force([0, 0, -10], [0.25, 0.5, 0])
     array([ -5. ,   2.5,   0. ,   0. ,   0. , -10. ])
     """
-    f = as_array(f, "f", (3,))
-    r = as_array(r, "r", (3,))
+    f = as_array(f_a, "f_a", (3,))
+    r = as_array(r_a, "r_a", (3,))
     m = cross3(r, f)
     return np.concatenate(np.broadcast_arrays(m, f), axis=-1)
 
@@ -83,15 +83,15 @@ def change_wrench_frame(T_ab: ArrayLike, F_a: ArrayLike, tol: float = TOLERANCE)
     return np.concatenate([m_b, f_b], axis=-1)
 
 
-def power(V: ArrayLike, F: ArrayLike) -> float | np.ndarray:
-    r"""The power V^T F of a twist and a wrench given in the same frame (frame-independent).
+def power(V_a: ArrayLike, F_a: ArrayLike) -> float | np.ndarray:
+    r"""The power V_a^T F_a of a twist and a wrench in the same frame {a} (the same in every frame).
 
     Parameters
     ----------
-    V : array_like, shape (..., 6)
-        Twist (omega, v).
-    F : array_like, shape (..., 6)
-        Wrench (m, f).
+    V_a : array_like, shape (..., 6)
+        Twist (omega_a, v_a).
+    F_a : array_like, shape (..., 6)
+        Wrench (m_a, f_a), in the same frame.
 
     Returns
     -------
@@ -100,12 +100,12 @@ def power(V: ArrayLike, F: ArrayLike) -> float | np.ndarray:
     Raises
     ------
     ValueError
-        If ``V`` or ``F`` is not a finite 6-vector.
+        If ``V_a`` or ``F_a`` is not a finite 6-vector.
 
     Examples
     --------
     >>> power([0, 0, 1, 1, 0, 0], [0, 0, 2, 3, 0, 0])
     5.0
     """
-    P = (as_array(V, "V", (6,)) * as_array(F, "F", (6,))).sum(axis=-1)
+    P = (as_array(V_a, "V_a", (6,)) * as_array(F_a, "F_a", (6,))).sum(axis=-1)
     return float(P) if P.ndim == 0 else P

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from modernrobotics_lib.constraints import (four_bar_can_close, four_bar_configuration,
                                             four_bar_loop, four_bar_pfaffian,
-                                            pfaffian_from_constraints, rolling_coin_pfaffian,
+                                            numerical_jacobian, rolling_coin_pfaffian,
                                             satisfies_pfaffian)
 
 SQUARE = [1.0, 1.0, 1.0, 1.0]
@@ -32,7 +32,7 @@ def test_numeric_and_closed_form_pfaffians_agree_on_random_configurations():
     for _ in range(50):
         theta = rng.uniform(-2 * np.pi, 2 * np.pi, size=4)
         lengths = rng.uniform(0.2, 3.0, size=4)
-        A_numeric = pfaffian_from_constraints(lambda q: four_bar_loop(q, lengths), theta)
+        A_numeric = numerical_jacobian(lambda q: four_bar_loop(q, lengths), theta)
         np.testing.assert_allclose(A_numeric, four_bar_pfaffian(theta, lengths), atol=1e-8)
 
 
@@ -40,18 +40,18 @@ def test_numeric_and_closed_form_pfaffians_agree_on_random_configurations():
 @settings(max_examples=25)
 def test_numeric_pfaffian_with_an_explicit_step(step):
     theta = np.array([0.3, 1.1, -0.4, 2.0])
-    A_numeric = pfaffian_from_constraints(lambda q: four_bar_loop(q, CRANK_ROCKER), theta, step)
+    A_numeric = numerical_jacobian(lambda q: four_bar_loop(q, CRANK_ROCKER), theta, step)
     # Central differences: error about step^2 |g'''| / 6, plus rounding eps / step.
     np.testing.assert_allclose(A_numeric, four_bar_pfaffian(theta, CRANK_ROCKER),
                                atol=2 * step**2 + 1e-9)
 
 
 def test_pfaffian_of_a_scalar_constraint_and_of_a_linear_one():
-    A = pfaffian_from_constraints(lambda q: q @ q - 1, (0.6, 0.8))
+    A = numerical_jacobian(lambda q: q @ q - 1, (0.6, 0.8))
     np.testing.assert_allclose(A, [[1.2, 1.6]], atol=1e-9)
     M = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
     # Exact but for rounding: eps |g| / h, with |g| about 6e3 here.
-    np.testing.assert_allclose(pfaffian_from_constraints(lambda q: M @ q, [1e3, -2.0, 0.5]), M,
+    np.testing.assert_allclose(numerical_jacobian(lambda q: M @ q, [1e3, -2.0, 0.5]), M,
                                atol=1e-6)
 
 
@@ -62,7 +62,7 @@ def test_pfaffian_from_constraints_gives_g_copies():
         q += 100.0  # a careless g that changes its argument
         return np.sin(q)
 
-    A = pfaffian_from_constraints(g, theta)
+    A = numerical_jacobian(g, theta)
     assert theta.tolist() == [0.1, 0.2]
     np.testing.assert_allclose(A, np.diag(np.cos(theta + 100.0)), atol=1e-9)
 
@@ -170,8 +170,8 @@ def test_rolling_coin_is_nonholonomic():
         return np.array([0.0, 0.0, 1.0, 0.0])
 
     def bracket(f, g):
-        return lambda q: (pfaffian_from_constraints(g, q) @ f(q)
-                          - pfaffian_from_constraints(f, q) @ g(q))
+        return lambda q: (numerical_jacobian(g, q) @ f(q)
+                          - numerical_jacobian(f, q) @ g(q))
 
     q = np.array([0.3, -0.2, 0.9, 1.4])
     A = rolling_coin_pfaffian(q, r)
@@ -195,30 +195,30 @@ def test_functions_do_not_modify_their_input():
     four_bar_configuration(theta1, lengths)
     four_bar_can_close(theta1, lengths)
     rolling_coin_pfaffian(q, 1.0)
-    pfaffian_from_constraints(lambda x: four_bar_loop(x, lengths), theta)
+    numerical_jacobian(lambda x: four_bar_loop(x, lengths), theta)
     for a, b in zip((theta, lengths, q, theta1, A), copies + [A_copy]):
         np.testing.assert_array_equal(a, b)
 
 
 def test_pfaffian_from_constraints_bad_input():
     with pytest.raises(ValueError, match=r"^g must be a callable"):
-        pfaffian_from_constraints([1, 2], [0.0, 0.0])
+        numerical_jacobian([1, 2], [0.0, 0.0])
     with pytest.raises(ValueError, match=r"^theta must be a non-empty one-dimensional array"):
-        pfaffian_from_constraints(np.sin, [[0.0, 0.0]])
+        numerical_jacobian(np.sin, [[0.0, 0.0]])
     with pytest.raises(ValueError, match=r"^theta must be a non-empty one-dimensional array"):
-        pfaffian_from_constraints(np.sin, [])
+        numerical_jacobian(np.sin, [])
     with pytest.raises(ValueError, match=r"^theta must be finite"):
-        pfaffian_from_constraints(np.sin, [0.0, np.nan])
+        numerical_jacobian(np.sin, [0.0, np.nan])
     with pytest.raises(ValueError, match=r"^step must be positive; got 0"):
-        pfaffian_from_constraints(np.sin, [0.0], step=0)
+        numerical_jacobian(np.sin, [0.0], step=0)
     with pytest.raises(ValueError, match=r"^g must return a finite scalar or one-dimensional"):
-        pfaffian_from_constraints(lambda q: np.outer(q, q), [0.0, 1.0])
+        numerical_jacobian(lambda q: np.outer(q, q), [0.0, 1.0])
     with pytest.raises(ValueError, match=r"^g must return a finite"):
-        pfaffian_from_constraints(lambda q: q + np.inf, [0.0])
+        numerical_jacobian(lambda q: q + np.inf, [0.0])
     with pytest.raises(ValueError, match=r"^g must return real numbers"):
-        pfaffian_from_constraints(lambda q: "zero", [0.0])
+        numerical_jacobian(lambda q: "zero", [0.0])
     with pytest.raises(ValueError, match=r"^g must return the same number of values"):
-        pfaffian_from_constraints(lambda q: np.zeros(1 + int(q[0] > 0)), [0.0])
+        numerical_jacobian(lambda q: np.zeros(1 + int(q[0] > 0)), [0.0])
 
 
 @pytest.mark.parametrize("func", [four_bar_loop, four_bar_pfaffian])

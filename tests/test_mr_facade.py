@@ -23,8 +23,8 @@ axes /= np.linalg.norm(axes, axis=1, keepdims=True)
 thetas = rng.uniform(0.01, np.pi - 0.01, 50)
 W = axes * thetas[:, None]
 X = np.concatenate([W, rng.normal(size=(50, 3))], axis=1)
-RS = ml.exp_so3(W)
-TS = ml.exp_se3(X)
+RS = ml.rotation_from_exp_coords(W)
+TS = ml.transform_from_exp_coords(X)
 NOISY = RS + 1e-2 * rng.normal(size=RS.shape)
 NOISY4 = np.concatenate([np.concatenate([NOISY, X[:, 3:, None]], 2),
                          np.tile([[[0, 0, 0, 1.0]]], (50, 1, 1))], 1)
@@ -86,7 +86,7 @@ def test_names_covered_by_the_differential_test():
 def test_right_where_the_book_is_wrong_near_pi(axis):
     axis = np.array(axis, float) / np.linalg.norm(axis)
     for theta in (np.pi - 1e-7, np.pi - 1e-6):
-        R = ml.rodrigues(axis, theta)
+        R = ml.rotation_from_axis_angle(axis, theta)
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
             book_error = np.abs(book.MatrixExp3(book.MatrixLog3(R)) - R).max()
@@ -118,7 +118,7 @@ def test_the_facade_takes_stacks():
     (lambda: mr.MatrixLog3(np.ones((3, 3))), "rotation matrix"),
     (lambda: mr.TransInv(np.ones((4, 4))), "transformation matrix"),
     (lambda: mr.MatrixExp6(np.eye(4)), r"se\(3\)"),
-    (lambda: mr.RpToTrans(np.eye(3), [1, 2]), "p must have shape"),
+    (lambda: mr.RpToTrans(np.eye(3), [1, 2]), "p_ab must have shape"),
     (lambda: mr.NearZero("x"), "z must be a real number"),
 ])
 def test_the_facade_validates(call, match):

@@ -12,7 +12,7 @@ matplotlib.use("Agg")  # in this test module only: no display needed
 import matplotlib.colors as mcolors
 import matplotlib.pyplot as plt
 
-from modernrobotics_lib import constraints, plotting, rodrigues, screw_exp
+from modernrobotics_lib import constraints, plotting, rotation_from_axis_angle, transform_from_screw_axis
 from modernrobotics_lib.plotting import AXIS_COLORS
 
 T_CAR = [[-1, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]
@@ -62,7 +62,7 @@ def test_draw_frame_labels_every_axis_and_uses_the_axis_colours():
 def test_frame_text_of_the_identity_says_no_rotation():
     assert plotting.frame_text(np.eye(4), "s").endswith("no rotation")
     # a 3x3 rotation is a frame at the origin
-    text = plotting.frame_text(rodrigues(OMEGA, np.radians(30)), "b")
+    text = plotting.frame_text(rotation_from_axis_angle(OMEGA, np.radians(30)), "b")
     assert "origin (0, 0, 0)" in text and "rotated about (0, 0.866, 0.5) by 30.0 deg" in text
 
 
@@ -93,9 +93,9 @@ def test_plot_rotation_matches_the_rodrigues_example():
 
 
 def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
-    R_sb = rodrigues([1, 0, 0], 0.3)
+    R_sb = rotation_from_axis_angle([1, 0, 0], 0.3)
     result = plotting.plot_rotation([0, 0, 1], 0.5, R_start=R_sb)
-    np.testing.assert_allclose(result.data["R_sb_new"], rodrigues([0, 0, 1], 0.5) @ R_sb)
+    np.testing.assert_allclose(result.data["R_sb_new"], rotation_from_axis_angle([0, 0, 1], 0.5) @ R_sb)
     labels = texts(result.figure)
     assert "{b}" in labels and "{b'}" in labels
 
@@ -103,7 +103,7 @@ def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
 def test_plot_screw_motion_reports_the_published_screw_axis():
     result = plotting.plot_screw_motion([3, 0, 0], [0, 0, 1], 2, np.pi / 2)
     np.testing.assert_allclose(result.data["S"], [0, 0, 1, 0, -3, 2])
-    np.testing.assert_allclose(result.data["T_end"], screw_exp([0, 0, 1, 0, -3, 2], np.pi / 2))
+    np.testing.assert_allclose(result.data["T_end"], transform_from_screw_axis([0, 0, 1, 0, -3, 2], np.pi / 2))
     path = result.data["path"]
     # the origin stays at distance 3 from the axis and rises h * theta
     np.testing.assert_allclose(np.hypot(path[:, 0] - 3, path[:, 1]), 3.0)

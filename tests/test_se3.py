@@ -30,7 +30,7 @@ def test_inverse(T):
 
 def test_subscript_cancellation_for_points_and_vectors():
     T_ab = T_EX
-    T_bc = ml.rp_to_transform(ml.rodrigues([0, 0, 1], 0.4), [1, -2, 0.5])
+    T_bc = ml.rp_to_transform(ml.rotation_from_axis_angle([0, 0, 1], 0.4), [1, -2, 0.5])
     p_c = np.array([0.2, 0.3, -0.1])
     p_b = ml.transform_point(T_bc, p_c)
     np.testing.assert_allclose(ml.transform_point(T_ab @ T_bc, p_c), ml.transform_point(T_ab, p_b))
@@ -57,7 +57,7 @@ def test_membership_projection_distance():
 
 def test_batches():
     rng = np.random.default_rng(1)
-    R = ml.exp_so3(rng.normal(size=(6, 3)))
+    R = ml.rotation_from_exp_coords(rng.normal(size=(6, 3)))
     p = rng.normal(size=(6, 3))
     T = ml.rp_to_transform(R, p)
     assert T.shape == (6, 4, 4)
@@ -77,12 +77,12 @@ def test_inputs_are_not_modified():
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: ml.rp_to_transform(2 * np.eye(3), [0, 0, 0]), "R must be a rotation matrix"),
-    (lambda: ml.rp_to_transform(np.eye(3), [0, 0]), r"p must have shape \(\.\.\., 3\)"),
+    (lambda: ml.rp_to_transform(2 * np.eye(3), [0, 0, 0]), "R_ab must be a rotation matrix"),
+    (lambda: ml.rp_to_transform(np.eye(3), [0, 0]), r"p_ab must have shape \(\.\.\., 3\)"),
     (lambda: ml.rp_to_transform(np.stack([np.eye(3)] * 2), np.zeros((3, 3))), "matching batch shapes"),
-    (lambda: ml.transform_to_rp(np.eye(3)), r"T must have shape \(\.\.\., 4, 4\)"),
+    (lambda: ml.transform_to_rp(np.eye(3)), r"T_ab must have shape \(\.\.\., 4, 4\)"),
     (lambda: ml.transform_inverse(np.diag([1.0, 1, 1, 2])), r"last row must be \[0, 0, 0, 1\]; got \[0.0, 0.0, 0.0, 2.0\]"),
-    (lambda: ml.transform_inverse(np.diag([1.0, 2, 1, 1])), "the rotation part of T must be a rotation matrix"),
+    (lambda: ml.transform_inverse(np.diag([1.0, 2, 1, 1])), "the rotation part of T_ab must be a rotation matrix"),
     (lambda: ml.is_transform([[np.nan] * 4] * 4), "T must be finite"),
     (lambda: ml.project_to_se3(np.eye(3)), "M must have shape"),
     (lambda: ml.distance_to_se3("T"), "M must be an array of real numbers"),

@@ -55,7 +55,7 @@ def test_rotation_inverse_is_the_transpose(R):
 
 def test_project_to_so3_is_the_closest_rotation():
     rng = np.random.default_rng(0)
-    R = ml.exp_so3(rng.normal(size=3))
+    R = ml.rotation_from_exp_coords(rng.normal(size=3))
     M = R + 1e-3 * rng.normal(size=(3, 3))
     P = ml.project_to_so3(M)
     assert ml.is_rotation(P, tol=1e-12)
@@ -97,7 +97,7 @@ def test_inputs_are_not_modified():
     (lambda: ml.skew("abc"), "omega must be an array of real numbers"),
     (lambda: ml.unskew(np.ones((3, 3))), r"omega_mat must be skew-symmetric .* by 2\.0e\+00"),
     (lambda: ml.is_rotation(np.eye(4)), r"R must have shape \(\.\.\., 3, 3\)"),
-    (lambda: ml.rotation_inverse(2 * np.eye(3)), r"R must be a rotation matrix: R\^T R differs from I by 3\.0e\+00"),
+    (lambda: ml.rotation_inverse(2 * np.eye(3)), r"R_ab must be a rotation matrix: R_ab\^T R_ab differs from I by 3\.0e\+00"),
     (lambda: ml.rotation_inverse(np.diag([1.0, 1, -1])), "determinant -1.*a reflection"),
     (lambda: ml.rotation_inverse(np.stack([np.eye(3), 2 * np.eye(3)])), r"at index 1"),
     (lambda: ml.project_to_so3([[1, 2], [3, 4]]), r"M must have shape"),

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from modernrobotics_lib.constraints import pfaffian_from_constraints
+from modernrobotics_lib.constraints import numerical_jacobian
 from modernrobotics_lib.topology import (chart_is_singular, sphere_chart, sphere_from_chart,
                                          torus_angles, torus_point, wrap_angle)
 
@@ -64,10 +64,10 @@ def test_the_chart_map_loses_rank_exactly_at_the_poles():
         return sphere_from_chart(chart[0], chart[1])
 
     for lat in np.linspace(-1.5, 1.5, 7):
-        J = pfaffian_from_constraints(embed, [lat, 0.3])
+        J = numerical_jacobian(embed, [lat, 0.3])
         assert np.linalg.matrix_rank(J, tol=1e-6) == 2
     for lat in (np.pi / 2, -np.pi / 2):
-        J = pfaffian_from_constraints(embed, [lat, 0.3])
+        J = numerical_jacobian(embed, [lat, 0.3])
         assert np.linalg.matrix_rank(J, tol=1e-6) == 1  # d p / d longitude = 0
 
 
@@ -181,13 +181,13 @@ def test_wrap_angle_bad_input():
 def test_torus_point_lies_on_the_torus_and_is_periodic():
     rng = np.random.default_rng(7)
     theta1, theta2 = rng.uniform(-10, 10, size=(2, 200))
-    R, r = 3.0, 0.5
-    p = torus_point(theta1, theta2, R, r)
+    major, minor = 3.0, 0.5
+    p = torus_point(theta1, theta2, major, minor)
     assert p.shape == (200, 3)
     rho = np.hypot(p[:, 0], p[:, 1])
-    np.testing.assert_allclose(np.hypot(rho - R, p[:, 2]), r, atol=1e-14)
-    np.testing.assert_allclose(torus_point(theta1 + 2 * np.pi, theta2 - 4 * np.pi, R, r), p,
-                               atol=1e-12)
+    np.testing.assert_allclose(np.hypot(rho - major, p[:, 2]), minor, atol=1e-14)
+    np.testing.assert_allclose(torus_point(theta1 + 2 * np.pi, theta2 - 4 * np.pi, major, minor),
+                               p, atol=1e-12)
 
 
 def test_torus_point_for_a_surface_plot():
@@ -201,7 +201,8 @@ def test_torus_point_for_a_surface_plot():
 def test_torus_angles_inverts_torus_point():
     rng = np.random.default_rng(8)
     theta = rng.uniform(-np.pi, np.pi, size=(2, 300))
-    theta1, theta2 = torus_angles(torus_point(*theta, R=2.5, r=1.5), R=2.5, r=1.5)
+    theta1, theta2 = torus_angles(torus_point(*theta, major_radius=2.5, minor_radius=1.5),
+                                  major_radius=2.5, minor_radius=1.5)
     np.testing.assert_allclose(theta1, theta[0], atol=1e-12)
     np.testing.assert_allclose(theta2, theta[1], atol=1e-12)
     t1, t2 = torus_angles(torus_point(7.0, -7.0))
@@ -209,17 +210,18 @@ def test_torus_angles_inverts_torus_point():
 
 
 def test_torus_functions_bad_input():
-    with pytest.raises(ValueError, match=r"^R must be greater than r .*; got R = 1.0, r = 1.0"):
-        torus_point(0.0, 0.0, R=1, r=1)
-    with pytest.raises(ValueError, match=r"^r must be positive"):
-        torus_point(0.0, 0.0, r=0)
-    with pytest.raises(ValueError, match=r"^R must be positive"):
-        torus_angles([3, 0, 0], R=-2)
+    with pytest.raises(ValueError, match=r"^major_radius must be greater than minor_radius .*; "
+                                         r"got major_radius = 1.0, minor_radius = 1.0"):
+        torus_point(0.0, 0.0, major_radius=1, minor_radius=1)
+    with pytest.raises(ValueError, match=r"^minor_radius must be positive"):
+        torus_point(0.0, 0.0, minor_radius=0)
+    with pytest.raises(ValueError, match=r"^major_radius must be positive"):
+        torus_angles([3, 0, 0], major_radius=-2)
     with pytest.raises(ValueError, match=r"^theta1 and theta2 must have shapes that broadcast"):
         torus_point([0.0, 1.0], [0.0, 1.0, 2.0])
     with pytest.raises(ValueError, match=r"^theta2 must be finite"):
         torus_point(0.0, np.nan)
-    with pytest.raises(ValueError, match=r"^point must lie on the torus with R = 2.0, r = 1.0; "
+    with pytest.raises(ValueError, match=r"^point must lie on the torus with major_radius = 2.0, minor_radius = 1.0; "
                                          r"got \[0.0, 0.0, 0.0\] \(at index 1\)"):
         torus_angles([[3, 0, 0], [0, 0, 0]])
     with pytest.raises(ValueError, match=r"^point must have shape \(\.\.\., 3\)"):

@@ -24,11 +24,11 @@ def test_car_twist():
 
 
 def test_twist_from_a_moving_frame():
-    """[V_s] = T_dot T^-1 and [V_b] = T^-1 T_dot, for T(t) = T_SB moving with V_b."""
-    T_dot = T_SB @ ml.twist_to_se3(V_B)
-    np.testing.assert_allclose(ml.spatial_twist(T_SB, T_dot), V_S, atol=1e-15)
-    np.testing.assert_allclose(ml.body_twist(T_SB, T_dot), V_B, atol=1e-15)
-    with pytest.raises(ValueError, match=r"T_dot T\^-1 must be in se\(3\)"):
+    """[V_s] = T_sb_dot T_sb^-1 and [V_b] = T_sb^-1 T_sb_dot, for T_sb(t) through T_SB with V_b."""
+    T_sb_dot = T_SB @ ml.twist_to_se3(V_B)
+    np.testing.assert_allclose(ml.spatial_twist(T_SB, T_sb_dot), V_S, atol=1e-15)
+    np.testing.assert_allclose(ml.body_twist(T_SB, T_sb_dot), V_B, atol=1e-15)
+    with pytest.raises(ValueError, match=r"T_sb_dot T_sb\^-1 must be in se\(3\)"):
         ml.spatial_twist(T_SB, np.ones((4, 4)))
 
 
@@ -64,19 +64,19 @@ def test_se3_matrix_round_trip(V):
 @given(unit_axes, vectors3, edge_angles)
 def test_exp_matches_the_matrix_exponential(axis, v, theta):
     S = np.concatenate([axis, v])
-    T = ml.screw_exp(S, theta)
+    T = ml.transform_from_screw_axis(S, theta)
     np.testing.assert_allclose(T, expm(ml.twist_to_se3(S) * theta), atol=1e-12)
-    np.testing.assert_array_equal(T, ml.exp_se3(S * theta))
+    np.testing.assert_array_equal(T, ml.transform_from_exp_coords(S * theta))
     assert ml.is_transform(T, tol=1e-14)
 
 
 def test_pure_translation_exp_and_log():
     S = [0, 0, 0, 0.6, 0, 0.8]
-    T = ml.screw_exp(S, 2.5)
+    T = ml.transform_from_screw_axis(S, 2.5)
     np.testing.assert_array_equal(T[:3, :3], np.eye(3))
     np.testing.assert_allclose(T[:3, 3], [1.5, 0, 2.0])
-    np.testing.assert_allclose(ml.log_se3(T), [0, 0, 0, 1.5, 0, 2.0])
-    S2, theta = ml.screw_axis_angle(ml.log_se3(T))
+    np.testing.assert_allclose(ml.exp_coords_from_transform(T), [0, 0, 0, 1.5, 0, 2.0])
+    S2, theta = ml.screw_axis_angle_from_exp_coords(ml.exp_coords_from_transform(T))
     np.testing.assert_allclose(S2, S)
     assert theta == pytest.approx(2.5)
 
@@ -84,23 +84,23 @@ def test_pure_translation_exp_and_log():
 @given(unit_axes, vectors3, edge_angles)
 def test_log_inverts_exp(axis, v, theta):
     x = np.concatenate([axis, v]) * theta
-    got = ml.log_se3(ml.exp_se3(x))
+    got = ml.exp_coords_from_transform(ml.transform_from_exp_coords(x))
     atol = 1e-14 * max(1, np.abs(x).max())   # a few ulps of the largest entry
     if np.pi - theta < 1e-15:      # theta = pi: compare the transforms, both logs are right
-        np.testing.assert_allclose(ml.exp_se3(got), ml.exp_se3(x), rtol=0, atol=atol)
+        np.testing.assert_allclose(ml.transform_from_exp_coords(got), ml.transform_from_exp_coords(x), rtol=0, atol=atol)
     else:
         np.testing.assert_allclose(got, x, rtol=0, atol=atol)
 
 
 @given(transforms)
 def test_exp_inverts_log(T):
-    np.testing.assert_allclose(ml.exp_se3(ml.log_se3(T)), T, rtol=0, atol=1e-14 * max(1, np.abs(T).max()))
+    np.testing.assert_allclose(ml.transform_from_exp_coords(ml.exp_coords_from_transform(T)), T, rtol=0, atol=1e-14 * max(1, np.abs(T).max()))
 
 
 def test_screw_motion_moves_along_the_axis():
     """A screw through q = (3, 0, 0) along z with pitch 2: a half turn raises z by 2 pi."""
     S = ml.screw_axis([3, 0, 0], [0, 0, 1], 2)
-    T = ml.screw_exp(S, np.pi)
+    T = ml.transform_from_screw_axis(S, np.pi)
     np.testing.assert_allclose(ml.transform_point(T, [3, 0, 0]), [3, 0, 2 * np.pi], atol=1e-14)
     np.testing.assert_allclose(ml.transform_point(T, [4, 0, 0]), [2, 0, 2 * np.pi], atol=1e-14)
 
@@ -108,19 +108,19 @@ def test_screw_motion_moves_along_the_axis():
 def test_batches_match_single_calls():
     rng = np.random.default_rng(5)
     x = rng.normal(size=(3, 4, 6))
-    T = ml.exp_se3(x)
+    T = ml.transform_from_exp_coords(x)
     assert T.shape == (3, 4, 4, 4)
-    np.testing.assert_array_equal(T[1, 2], ml.exp_se3(x[1, 2]))
-    np.testing.assert_allclose(ml.log_se3(T)[1, 2], ml.log_se3(T[1, 2]), atol=0)
+    np.testing.assert_array_equal(T[1, 2], ml.transform_from_exp_coords(x[1, 2]))
+    np.testing.assert_allclose(ml.exp_coords_from_transform(T)[1, 2], ml.exp_coords_from_transform(T[1, 2]), atol=0)
     assert ml.adjoint(T).shape == (3, 4, 6, 6)
     assert ml.change_twist_frame(T, x).shape == (3, 4, 6)
-    assert ml.screw_exp(np.array([0, 0, 1, 0, 0, 0.0]), [0.1, 0.2]).shape == (2, 4, 4)
+    assert ml.transform_from_screw_axis(np.array([0, 0, 1, 0, 0, 0.0]), [0.1, 0.2]).shape == (2, 4, 4)
 
 
 def test_inputs_are_not_modified():
     x = np.array([0.1, 0.2, 0.3, 1, 2, 3])
     T = T_SB.copy()
-    ml.exp_se3(x), ml.log_se3(T), ml.adjoint(T), ml.change_twist_frame(T, x)
+    ml.transform_from_exp_coords(x), ml.exp_coords_from_transform(T), ml.adjoint(T), ml.change_twist_frame(T, x)
     np.testing.assert_array_equal(x, [0.1, 0.2, 0.3, 1, 2, 3])
     np.testing.assert_array_equal(T, T_SB)
 
@@ -129,19 +129,19 @@ def test_inputs_are_not_modified():
     (lambda: ml.twist_to_se3([1, 2, 3]), r"V must have shape \(\.\.\., 6\)"),
     (lambda: ml.se3_to_twist(np.ones((4, 4))), r"V_mat must be in se\(3\): its last row must be \[0, 0, 0, 0\]"),
     (lambda: ml.se3_to_twist(np.eye(4) - np.diag([0, 0, 0, 1])), "the rotation part of V_mat must be skew-symmetric"),
-    (lambda: ml.adjoint(np.eye(3)), "T must have shape"),
+    (lambda: ml.adjoint(np.eye(3)), "T_ab must have shape"),
     (lambda: ml.screw_axis([0, 0, 0], [0, 0, 2], 1), "s_hat must be a unit vector"),
     (lambda: ml.screw_axis([0, 0, np.nan], [0, 0, 1], 1), "q must be finite"),
     (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], np.nan), "h must be a real number"),
     (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], "big"), "h must be a real number"),
-    (lambda: ml.screw_exp([0, 0, 2, 0, 0, 0], 1.0), r"S must be a screw axis with \|\|omega\|\| = 1, or omega = 0 and \|\|v\|\| = 1; got \|\|omega\|\| = 2"),
-    (lambda: ml.screw_exp([0, 0, 0, 0, 0, 3], 1.0), r"got \|\|omega\|\| = 0, \|\|v\|\| = 3"),
-    (lambda: ml.screw_exp([0, 0, 1, 0, 0, 0], np.inf), "theta must be finite"),
-    (lambda: ml.exp_se3(np.zeros(5)), "S_theta must have shape"),
-    (lambda: ml.log_se3(np.diag([1.0, 1, 1, 0])), "T must be a transformation matrix"),
-    (lambda: ml.screw_axis_angle(np.zeros(6)), "S_theta must be a nonzero vector"),
-    (lambda: ml.body_twist(2 * np.eye(4), np.zeros((4, 4))), "T must be a transformation matrix"),
-    (lambda: ml.body_twist(np.eye(4), np.ones((4, 4))), r"T\^-1 T_dot must be in se\(3\)"),
+    (lambda: ml.transform_from_screw_axis([0, 0, 2, 0, 0, 0], 1.0), r"S must be a screw axis with \|\|omega\|\| = 1, or omega = 0 and \|\|v\|\| = 1; got \|\|omega\|\| = 2"),
+    (lambda: ml.transform_from_screw_axis([0, 0, 0, 0, 0, 3], 1.0), r"got \|\|omega\|\| = 0, \|\|v\|\| = 3"),
+    (lambda: ml.transform_from_screw_axis([0, 0, 1, 0, 0, 0], np.inf), "theta must be finite"),
+    (lambda: ml.transform_from_exp_coords(np.zeros(5)), "S_theta must have shape"),
+    (lambda: ml.exp_coords_from_transform(np.diag([1.0, 1, 1, 0])), "T must be a transformation matrix"),
+    (lambda: ml.screw_axis_angle_from_exp_coords(np.zeros(6)), "S_theta must be a nonzero vector"),
+    (lambda: ml.body_twist(2 * np.eye(4), np.zeros((4, 4))), "T_sb must be a transformation matrix"),
+    (lambda: ml.body_twist(np.eye(4), np.ones((4, 4))), r"T_sb\^-1 T_sb_dot must be in se\(3\)"),
     (lambda: ml.change_twist_frame(T_SB, [1, 2, 3]), "V_b must have shape"),
 ])
 def test_bad_input_is_named_and_explained(call, match):
@@ -153,9 +153,9 @@ def test_batches_larger_than_a_block_match_single_calls():
     from modernrobotics_lib._kernels import BLOCK
 
     x = np.random.default_rng(9).normal(size=(3, BLOCK // 2 + 1, 6))
-    T = ml.exp_se3(x)
-    logs = ml.log_se3(T)
+    T = ml.transform_from_exp_coords(x)
+    logs = ml.exp_coords_from_transform(T)
     assert T.shape == (3, BLOCK // 2 + 1, 4, 4) and logs.shape == x.shape
     for i, j in ((0, 0), (1, BLOCK // 2), (2, 17)):
-        np.testing.assert_array_equal(T[i, j], ml.exp_se3(x[i, j]))
-        np.testing.assert_array_equal(logs[i, j], ml.log_se3(T[i, j]))
+        np.testing.assert_array_equal(T[i, j], ml.transform_from_exp_coords(x[i, j]))
+        np.testing.assert_array_equal(logs[i, j], ml.exp_coords_from_transform(T[i, j]))

@@ -69,8 +69,8 @@ def test_a_bad_item_deep_in_a_large_batch_is_named_by_its_global_index():
     R = np.broadcast_to(np.eye(3), (2, BLOCK + 10, 3, 3)).copy()
     R[1, BLOCK + 3] *= 1.01
     with pytest.raises(ValueError, match=rf"differs from I by 2\.0e-02 \(at index \(1, {BLOCK + 3}\)\)"):
-        ml.log_so3(R)
+        ml.exp_coords_from_rotation(R)
     T = np.broadcast_to(np.eye(4), (BLOCK * 2 + 1, 4, 4)).copy()
     T[BLOCK * 2, 3, 0] = 0.5
     with pytest.raises(ValueError, match=rf"last row must be \[0, 0, 0, 1\]; got \[0.5, 0.0, 0.0, 1.0\] \(at index {BLOCK * 2}\)"):
-        ml.log_se3(T)
+        ml.exp_coords_from_transform(T)

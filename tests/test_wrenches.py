@@ -29,7 +29,7 @@ def test_course_notes_version_of_the_apple():
 
 def test_matches_the_transposed_adjoint():
     rng = np.random.default_rng(0)
-    T = ml.exp_se3(rng.normal(size=6))
+    T = ml.transform_from_exp_coords(rng.normal(size=6))
     F = rng.normal(size=6)
     np.testing.assert_allclose(ml.change_wrench_frame(T, F), ml.adjoint(T).T @ F, atol=1e-13)
 
@@ -51,7 +51,7 @@ def test_wrench_from_force(f, r):
 
 
 def test_batches():
-    T = ml.exp_se3(np.random.default_rng(1).normal(size=(5, 6)))
+    T = ml.transform_from_exp_coords(np.random.default_rng(1).normal(size=(5, 6)))
     assert ml.change_wrench_frame(T, F_H).shape == (5, 6)
     assert ml.wrench_from_force(np.ones((5, 3)), [1, 0, 0]).shape == (5, 6)
     assert ml.power(np.ones((5, 6)), F_H).shape == (5,)
@@ -62,10 +62,10 @@ def test_batches():
     (lambda: ml.change_wrench_frame(np.eye(3), F_H), "T_ab must have shape"),
     (lambda: ml.change_wrench_frame(T_HF, [0, -5, 0]), r"F_a must have shape \(\.\.\., 6\)"),
     (lambda: ml.change_wrench_frame(T_HF * 2, F_H), "T_ab must be a transformation matrix"),
-    (lambda: ml.wrench_from_force([0, 0, 1], [0, 0]), "r must have shape"),
-    (lambda: ml.wrench_from_force([0, np.inf, 1], [0, 0, 0]), "f must be finite"),
-    (lambda: ml.power([1, 2, 3], F_H), "V must have shape"),
-    (lambda: ml.power(F_H, None), r"F must have shape \(\.\.\., 6\); got None"),
+    (lambda: ml.wrench_from_force([0, 0, 1], [0, 0]), "r_a must have shape"),
+    (lambda: ml.wrench_from_force([0, np.inf, 1], [0, 0, 0]), "f_a must be finite"),
+    (lambda: ml.power([1, 2, 3], F_H), "V_a must have shape"),
+    (lambda: ml.power(F_H, None), r"F_a must have shape \(\.\.\., 6\); got None"),
 ])
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
