@@ -37,52 +37,54 @@ def random_exp_coords(rng: np.random.Generator, band: str, n: int) -> np.ndarray
     return axes * BANDS[band](rng, n)[:, None]
 
 
-def mirrored_se3_log(x: np.ndarray) -> np.ndarray:
-    """The other valid log of exp(x) when theta = pi: w' = -w, and v' theta solves p = G(pi) v'.
-
-    Written out independently of the library: v' theta = p - w' x p / 2 + w' x (w' x p) / pi^2,
-    the G^{-1} formula at theta = pi, where cot(theta / 2) = 0.
-    """
-    p = ml.exp_se3(x)[..., :3, 3]
-    w = -x[..., :3]
-    wp = np.cross(w, p)
-    return np.concatenate([w, p - 0.5 * wp + np.cross(w, wp) / np.pi**2], axis=-1)
-
-
-def err_up_to_sign(got: np.ndarray, want: np.ndarray, alt: np.ndarray | None) -> np.ndarray:
+def err_up_to_sign(got: np.ndarray, want: np.ndarray, either_sign: bool) -> np.ndarray:
+    """Max abs error of each item; with ``either_sign`` (theta = pi exactly, where both signs of
+    the axis are right) against ``want`` or its mirror ``ml.mirrored_exp_coords``, the closer."""
     e = np.abs(got - want).max(axis=-1)
-    return e if alt is None else np.minimum(e, np.abs(got - alt).max(axis=-1))
+    if not either_sign:
+        return e
+    return np.minimum(e, np.abs(got - ml.mirrored_exp_coords(want)).max(axis=-1))
 
 
 def accuracy_rows(rng: np.random.Generator) -> list[tuple[str, str, dict[str, float]]]:
     rows = []
     impls3 = {
-        "ours": (ml.exp_so3, ml.log_so3),
-        "scipy": (lambda w: Rotation.from_rotvec(w).as_matrix(),
-                  lambda R: Rotation.from_matrix(R).as_rotvec()),
-        "modern_robotics": (lambda w: np.array([mr_book.MatrixExp3(mr_book.VecToso3(x)) for x in w]),
-                            lambda R: np.array([mr_book.so3ToVec(mr_book.MatrixLog3(x)) for x in R])),
+        "ours": (ml.rotation_from_exp_coords, ml.exp_coords_from_rotation),
+        "scipy": (
+            lambda w: Rotation.from_rotvec(w).as_matrix(),
+            lambda R: Rotation.from_matrix(R).as_rotvec(),
+        ),
+        "modern_robotics": (
+            lambda w: np.array([mr_book.MatrixExp3(mr_book.VecToso3(x)) for x in w]),
+            lambda R: np.array([mr_book.so3ToVec(mr_book.MatrixLog3(x)) for x in R]),
+        ),
     }
     impls6 = {
-        "ours": (ml.exp_se3, ml.log_se3),
-        "scipy": (lambda x: RigidTransform.from_exp_coords(x).as_matrix(),
-                  lambda T: RigidTransform.from_matrix(T).as_exp_coords()),
-        "modern_robotics": (lambda x: np.array([mr_book.MatrixExp6(mr_book.VecTose3(y)) for y in x]),
-                            lambda T: np.array([mr_book.se3ToVec(mr_book.MatrixLog6(y)) for y in T])),
+        "ours": (ml.transform_from_exp_coords, ml.exp_coords_from_transform),
+        "scipy": (
+            lambda x: RigidTransform.from_exp_coords(x).as_matrix(),
+            lambda T: RigidTransform.from_matrix(T).as_exp_coords(),
+        ),
+        "modern_robotics": (
+            lambda x: np.array([mr_book.MatrixExp6(mr_book.VecTose3(y)) for y in x]),
+            lambda T: np.array([mr_book.se3ToVec(mr_book.MatrixLog6(y)) for y in T]),
+        ),
     }
     for band in BANDS:
         w = random_exp_coords(rng, band, AXES)
         x = np.concatenate([w, rng.normal(size=(AXES, 3))], axis=1)
-        at_pi = band == "pi exactly"
-        for group, impls, arg, alt in (("SO(3)", impls3, w, -w if at_pi else None),
-                                       ("SE(3)", impls6, x, mirrored_se3_log(x) if at_pi else None)):
+        for group, impls, arg in (("SO(3)", impls3, w), ("SE(3)", impls6, x)):
             errors = {}
             for name, (exp, log) in impls.items():
-                M = ml.exp_so3(arg) if group == "SO(3)" else ml.exp_se3(arg)
+                M = (
+                    ml.rotation_from_exp_coords(arg)
+                    if group == "SO(3)"
+                    else ml.transform_from_exp_coords(arg)
+                )
                 with warnings.catch_warnings(), np.errstate(all="ignore"):
                     warnings.simplefilter("ignore")
                     e1 = np.abs(exp(log(M)) - M).max()
-                    e2 = err_up_to_sign(log(exp(arg)), arg, alt).max()
+                    e2 = err_up_to_sign(log(exp(arg)), arg, band == "pi exactly").max()
                 errors[name] = float(np.nanmax([e1, e2])) if np.isfinite([e1, e2]).all() else np.nan
             rows.append((group, band, errors))
     return rows
@@ -108,37 +110,78 @@ def per_call(fn, args, repeat: int = 3) -> float:
     return best / len(args) * 1e6
 
 
-def speed_rows(rng: np.random.Generator, n: int, n_calls: int) -> list[tuple[str, dict[str, float]]]:
+def speed_rows(
+    rng: np.random.Generator, n: int, n_calls: int
+) -> list[tuple[str, dict[str, float]]]:
     w = random_exp_coords(rng, "generic", n)
     x = np.concatenate([w, rng.normal(size=(n, 3))], axis=1)
-    R, T = ml.exp_so3(w), ml.exp_se3(x)
+    R, T = ml.rotation_from_exp_coords(w), ml.transform_from_exp_coords(x)
     so3m, se3m = ml.skew(w[:n_calls]), ml.twist_to_se3(x[:n_calls])
     cases = {
-        "rotation exp": (ml.exp_so3, w, lambda a: Rotation.from_rotvec(a).as_matrix(),
-                         mr_book.MatrixExp3, so3m, ml_mr.MatrixExp3),
-        "rotation log": (ml.log_so3, R, lambda a: Rotation.from_matrix(a).as_rotvec(),
-                         mr_book.MatrixLog3, R[:n_calls], ml_mr.MatrixLog3),
-        "transform exp": (ml.exp_se3, x, lambda a: RigidTransform.from_exp_coords(a).as_matrix(),
-                          mr_book.MatrixExp6, se3m, ml_mr.MatrixExp6),
-        "transform log": (ml.log_se3, T, lambda a: RigidTransform.from_matrix(a).as_exp_coords(),
-                          mr_book.MatrixLog6, T[:n_calls], ml_mr.MatrixLog6),
+        "rotation exp": (
+            ml.rotation_from_exp_coords,
+            w,
+            lambda a: Rotation.from_rotvec(a).as_matrix(),
+            mr_book.MatrixExp3,
+            so3m,
+            ml_mr.MatrixExp3,
+        ),
+        "rotation log": (
+            ml.exp_coords_from_rotation,
+            R,
+            lambda a: Rotation.from_matrix(a).as_rotvec(),
+            mr_book.MatrixLog3,
+            R[:n_calls],
+            ml_mr.MatrixLog3,
+        ),
+        "transform exp": (
+            ml.transform_from_exp_coords,
+            x,
+            lambda a: RigidTransform.from_exp_coords(a).as_matrix(),
+            mr_book.MatrixExp6,
+            se3m,
+            ml_mr.MatrixExp6,
+        ),
+        "transform log": (
+            ml.exp_coords_from_transform,
+            T,
+            lambda a: RigidTransform.from_matrix(a).as_exp_coords(),
+            mr_book.MatrixLog6,
+            T[:n_calls],
+            ml_mr.MatrixLog6,
+        ),
     }
     rows = []
     for name, (ours, data, scipy_fn, book_fn, book_args, facade_fn) in cases.items():
-        rows.append((name, {
-            "ours batched": per_item(ours, data, n),
-            "scipy batched": per_item(scipy_fn, data, n),
-            "mr per call": per_call(book_fn, book_args),
-            "ours per call": per_call(facade_fn, book_args),
-        }))
+        rows.append(
+            (
+                name,
+                {
+                    "ours batched": per_item(ours, data, n),
+                    "scipy batched": per_item(scipy_fn, data, n),
+                    "mr per call": per_call(book_fn, book_args),
+                    "ours per call": per_call(facade_fn, book_args),
+                },
+            )
+        )
     return rows
 
 
 def import_time() -> float:
     import subprocess
-    code = "import time; t = time.perf_counter(); import modernrobotics_lib; print(time.perf_counter() - t)"
-    times = [float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                                  check=True).stdout) for _ in range(5)]
+
+    code = (
+        "import time; t = time.perf_counter(); import modernrobotics_lib; "
+        "print(time.perf_counter() - t)"
+    )
+    times = [
+        float(
+            subprocess.run(
+                [sys.executable, "-c", code], capture_output=True, text=True, check=True
+            ).stdout
+        )
+        for _ in range(5)
+    ]
     return min(times)
 
 
@@ -149,23 +192,39 @@ def main() -> None:
     args = parser.parse_args()
     rng = np.random.default_rng(2024)
 
-    print(f"Accuracy: max abs element error of exp(log(M)) and log(exp(x)), {AXES} random axes a band\n")
+    print(
+        "Accuracy: max abs element error of exp(log(M)) and log(exp(x)), "
+        f"{AXES} random axes a band\n"
+    )
     print("| group | theta band | ours | scipy | modern_robotics 1.1.1 |")
     print("|---|---|---|---|---|")
     for group, band, e in accuracy_rows(rng):
-        print(f"| {group} | {band} | {e['ours']:.1e} | {e['scipy']:.1e} | {e['modern_robotics']:.1e} |")
+        print(
+            f"| {group} | {band} | {e['ours']:.1e} | {e['scipy']:.1e} "
+            f"| {e['modern_robotics']:.1e} |"
+        )
 
-    print(f"\nSpeed: microseconds per item ({args.items:,} items batched; {args.calls:,} single calls)\n")
-    print("| function | ours batched | scipy batched | ours / scipy | mr per call | mr / ours batched "
-          "| ours per call (mr facade) | mr / ours per call |")
+    print(
+        f"\nSpeed: microseconds per item ({args.items:,} items batched; "
+        f"{args.calls:,} single calls)\n"
+    )
+    print(
+        "| function | ours batched | scipy batched | ours / scipy | mr per call "
+        "| mr / ours batched "
+        "| ours per call (mr facade) | mr / ours per call |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for name, t in speed_rows(rng, args.items, args.calls):
-        print(f"| {name} | {t['ours batched']:.3f} | {t['scipy batched']:.3f} "
-              f"| {t['ours batched'] / t['scipy batched']:.2f} | {t['mr per call']:.1f} "
-              f"| {t['mr per call'] / t['ours batched']:.0f}x | {t['ours per call']:.1f} "
-              f"| {t['mr per call'] / t['ours per call']:.2f}x |")
-    print(f"\nImport: `import modernrobotics_lib` takes {import_time():.3f} s "
-          f"(best of 5 fresh interpreters); matplotlib is not imported.")
+        print(
+            f"| {name} | {t['ours batched']:.3f} | {t['scipy batched']:.3f} "
+            f"| {t['ours batched'] / t['scipy batched']:.2f} | {t['mr per call']:.1f} "
+            f"| {t['mr per call'] / t['ours batched']:.0f}x | {t['ours per call']:.1f} "
+            f"| {t['mr per call'] / t['ours per call']:.2f}x |"
+        )
+    print(
+        f"\nImport: `import modernrobotics_lib` takes {import_time():.3f} s "
+        f"(best of 5 fresh interpreters); matplotlib is not imported."
+    )
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from .dof import (
     joint_constraints,
     rigid_body_dof,
 )
+from .log_ambiguity import exp_coords_close, mirrored_exp_coords
 from .rotation_exp import (
     axis_angle_from_exp_coords,
     exp_coords_from_axis_angle,
@@ -94,6 +95,7 @@ __all__ = [
     "chart_is_singular",
     "distance_to_se3",
     "distance_to_so3",
+    "exp_coords_close",
     "exp_coords_from_axis_angle",
     "exp_coords_from_rotation",
     "exp_coords_from_transform",
@@ -106,6 +108,7 @@ __all__ = [
     "is_rotation",
     "is_transform",
     "joint_constraints",
+    "mirrored_exp_coords",
     "normalize",
     "numerical_jacobian",
     "planar_2r_fk",

@@ -35,10 +35,8 @@ def test_exp_matches_the_closed_form_and_scipy(axis, theta):
 @given(unit_axes, edge_angles)
 def test_log_inverts_exp(axis, theta):
     w = ml.exp_coords_from_rotation(ml.rotation_from_axis_angle(axis, theta))
-    if np.pi - theta < 1e-15:          # theta = pi: omega_hat and -omega_hat are both right
-        assert min(np.abs(w - axis * theta).max(), np.abs(w + axis * theta).max()) < 4e-15
-    else:
-        np.testing.assert_allclose(w, axis * theta, rtol=0, atol=4e-15)
+    # at theta = pi omega_hat and -omega_hat are both right; elsewhere only omega_hat theta is
+    assert ml.exp_coords_close(w, axis * theta, atol=4e-15, rtol=0), (w, axis * theta)
 
 
 @given(rotations)
@@ -66,7 +64,7 @@ def test_log_at_pi_about_any_axis(axis):
     R = ml.rotation_from_axis_angle(axis, np.pi)
     w = ml.exp_coords_from_rotation(R)
     assert np.linalg.norm(w) == pytest.approx(np.pi, abs=1e-15)
-    assert abs(abs(w @ axis) - np.pi) < 1e-14
+    assert ml.exp_coords_close(w, axis * np.pi, atol=1e-14, rtol=0)
     np.testing.assert_allclose(ml.rotation_from_exp_coords(w), R, atol=1e-15 * 4)
 
 

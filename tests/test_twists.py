@@ -86,10 +86,8 @@ def test_log_inverts_exp(axis, v, theta):
     x = np.concatenate([axis, v]) * theta
     got = ml.exp_coords_from_transform(ml.transform_from_exp_coords(x))
     atol = 1e-14 * max(1, np.abs(x).max())   # a few ulps of the largest entry
-    if np.pi - theta < 1e-15:      # theta = pi: compare the transforms, both logs are right
-        np.testing.assert_allclose(ml.transform_from_exp_coords(got), ml.transform_from_exp_coords(x), rtol=0, atol=atol)
-    else:
-        np.testing.assert_allclose(got, x, rtol=0, atol=atol)
+    # at theta = pi x and its mirror are both right; elsewhere only x is
+    assert ml.exp_coords_close(got, x, atol=atol, rtol=0), (got, x)
 
 
 @given(transforms)
