@@ -28,6 +28,10 @@ from ._kernels import (
 TOLERANCE = 1e-6
 
 
+#: Longest repr of a received value quoted in an error message: the message stays one line.
+RECEIVED_CHARS = 60
+
+
 def received(x: Any) -> str:
     """A short description of a received value, for error messages."""
     if isinstance(x, np.ndarray):
@@ -38,7 +42,7 @@ def received(x: Any) -> str:
         except ValueError:
             return f"a ragged {type(x).__name__}"
     text = repr(x)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return text if len(text) <= RECEIVED_CHARS else text[: RECEIVED_CHARS - 3] + "..."
 
 
 def at_index(index: tuple[int, ...]) -> str:

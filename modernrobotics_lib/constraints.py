@@ -339,8 +339,14 @@ def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
     return np.stack([theta1, theta2, theta3, theta4], axis=-1)
 
 
-def satisfies_pfaffian(A: ArrayLike, theta_dot: ArrayLike,
-                       tol: float = 1e-9) -> bool | NDArray[np.bool_]:
+#: Default residual tolerance of `satisfies_pfaffian`: A and theta_dot of order 1 computed in
+#: floating point leave residuals ~1e-15; 1e-9 also accepts numerical Jacobians (error ~1e-10).
+PFAFFIAN_TOLERANCE = 1e-9
+
+
+def satisfies_pfaffian(
+    A: ArrayLike, theta_dot: ArrayLike, tol: float = PFAFFIAN_TOLERANCE
+) -> bool | NDArray[np.bool_]:
     r"""Whether velocities satisfy a Pfaffian constraint A(θ) θ̇ = 0, within ``tol``.
 
     .. math:: \max_i \left| \left(A \dot\theta\right)_i \right| \le \text{tol}

@@ -22,7 +22,7 @@ _MEMBERSHIP_THRESHOLD = 1e-3
 
 
 def NearZero(z: float) -> bool:
-    """Whether |z| is below 1e-6, the book's "near zero"."""
+    """Whether |z| is below the book's "near zero", 1e-6 (the library's TOLERANCE)."""
     return abs(as_scalar(z, "z")) < TOLERANCE
 
 

@@ -70,6 +70,15 @@ def _pyplot():
     return plt
 
 
+#: A frame turned by less than this (radians) is described as "no rotation": far above the ~1e-16
+#: that rounding leaves in the log of an identity, far below the 0.05 deg the text can show.
+_NO_ROTATION_BELOW = 1e-9
+
+#: A coin whose heading turns slower than this (rad/s) rolls on a straight line: the circle's
+#: radius r theta_dot / phi_dot would be over 1e12 r, and its formula would lose every digit.
+_STRAIGHT_BELOW_HEADING_RATE = 1e-12
+
+
 def _fmt(x: Any, digits: int = 3) -> str:
     """Numbers as text, rounded to ``digits`` decimals without trailing zeros: ``(0.866, -0.25, 0)``."""
     def one(value: float) -> str:
@@ -170,7 +179,7 @@ def frame_text(T: Any, label: str) -> str:
     R, p = T[:3, :3], T[:3, 3]
     axes = ", ".join(f"{n}_{label} = {_fmt(R[:, i])}" for i, n in enumerate(AXIS_NAMES))
     w = exp_coords_from_rotation(R)
-    if np.linalg.norm(w) < 1e-9:
+    if np.linalg.norm(w) < _NO_ROTATION_BELOW:
         turn = "no rotation"
     else:
         omega_hat, theta = axis_angle_from_exp_coords(w)
@@ -668,7 +677,7 @@ def rolling_coin_path(r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0)
     x0, y0, phi0, th0 = as_array(q0, "q0", (4,), batch=False)
     t = np.linspace(0.0, t_end, steps)
     phi = phi0 + phi_dot * t
-    if abs(phi_dot) < 1e-12:
+    if abs(phi_dot) < _STRAIGHT_BELOW_HEADING_RATE:
         x = x0 + r * theta_dot * np.cos(phi0) * t
         y = y0 + r * theta_dot * np.sin(phi0) * t
     else:

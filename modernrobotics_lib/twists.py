@@ -45,6 +45,15 @@ from ._validation import (
     rotation_block,
 )
 
+#: Below this theta, (theta - sin theta) / theta^3 is summed as 1/6 - theta^2/120 + theta^4/5040:
+#: the first omitted term, theta^6/362880, is then < 3e-18, under one ulp of 1/6; above it the
+#: direct formula's cancellation costs at most ~6 eps / theta^2 ~ 1e-11 of a term ~ theta^2 |v|.
+EXP_SERIES_BELOW_THETA = 1e-2
+
+#: Below this theta/2, (1 - (theta/2) cot(theta/2)) / theta^2 is summed as 1/12 + theta^2/720 +
+#: theta^4/30240: the first omitted term, theta^6/1209600, is then < 1e-18, under one ulp of 1/12.
+LOG_SERIES_BELOW_HALF_THETA = 5e-3
+
 
 def twist_to_se3(V: ArrayLike) -> np.ndarray:
     r"""The 4x4 se(3) matrix of a twist or screw axis.
@@ -247,7 +256,7 @@ def _transform_block_from_exp_coords(x: np.ndarray) -> np.ndarray:
     t2 = dot(w, w)
     theta = sqrt(t2)
     b = 0.5 * sinc(0.5 * theta) ** 2                      # (1 - cos(theta)) / theta^2
-    small = theta < 1e-2
+    small = theta < EXP_SERIES_BELOW_THETA
     t = where(small, 1.0, theta)
     # (theta - sin(theta)) / theta^3, by its series where the difference would cancel.
     g = where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - sin(t)) / (t * t * t))
@@ -327,7 +336,7 @@ def _exp_coords_block_from_transform(a: np.ndarray) -> np.ndarray:
     p = (r[3], r[7], r[11])
     t2 = dot(w, w)
     half = 0.5 * sqrt(t2)
-    small = half < 5e-3
+    small = half < LOG_SERIES_BELOW_HALF_THETA
     h = where(small, 1.0, half)
     k = h * cos(h) / sin(h)                          # (theta/2) cot(theta/2)
     # (1 - (theta/2) cot(theta/2)) / theta^2, by its series where the difference would cancel.

@@ -8,11 +8,11 @@ from hypothesis import strategies as st
 from modernrobotics_lib.dof import (JOINT_FREEDOMS, PLANAR_JOINTS, grubler, grubler_from_joints,
                                     joint_constraints, rigid_body_dof)
 
-# The joint table of reference-values.md: joint, f, c planar (None: n/a), c spatial.
+# The joint table of Modern Robotics, Table 2.2: joint, f, c planar (None: n/a), c spatial.
 JOINT_TABLE = [("R", 1, 2, 5), ("P", 1, 2, 5), ("H", 1, None, 5), ("C", 2, None, 4),
                ("U", 2, None, 4), ("S", 3, None, 3)]
 
-# The mechanisms of reference-values.md: name, m, N, joints, dof by Grübler.
+# The mechanisms of Modern Robotics, Section 2.2.1, Examples 2.3-2.7: name, m, N, joints, dof.
 MECHANISMS = [
     ("four-bar linkage", 3, 4, "RRRR", 1),
     ("slider-crank", 3, 4, "RRRP", 1),

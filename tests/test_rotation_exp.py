@@ -8,7 +8,7 @@ from strategies import edge_angles, rotations, unit_axes
 
 import modernrobotics_lib as ml
 
-# Published: Modern Robotics Example 3.12 (reference-values.md), to three decimals.
+# Published: Modern Robotics Example 3.12, to the three decimals printed in the book.
 AXIS_312 = [0, np.sqrt(3) / 2, 0.5]
 R_312 = [[0.866, -0.250, 0.433], [0.250, 0.967, 0.058], [-0.433, 0.058, 0.899]]
 

@@ -9,7 +9,7 @@ from strategies import edge_angles, transforms, unit_axes, vectors3, vectors6
 
 import modernrobotics_lib as ml
 
-# The car, Modern Robotics Example 3.23 (reference-values.md).
+# The car, Modern Robotics Example 3.23 (the values printed there).
 T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]])
 V_S = np.array([0, 0, 2, -2, -4, 0.0])
 V_B = np.array([0, 0, -2, 2.8, 4, 0.0])

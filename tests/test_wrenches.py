@@ -7,7 +7,7 @@ from strategies import transforms, vectors3, vectors6
 
 import modernrobotics_lib as ml
 
-# The hand holding an apple, Modern Robotics Example 3.28 (reference-values.md).
+# The hand holding an apple, Modern Robotics Example 3.28 (the values printed there).
 T_HF = np.array([[1.0, 0, 0, -0.1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
 T_AF = np.array([[1.0, 0, 0, -0.25], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]])
 F_H = np.array([0, 0, 0, 0, -5, 0.0])
