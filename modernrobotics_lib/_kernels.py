@@ -52,18 +52,18 @@ BLOCK = 8192
 
 def blocks(a: np.ndarray, item_ndim: int) -> list[np.ndarray]:
     """The stack ``a`` of items with ``item_ndim`` dimensions, flattened, in blocks of BLOCK."""
-    flat = a.reshape((-1,) + a.shape[a.ndim - item_ndim:])
-    return [flat[start:start + BLOCK] for start in range(0, len(flat), BLOCK)]
+    flat = a.reshape((-1,) + a.shape[a.ndim - item_ndim :])
+    return [flat[start : start + BLOCK] for start in range(0, len(flat), BLOCK)]
 
 
 def blockwise(fn, a: np.ndarray, item_ndim: int, out_item: tuple[int, ...]) -> np.ndarray:
     """``fn`` of the stack ``a``, computed block by block: a (*batch, *out_item) array."""
-    batch = a.shape[:a.ndim - item_ndim]
+    batch = a.shape[: a.ndim - item_ndim]
     if math.prod(batch) <= BLOCK:
         return fn(a)
     out = np.empty((math.prod(batch),) + out_item)
     for start, block in zip(range(0, len(out), BLOCK), blocks(a, item_ndim), strict=True):
-        out[start:start + BLOCK] = fn(block)  # written at once, while the block is still in cache
+        out[start : start + BLOCK] = fn(block)  # written at once, while the block is still in cache
     return out.reshape(batch + out_item)
 
 

@@ -62,11 +62,9 @@ def as_array(x: Any, name: str, shape: tuple[int, ...], *, batch: bool = True) -
             f"{name} must be an array of real numbers of shape {_shape_text(shape, batch)}; "
             f"got {received(x)}"
         ) from None
-    tail = a.shape[a.ndim - len(shape):] if a.ndim >= len(shape) else None
+    tail = a.shape[a.ndim - len(shape) :] if a.ndim >= len(shape) else None
     if tail != shape or (not batch and a.ndim != len(shape)):
-        raise ValueError(
-            f"{name} must have shape {_shape_text(shape, batch)}; got {received(x)}"
-        )
+        raise ValueError(f"{name} must have shape {_shape_text(shape, batch)}; got {received(x)}")
     if not _all_finite(a):
         bad = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
         raise ValueError(f"{name} must be finite; got {a[bad]}{at_index(bad)}")
@@ -106,8 +104,9 @@ def as_angles(x: Any, name: str) -> np.ndarray:
     try:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number or an array of them; "
-                         f"got {received(x)}") from None
+        raise ValueError(
+            f"{name} must be a real number or an array of them; got {received(x)}"
+        ) from None
     if not np.isfinite(a).all():
         raise ValueError(f"{name} must be finite; got {a[~np.isfinite(a)].flat[0]}")
     return a
@@ -120,8 +119,9 @@ def as_pitch(x: Any, name: str) -> np.ndarray:
     except (TypeError, ValueError):
         pitch = np.array(np.nan)
     if np.isnan(pitch).any():
-        raise ValueError(f"{name} must be a real number (np.inf for a pure translation); "
-                         f"got {received(x)}")
+        raise ValueError(
+            f"{name} must be a real number (np.inf for a pure translation); got {received(x)}"
+        )
     return pitch
 
 
@@ -191,10 +191,17 @@ def _last_row_error(r: list):
 
 def _orthogonality_error(r: list):
     """max |R^T R - I| from the row-major entries of 3x3 matrices: 6 column dot products."""
-    a, b, c, d, e, f, g, h, i = r   # columns (a, d, g), (b, e, h), (c, f, i)
-    return absolute_max([a * a + d * d + g * g - 1.0, b * b + e * e + h * h - 1.0,
-                         c * c + f * f + i * i - 1.0, a * b + d * e + g * h,
-                         a * c + d * f + g * i, b * c + e * f + h * i])
+    a, b, c, d, e, f, g, h, i = r  # columns (a, d, g), (b, e, h), (c, f, i)
+    return absolute_max(
+        [
+            a * a + d * d + g * g - 1.0,
+            b * b + e * e + h * h - 1.0,
+            c * c + f * f + i * i - 1.0,
+            a * b + d * e + g * h,
+            a * c + d * f + g * i,
+            b * c + e * f + h * i,
+        ]
+    )
 
 
 def determinant3(R: np.ndarray) -> np.ndarray:
@@ -292,8 +299,9 @@ def as_nonzero_vector(x: Any, name: str, size: int = 3) -> np.ndarray:
     a = as_array(x, name, (size,))
     norm = (a * a).sum(axis=-1)
     if norm.min(initial=1.0) == 0:
-        raise ValueError(f"{name} must be a nonzero vector; got the zero vector"
-                         f"{at_index(_worst(norm == 0)[1])}")
+        raise ValueError(
+            f"{name} must be a nonzero vector; got the zero vector{at_index(_worst(norm == 0)[1])}"
+        )
     return a
 
 

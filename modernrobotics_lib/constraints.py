@@ -38,7 +38,6 @@ def _as_lengths(lengths: ArrayLike) -> np.ndarray:
     return L
 
 
-
 def numerical_jacobian(
     g: Callable[[np.ndarray], ArrayLike], theta: ArrayLike, step: float | None = None
 ) -> NDArray[np.float64]:
@@ -90,12 +89,14 @@ def numerical_jacobian(
     [[1.2, 1.6]]
     """
     if not callable(g):
-        raise ValueError(f"g must be a callable g(theta) returning the constraint values; "
-                         f"got {received(g)}")
+        raise ValueError(
+            f"g must be a callable g(theta) returning the constraint values; got {received(g)}"
+        )
     theta = as_angles(theta, "theta")
     if theta.ndim != 1 or theta.size == 0:
-        raise ValueError(f"theta must be a non-empty one-dimensional array (n,); "
-                         f"got {received(theta)}")
+        raise ValueError(
+            f"theta must be a non-empty one-dimensional array (n,); got {received(theta)}"
+        )
     if step is None:
         h = _RELATIVE_STEP * np.maximum(1.0, np.abs(theta))
     else:
@@ -107,8 +108,10 @@ def numerical_jacobian(
         except (TypeError, ValueError) as err:
             raise ValueError(f"g must return real numbers; g({q.tolist()}) failed: {err}") from err
         if value.ndim > 1 or not np.isfinite(value).all():
-            raise ValueError(f"g must return a finite scalar or one-dimensional array; "
-                             f"g({q.tolist()}) gave {value.tolist()}")
+            raise ValueError(
+                f"g must return a finite scalar or one-dimensional array; "
+                f"g({q.tolist()}) gave {value.tolist()}"
+            )
         return value.reshape(-1)
 
     columns = []
@@ -118,8 +121,10 @@ def numerical_jacobian(
         q_minus[j] -= h[j]
         g_plus, g_minus = evaluate(q_plus), evaluate(q_minus)
         if g_plus.shape != g_minus.shape:
-            raise ValueError(f"g must return the same number of values at every theta; got "
-                             f"{g_plus.size} and {g_minus.size}")
+            raise ValueError(
+                f"g must return the same number of values at every theta; got "
+                f"{g_plus.size} and {g_minus.size}"
+            )
         columns.append((g_plus - g_minus) / (2 * h[j]))
     return np.stack(columns, axis=-1)
 
@@ -210,8 +215,9 @@ def four_bar_pfaffian(theta: ArrayLike, lengths: ArrayLike) -> NDArray[np.float6
     return np.stack([-tail_sin, tail_cos, np.ones_like(phi)], axis=-2)
 
 
-def _four_bar_diagonal(theta1: np.ndarray, L1: float,
-                       L4: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _four_bar_diagonal(
+    theta1: np.ndarray, L1: float, L4: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Joint 2, the vector from joint 2 to joint 4 at (-L4, 0), and its length d."""
     p2 = np.stack([L1 * np.cos(theta1), L1 * np.sin(theta1)], axis=-1)
     diagonal = np.array([-L4, 0.0]) - p2
@@ -267,8 +273,9 @@ def four_bar_can_close(theta1: ArrayLike, lengths: ArrayLike) -> bool | NDArray[
     return bool(ok) if ok.ndim == 0 else ok
 
 
-def four_bar_configuration(theta1: ArrayLike, lengths: ArrayLike,
-                           branch: int = 1) -> NDArray[np.float64]:
+def four_bar_configuration(
+    theta1: ArrayLike, lengths: ArrayLike, branch: int = 1
+) -> NDArray[np.float64]:
     r"""Close the four-bar: the joint angles (θ1, θ2, θ3, θ4) that solve g(θ) = 0 for given θ1.
 
     Joint 2 is at p2 = L1 (cos θ1, sin θ1) and joint 4 at p4 = (-L4, 0); joint 3 is where the
@@ -381,15 +388,17 @@ def satisfies_pfaffian(
     """
     A = as_angles(A, "A")
     if A.ndim < 2:
-        raise ValueError(f"A must be a matrix (k, n) or an array of them (..., k, n); "
-                         f"got {received(A)}")
+        raise ValueError(
+            f"A must be a matrix (k, n) or an array of them (..., k, n); got {received(A)}"
+        )
     theta_dot = as_array(theta_dot, "theta_dot", (A.shape[-1],))
     tol = as_nonnegative(tol, "tol")
     try:
         residual = np.einsum("...ij,...j->...i", A, theta_dot)
     except ValueError:
-        raise ValueError(f"theta_dot of shape {theta_dot.shape} must broadcast against A of "
-                         f"shape {A.shape}") from None
+        raise ValueError(
+            f"theta_dot of shape {theta_dot.shape} must broadcast against A of shape {A.shape}"
+        ) from None
     ok = np.abs(residual).max(axis=-1, initial=0.0) <= tol
     return bool(ok) if ok.ndim == 0 else ok
 

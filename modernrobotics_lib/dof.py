@@ -23,8 +23,14 @@ JOINT_FREEDOMS = MappingProxyType({"R": 1, "P": 1, "H": 1, "C": 2, "U": 2, "S": 
 #: The joints that exist between planar rigid bodies (m = 3); the others are spatial only.
 PLANAR_JOINTS = frozenset({"R", "P"})
 
-_JOINT_NAMES = {"R": "revolute", "P": "prismatic", "H": "helical", "C": "cylindrical",
-                "U": "universal", "S": "spherical"}
+_JOINT_NAMES = {
+    "R": "revolute",
+    "P": "prismatic",
+    "H": "helical",
+    "C": "cylindrical",
+    "U": "universal",
+    "S": "spherical",
+}
 
 
 def _as_m(m: Any) -> int:
@@ -38,8 +44,10 @@ def _as_m(m: Any) -> int:
 def _as_joint(joint: Any, m: int, name: str) -> str:
     """One joint letter, upper-cased, checked to exist in a mechanism with this m."""
     if not isinstance(joint, str) or joint.upper() not in JOINT_FREEDOMS:
-        raise ValueError(f"{name} must be one of the joint letters "
-                         f"{', '.join(JOINT_FREEDOMS)}; got {received(joint)}")
+        raise ValueError(
+            f"{name} must be one of the joint letters "
+            f"{', '.join(JOINT_FREEDOMS)}; got {received(joint)}"
+        )
     letter = joint.upper()
     if m == 3 and letter not in PLANAR_JOINTS:
         raise ValueError(
@@ -144,18 +152,24 @@ def grubler(m: int, N: int, joint_freedoms: Sequence[int]) -> int:
     m = _as_m(m)
     N = as_count(N, "N", minimum=1)
     if isinstance(joint_freedoms, str):
-        raise ValueError(f"joint_freedoms must be a sequence of whole numbers (the freedoms f_i); "
-                         f"got the string {joint_freedoms!r}: use grubler_from_joints for joint "
-                         "letters")
+        raise ValueError(
+            f"joint_freedoms must be a sequence of whole numbers (the freedoms f_i); "
+            f"got the string {joint_freedoms!r}: use grubler_from_joints for joint "
+            "letters"
+        )
     if not _is_sequence(joint_freedoms):
-        raise ValueError(f"joint_freedoms must be a one-dimensional sequence of whole numbers; "
-                         f"got {received(joint_freedoms)}")
-    freedoms = [as_count(f, f"joint_freedoms[{i}]", minimum=1)
-                for i, f in enumerate(joint_freedoms)]
+        raise ValueError(
+            f"joint_freedoms must be a one-dimensional sequence of whole numbers; "
+            f"got {received(joint_freedoms)}"
+        )
+    freedoms = [
+        as_count(f, f"joint_freedoms[{i}]", minimum=1) for i, f in enumerate(joint_freedoms)
+    ]
     for i, f in enumerate(freedoms):
         if f >= m:
-            raise ValueError(f"joint_freedoms[{i}] must be from 1 to m - 1 = {m - 1} for "
-                             f"m = {m}; got {f}")
+            raise ValueError(
+                f"joint_freedoms[{i}] must be from 1 to m - 1 = {m - 1} for m = {m}; got {f}"
+            )
     return m * (N - 1 - len(freedoms)) + sum(freedoms)
 
 
@@ -198,8 +212,10 @@ def grubler_from_joints(m: int, N: int, joints: str | Sequence[str]) -> int:
     m = _as_m(m)
     N = as_count(N, "N", minimum=1)
     if not isinstance(joints, str) and not _is_sequence(joints):
-        raise ValueError(f"joints must be a string of joint letters or a sequence of them; "
-                         f"got {received(joints)}")
+        raise ValueError(
+            f"joints must be a string of joint letters or a sequence of them; "
+            f"got {received(joints)}"
+        )
     letters = [_as_joint(joint, m, f"joints[{i}]") for i, joint in enumerate(joints)]
     return grubler(m, N, [JOINT_FREEDOMS[letter] for letter in letters])
 

@@ -80,7 +80,8 @@ _STRAIGHT_BELOW_HEADING_RATE = 1e-12
 
 
 def _fmt(x: Any, digits: int = 3) -> str:
-    """Numbers as text, rounded to ``digits`` decimals without trailing zeros: ``(0.866, -0.25, 0)``."""
+    """Numbers as text, rounded to ``digits`` decimals, no trailing zeros: ``(0.866, -0.25, 0)``."""
+
     def one(value: float) -> str:
         text = f"{value:.{digits}f}".rstrip("0").rstrip(".") if digits else f"{value:.0f}"
         return "0" if text in ("-0", "") else text
@@ -214,18 +215,24 @@ def draw_frame(ax, T: Any, label: str, length: float = 1.0, style: str = "-") ->
     R, p = T[:3, :3], T[:3, 3]
     for i, name in enumerate(AXIS_NAMES):
         d = R[:, i] * length
-        ax.quiver(*p, *d, color=AXIS_COLORS[i], linestyle=style, linewidth=2,
-                  arrow_length_ratio=0.15)
+        ax.quiver(
+            *p, *d, color=AXIS_COLORS[i], linestyle=style, linewidth=2, arrow_length_ratio=0.15
+        )
         tip = p + 1.12 * d
-        ax.text(*tip, f"${name}_{{{label}}}$", color="black", fontsize=11,
-                ha="center", va="center")
-    ax.text(*(p - 0.12 * length * R.sum(axis=1)), f"{{{label}}}", fontsize=11,
-            ha="center", va="center")
+        ax.text(*tip, f"${name}_{{{label}}}$", color="black", fontsize=11, ha="center", va="center")
+    ax.text(
+        *(p - 0.12 * length * R.sum(axis=1)), f"{{{label}}}", fontsize=11, ha="center", va="center"
+    )
     return frame_text(T, label)
 
 
-def plot_frames(frames: Mapping[str, Any], title: str | None = None, length: float = 1.0,
-                styles: Mapping[str, str] | None = None, extra_points: Any = None) -> PlotResult:
+def plot_frames(
+    frames: Mapping[str, Any],
+    title: str | None = None,
+    length: float = 1.0,
+    styles: Mapping[str, str] | None = None,
+    extra_points: Any = None,
+) -> PlotResult:
     """One 3-D figure with the given frames, each a labelled triad.
 
     Parameters
@@ -299,17 +306,22 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     R_sb = np.eye(3) if R_start is None else _as_frame(R_start, "R_start")[:3, :3]
     R = rotation_from_axis_angle(w, theta)
     R_new = R @ R_sb
-    frames = {"s": np.eye(3)} if R_start is None else {"b": R_sb}   # the plot's axes are {s}
+    frames = {"s": np.eye(3)} if R_start is None else {"b": R_sb}  # the plot's axes are {s}
     frames["b'"] = R_new
     axis_line = np.stack([-0.4 * w, 1.4 * w])
-    fig, ax, lines = _frames_figure(frames, f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
-                                    styles={"s": ":", "b": "--", "b'": "-"},
-                                    extra_points=axis_line)
+    fig, ax, lines = _frames_figure(
+        frames,
+        f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
+        styles={"s": ":", "b": "--", "b'": "-"},
+        extra_points=axis_line,
+    )
     ax.plot(*axis_line.T, color=ACCENT, linestyle="--", linewidth=1.5)
     ax.text(*(1.5 * w), r"$\hat\omega$", fontsize=12)
-    text = (f"rotation about omega_hat = {_fmt(w)} by theta = {np.degrees(theta):.1f} deg\n"
-            f"Rot(omega_hat, theta) =\n{np.array2string(np.round(R, 3) + 0.0, precision=3)}\n"
-            + "\n".join(lines))
+    text = (
+        f"rotation about omega_hat = {_fmt(w)} by theta = {np.degrees(theta):.1f} deg\n"
+        f"Rot(omega_hat, theta) =\n{np.array2string(np.round(R, 3) + 0.0, precision=3)}\n"
+        + "\n".join(lines)
+    )
     _show(fig)
     return PlotResult(fig, text, {"R": R, "R_sb_new": R_new})
 
@@ -318,8 +330,9 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
 # screws
 
 
-def plot_screw_motion(q: Any, s_hat: Any, h: float, theta: float, T_start: Any = None,
-                      steps: int = 40) -> PlotResult:
+def plot_screw_motion(
+    q: Any, s_hat: Any, h: float, theta: float, T_start: Any = None, steps: int = 40
+) -> PlotResult:
     """A frame moved along a screw axis: the axis, the start and end frames and the path.
 
     The screw axis passes through ``q`` along ``s_hat`` with pitch ``h``; the frame moves to
@@ -370,14 +383,18 @@ def plot_screw_motion(q: Any, s_hat: Any, h: float, theta: float, T_start: Any =
     ax.text(*line[0], "  screw axis", fontsize=10)
     ax.scatter(*q, color="black", marker="o")
     ax.text(*q, "  q", fontsize=10)
-    _set_equal_3d(ax, np.vstack([path, line, T_end[:3, 3] + T_end[:3, :3].T, T0[:3, 3] + T0[:3, :3].T]))
+    _set_equal_3d(
+        ax, np.vstack([path, line, T_end[:3, 3] + T_end[:3, :3].T, T0[:3, 3] + T0[:3, :3].T])
+    )
     ax.view_init(elev=25, azim=-125)
     pitch = "inf (pure translation)" if np.isinf(h) else _fmt(h)
     ax.set_title(f"screw: h = {pitch}, theta = {_fmt(theta, 2)}")
-    text = (f"screw axis through q = {_fmt(q)} along s_hat = {_fmt(s)}, pitch h = {pitch}\n"
-            f"S = (omega, v) = {_fmt(S)}\n"
-            f"moving theta = {_fmt(theta)} along it: origin {_fmt(path[0])} -> {_fmt(path[-1])}\n"
-            f"start {start_text}\nend   {end_text}")
+    text = (
+        f"screw axis through q = {_fmt(q)} along s_hat = {_fmt(s)}, pitch h = {pitch}\n"
+        f"S = (omega, v) = {_fmt(S)}\n"
+        f"moving theta = {_fmt(theta)} along it: origin {_fmt(path[0])} -> {_fmt(path[-1])}\n"
+        f"start {start_text}\nend   {end_text}"
+    )
     _show(fig)
     return PlotResult(fig, text, {"S": S, "T_end": T_end, "path": path})
 
@@ -430,23 +447,44 @@ def plot_2r_workspace(L1: float, L2: float, theta: Any = None, ax=None) -> PlotR
         fig, ax = plt.subplots(figsize=(5, 5))
     else:
         fig = ax.figure
-    ax.add_patch(Wedge((0, 0), r_max, 0, 360, width=r_max - r_min, facecolor="#DDDDDD",
-                       edgecolor="black", hatch="//", label="reachable tip positions"))
+    ax.add_patch(
+        Wedge(
+            (0, 0),
+            r_max,
+            0,
+            360,
+            width=r_max - r_min,
+            facecolor="#DDDDDD",
+            edgecolor="black",
+            hatch="//",
+            label="reachable tip positions",
+        )
+    )
     ax.set_xlim(-1.15 * r_max, 1.15 * r_max)
     ax.set_ylim(-1.15 * r_max, 1.15 * r_max)
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.text(0, -1.1 * r_max, f"radii: inner |L1 - L2| = {_fmt(r_min)}, outer L1 + L2 = "
-            f"{_fmt(r_max)}", ha="center", va="center", fontsize=9)
-    text = (f"workspace of the 2R arm with L1 = {_fmt(L1)}, L2 = {_fmt(L2)}: the annulus "
-            f"{_fmt(r_min)} <= ||p|| <= {_fmt(r_max)} (hatched)")
+    ax.text(
+        0,
+        -1.1 * r_max,
+        f"radii: inner |L1 - L2| = {_fmt(r_min)}, outer L1 + L2 = {_fmt(r_max)}",
+        ha="center",
+        va="center",
+        fontsize=9,
+    )
+    text = (
+        f"workspace of the 2R arm with L1 = {_fmt(L1)}, L2 = {_fmt(L2)}: the annulus "
+        f"{_fmt(r_min)} <= ||p|| <= {_fmt(r_max)} (hatched)"
+    )
     data = {"r_min": r_min, "r_max": r_max}
     if theta is not None:
         theta = as_array(theta, "theta", (2,), batch=False)
         elbow, tip = _draw_2r(ax, theta, L1, L2)
-        text += (f"\narm at theta = {_fmt(np.degrees(theta), 1)} deg: elbow at {_fmt(elbow)}, "
-                 f"tip at {_fmt(tip)}, ||tip|| = {_fmt(np.linalg.norm(tip))}")
+        text += (
+            f"\narm at theta = {_fmt(np.degrees(theta), 1)} deg: elbow at {_fmt(elbow)}, "
+            f"tip at {_fmt(tip)}, ||tip|| = {_fmt(np.linalg.norm(tip))}"
+        )
         data["tip"] = tip
     ax.set_title("2R arm: task space R^2, workspace an annulus")
     if own:
@@ -500,12 +538,20 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
     # arrows mark which edges are glued: single arrows on the theta2 = 0, 2pi edges, double
     # arrows on the theta1 = 0, 2pi edges
     for y in (0, two_pi):
-        flat.annotate("", (two_pi * 0.55, y), (two_pi * 0.45, y),
-                      arrowprops={"arrowstyle": "->", "linewidth": 2})
+        flat.annotate(
+            "",
+            (two_pi * 0.55, y),
+            (two_pi * 0.45, y),
+            arrowprops={"arrowstyle": "->", "linewidth": 2},
+        )
     for x in (0, two_pi):
         for y0 in (0.40, 0.52):
-            flat.annotate("", (x, two_pi * (y0 + 0.08)), (x, two_pi * y0),
-                          arrowprops={"arrowstyle": "->", "linewidth": 2})
+            flat.annotate(
+                "",
+                (x, two_pi * (y0 + 0.08)),
+                (x, two_pi * y0),
+                arrowprops={"arrowstyle": "->", "linewidth": 2},
+            )
     flat.set_xlim(-0.5, two_pi + 0.5)
     flat.set_ylim(-0.5, two_pi + 0.5)
     flat.set_aspect("equal")
@@ -515,8 +561,15 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
 
     u, v = np.meshgrid(np.linspace(0, two_pi, 48), np.linspace(0, two_pi, 24))
     X = _torus_point(u, v)
-    torus.plot_surface(X[..., 0], X[..., 1], X[..., 2], color="#DDDDDD", alpha=0.35,
-                       edgecolor="#999999", linewidth=0.2)
+    torus.plot_surface(
+        X[..., 0],
+        X[..., 1],
+        X[..., 2],
+        color="#DDDDDD",
+        alpha=0.35,
+        edgecolor="#999999",
+        linewidth=0.2,
+    )
     circle1 = _torus_point(np.linspace(0, two_pi, 100), 0.0)
     circle2 = _torus_point(0.0, np.linspace(0, two_pi, 100))
     torus.plot(*circle1.T, color="black", linewidth=1, linestyle=":")
@@ -525,20 +578,25 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
     torus.text(*(circle2[25] * 1.05 + [0, 0, 0.3]), "theta2 circle", fontsize=9)
     _set_equal_3d(torus, X.reshape(-1, 3), margin=0.0)
     torus.set_title("the same space: the torus T^2")
-    text = ("C-space of the 2R arm: theta1 and theta2 each live on a circle S^1, so the C-space is "
-            "the torus T^2 = S^1 x S^1 (not the sphere S^2). On the square of joint angles the "
-            "edges theta1 = 0 and theta1 = 2 pi are the same points (double arrows), and so are "
-            "theta2 = 0 and theta2 = 2 pi (single arrows).")
+    text = (
+        "C-space of the 2R arm: theta1 and theta2 each live on a circle S^1, so the C-space is "
+        "the torus T^2 = S^1 x S^1 (not the sphere S^2). On the square of joint angles the "
+        "edges theta1 = 0 and theta1 = 2 pi are the same points (double arrows), and so are "
+        "theta2 = 0 and theta2 = 2 pi (single arrows)."
+    )
     data = {}
     if path is not None:
         path = as_array(path, "path", (2,)).reshape(-1, 2)
         broken = _break_wraps(path)
         flat.plot(broken[:, 0], broken[:, 1], color=ACCENT, linestyle="-.", linewidth=2)
-        torus.plot(*_torus_point(path[:, 0], path[:, 1]).T, color=ACCENT, linestyle="-.",
-                   linewidth=2)
-        text += (f"\npath (dash-dot) from {_fmt(path[0])} to {_fmt(path[-1])} rad; "
-                 f"it leaves the square {int(np.isnan(broken[:, 0]).sum())} time(s) through an "
-                 "edge and re-enters at the glued edge")
+        torus.plot(
+            *_torus_point(path[:, 0], path[:, 1]).T, color=ACCENT, linestyle="-.", linewidth=2
+        )
+        text += (
+            f"\npath (dash-dot) from {_fmt(path[0])} to {_fmt(path[-1])} rad; "
+            f"it leaves the square {int(np.isnan(broken[:, 0]).sum())} time(s) through an "
+            "edge and re-enters at the glued edge"
+        )
         data["path"] = path
     if point is not None:
         point = as_array(point, "point", (2,), batch=False)
@@ -570,8 +628,9 @@ def _four_bar_points(lengths, theta):
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
-def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int = 721,
-                         theta1: float = 1.0) -> PlotResult:
+def plot_four_bar_cspace(
+    lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int = 721, theta1: float = 1.0
+) -> PlotResult:
     """The one-dimensional C-space of a planar four-bar linkage, and the linkage itself.
 
     Joint angles theta = (theta1, ..., theta4) are relative, as in
@@ -609,8 +668,12 @@ def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int
     fig = plt.figure(figsize=(10, 4.6))
     left = fig.add_subplot(1, 2, 1)
     right = fig.add_subplot(1, 2, 2, projection="3d")
-    for th, style, color, name in zip(branches.values(), ("-", "--"), (ACCENT, "#1199EE"),
-                                      ("branch 1 (solid)", "branch -1 (dashed)")):
+    for th, style, color, name in zip(
+        branches.values(),
+        ("-", "--"),
+        (ACCENT, "#1199EE"),
+        ("branch 1 (solid)", "branch -1 (dashed)"),
+    ):
         pts = _break_jumps(th[:, :3])
         right.plot(*pts.T, color=color, linestyle=style, linewidth=2, label=name)
     right.set_xlabel("theta1")
@@ -624,30 +687,35 @@ def plot_four_bar_cspace(lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int
         pts = _four_bar_points(lengths, drawn)
         left.plot(pts[:, 0], pts[:, 1], color="black", linewidth=3, marker="o")
         for i in range(4):
-            left.annotate(f"joint {i + 1}", pts[i], textcoords="offset points", xytext=(5, 5),
-                          fontsize=9)
+            left.annotate(
+                f"joint {i + 1}", pts[i], textcoords="offset points", xytext=(5, 5), fontsize=9
+            )
         right.scatter(*drawn[:3], color="black", s=40)
     left.set_aspect("equal")
     left.set_xlabel("x")
     left.set_ylabel("y")
     left.set_title(f"the four-bar at theta1 = {_fmt(theta1, 2)} rad")
     left.margins(0.15)
-    text = (f"four-bar with L = {_fmt(lengths)} (link 4 fixed): 4 joint angles, 3 loop-closure "
-            "equations, so the C-space is one-dimensional: closed curves in T^4, drawn here in "
-            "(theta1, theta2, theta3).\n"
-            f"{share * 100:.0f}% of crank angles theta1 in [0, 2 pi] can be assembled; each gives "
-            "two configurations (branch 1 solid, branch -1 dashed).")
+    text = (
+        f"four-bar with L = {_fmt(lengths)} (link 4 fixed): 4 joint angles, 3 loop-closure "
+        "equations, so the C-space is one-dimensional: closed curves in T^4, drawn here in "
+        "(theta1, theta2, theta3).\n"
+        f"{share * 100:.0f}% of crank angles theta1 in [0, 2 pi] can be assembled; each gives "
+        "two configurations (branch 1 solid, branch -1 dashed)."
+    )
     if drawn is not None:
         text += f"\ndrawn configuration (black dot) theta = {_fmt(drawn)} rad, branch 1"
     else:
         text += f"\ntheta1 = {_fmt(theta1)} cannot be assembled: no linkage drawn"
     _show(fig)
-    return PlotResult(fig, text, {"branches": branches, "theta": drawn, "lengths": lengths,
-                                  "share": share})
+    return PlotResult(
+        fig, text, {"branches": branches, "theta": drawn, "lengths": lengths, "share": share}
+    )
 
 
-def rolling_coin_path(r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0),
-                      steps: int = 200) -> np.ndarray:
+def rolling_coin_path(
+    r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0), steps: int = 200
+) -> np.ndarray:
     """Configurations q(t) = (x, y, phi, theta) of a coin rolling without slipping.
 
     With constant heading rate phi_dot and rolling rate theta_dot, the contact point moves at
@@ -687,8 +755,13 @@ def rolling_coin_path(r: float, rates: Any, t_end: float, q0: Any = (0, 0, 0, 0)
     return np.stack([x, y, phi, th0 + theta_dot * t], axis=-1)
 
 
-def plot_rolling_coin(r: float = 1.0, rates: Any = (0.5, 1.0), t_end: float = 6.0,
-                      q0: Any = (0, 0, 0, 0), snapshots: int = 4) -> PlotResult:
+def plot_rolling_coin(
+    r: float = 1.0,
+    rates: Any = (0.5, 1.0),
+    t_end: float = 6.0,
+    q0: Any = (0, 0, 0, 0),
+    snapshots: int = 4,
+) -> PlotResult:
     """A coin rolling upright on a plane without slipping: its path and a few snapshots.
 
     Each snapshot shows the coin's rim and one spoke, whose angle is the rolling angle theta;
@@ -713,8 +786,15 @@ def plot_rolling_coin(r: float = 1.0, rates: Any = (0.5, 1.0), t_end: float = 6.
     plt = _pyplot()
     q = rolling_coin_path(r, rates, t_end, q0)
     phi_dot, theta_dot = np.asarray(rates, dtype=float)
-    q_dot = np.stack([r * theta_dot * np.cos(q[:, 2]), r * theta_dot * np.sin(q[:, 2]),
-                      np.full(len(q), phi_dot), np.full(len(q), theta_dot)], axis=-1)
+    q_dot = np.stack(
+        [
+            r * theta_dot * np.cos(q[:, 2]),
+            r * theta_dot * np.sin(q[:, 2]),
+            np.full(len(q), phi_dot),
+            np.full(len(q), theta_dot),
+        ],
+        axis=-1,
+    )
     A = np.array([rolling_coin_pfaffian(qi, r) for qi in q])
     residual = float(np.abs(np.einsum("nij,nj->ni", A, q_dot)).max())
 
@@ -734,17 +814,23 @@ def plot_rolling_coin(r: float = 1.0, rates: Any = (0.5, 1.0), t_end: float = 6.
         spoke = np.stack([c, c + r * (-np.sin(theta) * u - np.cos(theta) * ez)])
         ax.plot(*spoke.T, color="black", linewidth=2)
         ax.quiver(x, y, 0, *(0.8 * r * u), color="#FF6666", arrow_length_ratio=0.25)
-        ax.text(*(c + [0, 0, 1.15 * r]), f"t = {i * t_end / (len(q) - 1):.1f} s",
-                fontsize=8, ha="center")
+        ax.text(
+            *(c + [0, 0, 1.15 * r]),
+            f"t = {i * t_end / (len(q) - 1):.1f} s",
+            fontsize=8,
+            ha="center",
+        )
     pts = np.vstack([q[:, :2], q[:, :2]])
     _set_equal_3d(ax, np.column_stack([pts, np.r_[np.zeros(len(q)), np.full(len(q), 2 * r)]]))
     ax.set_title("rolling coin: heading arrow (phi) and spoke (theta)")
-    text = (f"coin of radius r = {_fmt(r)} rolling without slipping, phi_dot = {_fmt(phi_dot)}, "
-            f"theta_dot = {_fmt(theta_dot)} rad/s for {_fmt(t_end)} s\n"
-            f"q = (x, y, phi, theta): start {_fmt(q[0])} -> end {_fmt(q[-1])}\n"
-            f"snapshots show the rim, the spoke (rolling angle theta) and the heading arrow (phi); "
-            f"the dashed line is the path of the contact point\n"
-            f"largest |A(q) q_dot| along the motion: {residual:.1e} (the Pfaffian constraint holds)")
+    text = (
+        f"coin of radius r = {_fmt(r)} rolling without slipping, phi_dot = {_fmt(phi_dot)}, "
+        f"theta_dot = {_fmt(theta_dot)} rad/s for {_fmt(t_end)} s\n"
+        f"q = (x, y, phi, theta): start {_fmt(q[0])} -> end {_fmt(q[-1])}\n"
+        f"snapshots show the rim, the spoke (rolling angle theta) and the heading arrow (phi); "
+        f"the dashed line is the path of the contact point\n"
+        f"largest |A(q) q_dot| along the motion: {residual:.1e} (the Pfaffian constraint holds)"
+    )
     _show(fig)
     return PlotResult(fig, text, {"q": q, "q_dot": q_dot, "residual": residual})
 
@@ -753,8 +839,9 @@ def plot_rolling_coin(r: float = 1.0, rates: Any = (0.5, 1.0), t_end: float = 6.
 # sliders
 
 
-def _interactive(render: Callable[..., PlotResult], controls: Mapping[str, tuple],
-                 widgets: bool | None) -> PlotResult:
+def _interactive(
+    render: Callable[..., PlotResult], controls: Mapping[str, tuple], widgets: bool | None
+) -> PlotResult:
     """Draw ``render(**initial)`` as a static figure; then, in a live kernel, add sliders.
 
     ``controls`` maps a keyword of ``render`` to (initial, min, max, step, description).
@@ -767,10 +854,19 @@ def _interactive(render: Callable[..., PlotResult], controls: Mapping[str, tuple
     import ipywidgets as w
     from IPython.display import display
 
-    sliders = {name: w.FloatSlider(value=v0, min=lo, max=hi, step=step, description=desc,
-                                   continuous_update=False, readout_format=".2f",
-                                   style={"description_width": "initial"})
-               for name, (v0, lo, hi, step, desc) in controls.items()}
+    sliders = {
+        name: w.FloatSlider(
+            value=v0,
+            min=lo,
+            max=hi,
+            step=step,
+            description=desc,
+            continuous_update=False,
+            readout_format=".2f",
+            style={"description_width": "initial"},
+        )
+        for name, (v0, lo, hi, step, desc) in controls.items()
+    }
     out = w.Output()
 
     def redraw(_change=None):
@@ -780,16 +876,19 @@ def _interactive(render: Callable[..., PlotResult], controls: Mapping[str, tuple
 
     for s in sliders.values():
         s.observe(redraw, names="value")
-    note = w.HTML("Move a slider: the static figure above shows the starting values; "
-                  "the live figure appears below.")
+    note = w.HTML(
+        "Move a slider: the static figure above shows the starting values; "
+        "the live figure appears below."
+    )
     box = w.VBox([note, *sliders.values(), out])
     display(box)
     result.widget = box
     return result
 
 
-def interactive_rotation(omega_hat: Any = (0, 0, 1), theta: float = np.pi / 6,
-                         widgets: bool | None = None) -> PlotResult:
+def interactive_rotation(
+    omega_hat: Any = (0, 0, 1), theta: float = np.pi / 6, widgets: bool | None = None
+) -> PlotResult:
     """Rotate a frame about the axis omega_hat by theta, with a slider for theta.
 
     Draws :func:`plot_rotation` at the starting angle; in a live notebook a slider
@@ -804,19 +903,29 @@ def interactive_rotation(omega_hat: Any = (0, 0, 1), theta: float = np.pi / 6,
         None: sliders when a live kernel with ipywidgets runs; False: never.
     """
     w = as_unit_vector(omega_hat, "omega_hat")
-    return _interactive(lambda theta_deg: plot_rotation(w, np.radians(theta_deg)),
-                        {"theta_deg": (float(np.degrees(theta)), -180.0, 180.0, 5.0,
-                                       "theta (deg)")}, widgets)
+    return _interactive(
+        lambda theta_deg: plot_rotation(w, np.radians(theta_deg)),
+        {"theta_deg": (float(np.degrees(theta)), -180.0, 180.0, 5.0, "theta (deg)")},
+        widgets,
+    )
 
 
-def interactive_screw(q: Any = (3, 0, 0), s_hat: Any = (0, 0, 1), h: float = 2.0,
-                      theta: float = np.pi / 2, widgets: bool | None = None) -> PlotResult:
+def interactive_screw(
+    q: Any = (3, 0, 0),
+    s_hat: Any = (0, 0, 1),
+    h: float = 2.0,
+    theta: float = np.pi / 2,
+    widgets: bool | None = None,
+) -> PlotResult:
     """Move a frame along a screw axis by theta, with a slider for theta (radians, 0 to 2 pi).
 
     Draws :func:`plot_screw_motion` at the starting theta; see it for the parameters.
     """
-    return _interactive(lambda theta: plot_screw_motion(q, s_hat, h, theta),
-                        {"theta": (float(theta), 0.0, 2 * np.pi, 0.05, "theta (rad)")}, widgets)
+    return _interactive(
+        lambda theta: plot_screw_motion(q, s_hat, h, theta),
+        {"theta": (float(theta), 0.0, 2 * np.pi, 0.05, "theta (rad)")},
+        widgets,
+    )
 
 
 def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
@@ -830,8 +939,13 @@ def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
     right.add_patch(plt.Rectangle((0, 0), two_pi, two_pi, fill=False))
     wrapped = np.mod(theta, two_pi)
     right.plot(*wrapped, marker="o", color="black", markersize=9)
-    right.annotate(f"theta = {_fmt(wrapped, 2)}", wrapped, textcoords="offset points",
-                   xytext=(8, 8), fontsize=9)
+    right.annotate(
+        f"theta = {_fmt(wrapped, 2)}",
+        wrapped,
+        textcoords="offset points",
+        xytext=(8, 8),
+        fontsize=9,
+    )
     right.set_xlim(-0.3, two_pi + 0.3)
     right.set_ylim(-0.3, two_pi + 0.3)
     right.set_aspect("equal")
@@ -843,12 +957,17 @@ def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
     return PlotResult(fig, text, ws.data)
 
 
-def interactive_2r(L1: float = 1.0, L2: float = 0.6, theta: Any = (0.8, 1.2),
-                   widgets: bool | None = None) -> PlotResult:
+def interactive_2r(
+    L1: float = 1.0, L2: float = 0.6, theta: Any = (0.8, 1.2), widgets: bool | None = None
+) -> PlotResult:
     """Drag the 2R arm's two joints with sliders (degrees); draws :func:`plot_2r_arm`."""
     theta = as_array(theta, "theta", (2,), batch=False)
     deg = np.degrees(theta)
     return _interactive(
         lambda theta1_deg, theta2_deg: plot_2r_arm(L1, L2, np.radians([theta1_deg, theta2_deg])),
-        {"theta1_deg": (float(deg[0]), -180.0, 180.0, 5.0, "theta1 (deg)"),
-         "theta2_deg": (float(deg[1]), -180.0, 180.0, 5.0, "theta2 (deg)")}, widgets)
+        {
+            "theta1_deg": (float(deg[0]), -180.0, 180.0, 5.0, "theta1 (deg)"),
+            "theta2_deg": (float(deg[1]), -180.0, 180.0, 5.0, "theta2 (deg)"),
+        },
+        widgets,
+    )

@@ -34,8 +34,10 @@ def _broadcast(a: np.ndarray, name_a: str, b: np.ndarray, name_b: str) -> tuple[
     try:
         return tuple(np.broadcast_arrays(a, b))
     except ValueError:
-        raise ValueError(f"{name_a} and {name_b} must have shapes that broadcast together; got "
-                         f"shapes {a.shape} and {b.shape}") from None
+        raise ValueError(
+            f"{name_a} and {name_b} must have shapes that broadcast together; got "
+            f"shapes {a.shape} and {b.shape}"
+        ) from None
 
 
 def chart_is_singular(point: ArrayLike, tol: float = TOLERANCE) -> bool | NDArray[np.bool_]:
@@ -168,8 +170,9 @@ def sphere_from_chart(latitude: ArrayLike, longitude: ArrayLike) -> NDArray[np.f
     longitude = as_angles(longitude, "longitude")
     latitude, longitude = _broadcast(latitude, "latitude", longitude, "longitude")
     cos_lat = np.cos(latitude)
-    return np.stack([cos_lat * np.cos(longitude), cos_lat * np.sin(longitude),
-                     np.sin(latitude)], axis=-1)
+    return np.stack(
+        [cos_lat * np.cos(longitude), cos_lat * np.sin(longitude), np.sin(latitude)], axis=-1
+    )
 
 
 def wrap_angle(theta: ArrayLike) -> float | NDArray[np.float64]:
@@ -265,9 +268,7 @@ def torus_point(
     major, minor = _as_radii(major_radius, minor_radius)
     theta1, theta2 = _broadcast(theta1, "theta1", theta2, "theta2")
     rho = major + minor * np.cos(theta2)
-    return np.stack(
-        [rho * np.cos(theta1), rho * np.sin(theta1), minor * np.sin(theta2)], axis=-1
-    )
+    return np.stack([rho * np.cos(theta1), rho * np.sin(theta1), minor * np.sin(theta2)], axis=-1)
 
 
 def torus_angles(

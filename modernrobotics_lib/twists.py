@@ -255,7 +255,7 @@ def _transform_block_from_exp_coords(x: np.ndarray) -> np.ndarray:
     w, u = c[0:3], c[3:6]
     t2 = dot(w, w)
     theta = sqrt(t2)
-    b = 0.5 * sinc(0.5 * theta) ** 2                      # (1 - cos(theta)) / theta^2
+    b = 0.5 * sinc(0.5 * theta) ** 2  # (1 - cos(theta)) / theta^2
     small = theta < EXP_SERIES_BELOW_THETA
     t = where(small, 1.0, theta)
     # (theta - sin(theta)) / theta^3, by its series where the difference would cancel.
@@ -264,8 +264,11 @@ def _transform_block_from_exp_coords(x: np.ndarray) -> np.ndarray:
     wwu = cross(w, wu)
     p = [ui + b * k + g * m for ui, k, m in zip(u, wu, wwu)]
     r = rotation_entries(w)
-    return assemble(r[0:3] + [p[0]] + r[3:6] + [p[1]] + r[6:9] + [p[2], 0.0, 0.0, 0.0, 1.0],
-                    x.shape[:-1], (4, 4))
+    return assemble(
+        r[0:3] + [p[0]] + r[3:6] + [p[1]] + r[6:9] + [p[2], 0.0, 0.0, 0.0, 1.0],
+        x.shape[:-1],
+        (4, 4),
+    )
 
 
 def transform_from_screw_axis(S: ArrayLike, theta: ArrayLike, tol: float = TOLERANCE) -> np.ndarray:
@@ -324,7 +327,8 @@ def exp_coords_from_transform(T: ArrayLike, tol: float = TOLERANCE) -> np.ndarra
 
     Examples
     --------
-    >>> np.round(exp_coords_from_transform([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]), 6)
+    >>> T = [[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]
+    >>> np.round(exp_coords_from_transform(T), 6)
     array([1.570796, 0.      , 0.      , 0.      , 2.356194, 2.356194])
     """
     return blockwise(_exp_coords_block_from_transform, as_transform(T, "T", tol), 2, (6,))
@@ -338,7 +342,7 @@ def _exp_coords_block_from_transform(a: np.ndarray) -> np.ndarray:
     half = 0.5 * sqrt(t2)
     small = half < LOG_SERIES_BELOW_HALF_THETA
     h = where(small, 1.0, half)
-    k = h * cos(h) / sin(h)                          # (theta/2) cot(theta/2)
+    k = h * cos(h) / sin(h)  # (theta/2) cot(theta/2)
     # (1 - (theta/2) cot(theta/2)) / theta^2, by its series where the difference would cancel.
     d = where(small, 1 / 12 + t2 / 720 + t2 * t2 / 30240, (1 - k) / (4 * h * h))
     k = where(small, 1 - d * t2, k)

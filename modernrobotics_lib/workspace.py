@@ -56,8 +56,10 @@ def planar_2r_fk(theta: ArrayLike, L1: float, L2: float) -> NDArray[np.float64]:
     L1 = as_positive(L1, "L1")
     L2 = as_positive(L2, "L2")
     theta1, theta12 = theta[..., 0], theta[..., 0] + theta[..., 1]
-    return np.stack([L1 * np.cos(theta1) + L2 * np.cos(theta12),
-                     L1 * np.sin(theta1) + L2 * np.sin(theta12)], axis=-1)
+    return np.stack(
+        [L1 * np.cos(theta1) + L2 * np.cos(theta12), L1 * np.sin(theta1) + L2 * np.sin(theta12)],
+        axis=-1,
+    )
 
 
 def planar_2r_workspace(L1: float, L2: float) -> tuple[float, float]:
@@ -90,8 +92,9 @@ def planar_2r_workspace(L1: float, L2: float) -> tuple[float, float]:
     return abs(L1 - L2), L1 + L2
 
 
-def planar_2r_reachable(p: ArrayLike, L1: float, L2: float,
-                        tol: float = TOLERANCE) -> bool | NDArray[np.bool_]:
+def planar_2r_reachable(
+    p: ArrayLike, L1: float, L2: float, tol: float = TOLERANCE
+) -> bool | NDArray[np.bool_]:
     r"""Whether the planar 2R arm reaches points p, within ``tol`` of its workspace.
 
     .. math:: |L_1 - L_2| - \text{tol} \le \|p\| \le L_1 + L_2 + \text{tol}
@@ -129,8 +132,9 @@ def planar_2r_reachable(p: ArrayLike, L1: float, L2: float,
     return bool(ok) if ok.ndim == 0 else ok
 
 
-def planar_2r_ik(p: ArrayLike, L1: float, L2: float,
-                 tol: float = TOLERANCE) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def planar_2r_ik(
+    p: ArrayLike, L1: float, L2: float, tol: float = TOLERANCE
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""Both joint-angle solutions of the planar 2R arm reaching points p (inverse kinematics).
 
     By the law of cosines, then the angle of p minus the angle of p seen from link 1:

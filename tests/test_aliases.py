@@ -73,9 +73,9 @@ def test_new_names_do_not_warn_and_unknown_names_still_fail():
         ml.rotation_from_axis_angle([0, 0, 1], 1.0)
         constraints.numerical_jacobian(lambda q: q, [1.0])
     with pytest.raises(AttributeError, match="has no attribute 'exp_coords'"):
-        ml.exp_coords  # renamed too, but no released notebook called it: no alias
+        _ = ml.exp_coords  # renamed too, but no released notebook called it: no alias
     with pytest.raises(AttributeError, match="modernrobotics_lib.twists' has no attribute 'nope'"):
-        twists.nope
+        _ = twists.nope
 
 
 def test_dir_and_all_list_only_the_new_names():

@@ -5,10 +5,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from modernrobotics_lib.constraints import (four_bar_can_close, four_bar_configuration,
-                                            four_bar_loop, four_bar_pfaffian,
-                                            numerical_jacobian, rolling_coin_pfaffian,
-                                            satisfies_pfaffian)
+from modernrobotics_lib.constraints import (
+    four_bar_can_close,
+    four_bar_configuration,
+    four_bar_loop,
+    four_bar_pfaffian,
+    numerical_jacobian,
+    rolling_coin_pfaffian,
+    satisfies_pfaffian,
+)
 
 SQUARE = [1.0, 1.0, 1.0, 1.0]
 CRANK_ROCKER = [1.0, 3.0, 2.0, 3.0]  # Grashof, shortest link the crank: theta1 turns fully
@@ -42,8 +47,9 @@ def test_numeric_pfaffian_with_an_explicit_step(step):
     theta = np.array([0.3, 1.1, -0.4, 2.0])
     A_numeric = numerical_jacobian(lambda q: four_bar_loop(q, CRANK_ROCKER), theta, step)
     # Central differences: error about step^2 |g'''| / 6, plus rounding eps / step.
-    np.testing.assert_allclose(A_numeric, four_bar_pfaffian(theta, CRANK_ROCKER),
-                               atol=2 * step**2 + 1e-9)
+    np.testing.assert_allclose(
+        A_numeric, four_bar_pfaffian(theta, CRANK_ROCKER), atol=2 * step**2 + 1e-9
+    )
 
 
 def test_pfaffian_of_a_scalar_constraint_and_of_a_linear_one():
@@ -51,8 +57,7 @@ def test_pfaffian_of_a_scalar_constraint_and_of_a_linear_one():
     np.testing.assert_allclose(A, [[1.2, 1.6]], atol=1e-9)
     M = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
     # Exact but for rounding: eps |g| / h, with |g| about 6e3 here.
-    np.testing.assert_allclose(numerical_jacobian(lambda q: M @ q, [1e3, -2.0, 0.5]), M,
-                               atol=1e-6)
+    np.testing.assert_allclose(numerical_jacobian(lambda q: M @ q, [1e3, -2.0, 0.5]), M, atol=1e-6)
 
 
 def test_pfaffian_from_constraints_gives_g_copies():
@@ -78,8 +83,9 @@ def test_four_bar_configuration_closes_the_loop(branch):
 
 
 def test_four_bar_configuration_of_the_square():
-    np.testing.assert_allclose(four_bar_configuration(np.pi / 2, SQUARE), [np.pi / 2] * 4,
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        four_bar_configuration(np.pi / 2, SQUARE), [np.pi / 2] * 4, atol=1e-12
+    )
     # The other branch folds joint 3 back onto joint 1: the square with a crossed assembly.
     theta = four_bar_configuration(np.pi / 2, SQUARE, branch=-1)
     np.testing.assert_allclose(four_bar_loop(theta, SQUARE), 0.0, atol=1e-12)
@@ -118,8 +124,10 @@ def test_velocities_along_the_four_bar_motion_satisfy_the_pfaffian(branch):
     h = 1e-5
     theta1 = np.linspace(-3.0, 3.0, 31)
     theta = four_bar_configuration(theta1, CRANK_ROCKER, branch)
-    theta_dot = (four_bar_configuration(theta1 + h, CRANK_ROCKER, branch)
-                 - four_bar_configuration(theta1 - h, CRANK_ROCKER, branch)) / (2 * h)
+    theta_dot = (
+        four_bar_configuration(theta1 + h, CRANK_ROCKER, branch)
+        - four_bar_configuration(theta1 - h, CRANK_ROCKER, branch)
+    ) / (2 * h)
     A = four_bar_pfaffian(theta, CRANK_ROCKER)
     assert satisfies_pfaffian(A, theta_dot, tol=1e-8).all()
     # A velocity that moves only joint 1 breaks the loop.
@@ -145,8 +153,9 @@ def test_rolling_coin(r):
     assert A.shape == (100, 2, 4)
     phi = q[:, 2]
     theta_dot, phi_dot = rng.normal(size=(2, 100))
-    rolling = np.stack([r * np.cos(phi) * theta_dot, r * np.sin(phi) * theta_dot, phi_dot,
-                        theta_dot], axis=-1)
+    rolling = np.stack(
+        [r * np.cos(phi) * theta_dot, r * np.sin(phi) * theta_dot, phi_dot, theta_dot], axis=-1
+    )
     assert satisfies_pfaffian(A, rolling).all()
     sideways = np.stack([-np.sin(phi), np.cos(phi), 0 * phi, 0 * phi], axis=-1)
     assert not satisfies_pfaffian(A, sideways).any()
@@ -170,8 +179,7 @@ def test_rolling_coin_is_nonholonomic():
         return np.array([0.0, 0.0, 1.0, 0.0])
 
     def bracket(f, g):
-        return lambda q: (numerical_jacobian(g, q) @ f(q)
-                          - numerical_jacobian(f, q) @ g(q))
+        return lambda q: numerical_jacobian(g, q) @ f(q) - numerical_jacobian(f, q) @ g(q)
 
     q = np.array([0.3, -0.2, 0.9, 1.4])
     A = rolling_coin_pfaffian(q, r)
@@ -233,8 +241,11 @@ def test_four_bar_bad_input(func):
 
 def test_four_bar_configuration_bad_input():
     # L1 = L4 = 2, L2 = L3 = 1: at theta1 = 0 joints 2 and 4 are 4 apart, beyond L2 + L3 = 2.
-    with pytest.raises(ValueError, match=r"^theta1 must let the linkage close: .* "
-                                         r"\[0, 2\]; got theta1 = 0 \(at index 1\), d = 4"):
+    with pytest.raises(
+        ValueError,
+        match=r"^theta1 must let the linkage close: .* "
+        r"\[0, 2\]; got theta1 = 0 \(at index 1\), d = 4",
+    ):
         four_bar_configuration([np.pi, 0.0], [2, 1, 1, 2])
     with pytest.raises(ValueError, match=r"^theta1 must let the linkage close"):
         four_bar_configuration(0.0, [2, 1, 1, 2])

@@ -5,12 +5,24 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from modernrobotics_lib.dof import (JOINT_FREEDOMS, PLANAR_JOINTS, grubler, grubler_from_joints,
-                                    joint_constraints, rigid_body_dof)
+from modernrobotics_lib.dof import (
+    JOINT_FREEDOMS,
+    PLANAR_JOINTS,
+    grubler,
+    grubler_from_joints,
+    joint_constraints,
+    rigid_body_dof,
+)
 
 # The joint table of Modern Robotics, Table 2.2: joint, f, c planar (None: n/a), c spatial.
-JOINT_TABLE = [("R", 1, 2, 5), ("P", 1, 2, 5), ("H", 1, None, 5), ("C", 2, None, 4),
-               ("U", 2, None, 4), ("S", 3, None, 3)]
+JOINT_TABLE = [
+    ("R", 1, 2, 5),
+    ("P", 1, 2, 5),
+    ("H", 1, None, 5),
+    ("C", 2, None, 4),
+    ("U", 2, None, 4),
+    ("S", 3, None, 3),
+]
 
 # The mechanisms of Modern Robotics, Section 2.2.1, Examples 2.3-2.7: name, m, N, joints, dof.
 MECHANISMS = [
@@ -100,8 +112,11 @@ def test_grubler_accepts_arrays_and_does_not_modify_them():
     assert freedoms.tolist() == [1, 1, 1, 1] and joints == ["r", "R", "r", "P"]
 
 
-@given(m=st.sampled_from([3, 6]), N=st.integers(1, 30),
-       joints=st.lists(st.sampled_from(sorted(JOINT_FREEDOMS)), max_size=40))
+@given(
+    m=st.sampled_from([3, 6]),
+    N=st.integers(1, 30),
+    joints=st.lists(st.sampled_from(sorted(JOINT_FREEDOMS)), max_size=40),
+)
 def test_grubler_is_body_freedoms_minus_joint_constraints(m, N, joints):
     if m == 3:
         joints = [j for j in joints if j in PLANAR_JOINTS]
@@ -139,16 +154,22 @@ def test_bad_joint_freedoms():
     with pytest.raises(ValueError, match=r"^joint_freedoms\[1\] must be a whole number"):
         grubler(3, 4, [1, 1.5])
     # A spherical joint's 3 freedoms in a planar mechanism: f must be below m.
-    with pytest.raises(ValueError, match=r"^joint_freedoms\[0\] must be from 1 to m - 1 = 2 "
-                                         r"for m = 3; got 3"):
+    with pytest.raises(
+        ValueError,
+        match=r"^joint_freedoms\[0\] must be from 1 to m - 1 = 2 "
+        r"for m = 3; got 3",
+    ):
         grubler(3, 4, [3, 1, 1, 1])
     with pytest.raises(ValueError, match=r"^joint_freedoms\[0\] must be from 1 to m - 1 = 5"):
         grubler(6, 2, [6])
 
 
 def test_bad_joints():
-    with pytest.raises(ValueError, match=r"^joints\[2\] must be one of the joint letters "
-                                         r"R, P, H, C, U, S; got 'X'"):
+    with pytest.raises(
+        ValueError,
+        match=r"^joints\[2\] must be one of the joint letters "
+        r"R, P, H, C, U, S; got 'X'",
+    ):
         grubler_from_joints(3, 4, "RRXR")
     with pytest.raises(ValueError, match=r"^joints\[1\] must be one of"):
         grubler_from_joints(6, 4, ["R", "RR"])
@@ -156,8 +177,11 @@ def test_bad_joints():
         grubler_from_joints(6, 4, [1, 1])
     with pytest.raises(ValueError, match=r"^joints must be a string of joint letters"):
         grubler_from_joints(6, 4, 4)
-    with pytest.raises(ValueError, match=r"^joints\[3\] must be R or P in a planar mechanism "
-                                         r"\(m = 3\); got 's': a spherical joint"):
+    with pytest.raises(
+        ValueError,
+        match=r"^joints\[3\] must be R or P in a planar mechanism "
+        r"\(m = 3\); got 's': a spherical joint",
+    ):
         grubler_from_joints(3, 4, "RRRs")
 
 

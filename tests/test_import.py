@@ -5,9 +5,11 @@ import sys
 
 
 def test_import_does_not_pull_in_matplotlib_or_grading():
-    code = ("import sys, modernrobotics_lib; "
-            "print(sorted(m for m in ('matplotlib', 'modernrobotics_lib.grading', "
-            "'modernrobotics_lib.plotting', 'scipy') if m in sys.modules))")
+    code = (
+        "import sys, modernrobotics_lib; "
+        "print(sorted(m for m in ('matplotlib', 'modernrobotics_lib.grading', "
+        "'modernrobotics_lib.plotting', 'scipy') if m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
 
@@ -21,6 +23,8 @@ def test_core_modules_never_import_the_facade_grading_or_plotting():
         path.name
         for path in core.glob("*.py")
         if path.name not in ("mr.py", "plotting.py", "selfcheck.py", "__init__.py")
-        and re.search(r"^\s*(from|import)\s+.*\b(mr|grading|plotting|matplotlib)\b", path.read_text(), re.M)
+        and re.search(
+            r"^\s*(from|import)\s+.*\b(mr|grading|plotting|matplotlib)\b", path.read_text(), re.M
+        )
     ]
     assert offenders == []

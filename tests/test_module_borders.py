@@ -71,5 +71,7 @@ def test_the_scan_finds_both_kinds_of_use(tmp_path, monkeypatch):
         "from .so3 import _skew, skew\nimport numpy as np\nfrom . import plotting, _kernels\n"
         "x = plotting._fmt(1) + np.pi\nclass A:\n    def f(self):\n        return self._g\n"
     )
-    assert private_uses(source) == ["example.py:1: from .so3 import _skew",
-                                    "example.py:4: plotting._fmt"]
+    assert private_uses(source) == [
+        "example.py:1: from .so3 import _skew",
+        "example.py:4: plotting._fmt",
+    ]

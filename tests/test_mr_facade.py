@@ -11,10 +11,32 @@ import pytest
 import modernrobotics_lib as ml
 from modernrobotics_lib import mr
 
-NAMES = ["NearZero", "Normalize", "RotInv", "VecToso3", "so3ToVec", "AxisAng3", "MatrixExp3",
-         "MatrixLog3", "RpToTrans", "TransToRp", "TransInv", "VecTose3", "se3ToVec", "Adjoint",
-         "ScrewToAxis", "AxisAng6", "MatrixExp6", "MatrixLog6", "ProjectToSO3", "ProjectToSE3",
-         "DistanceToSO3", "DistanceToSE3", "TestIfSO3", "TestIfSE3"]
+NAMES = [
+    "NearZero",
+    "Normalize",
+    "RotInv",
+    "VecToso3",
+    "so3ToVec",
+    "AxisAng3",
+    "MatrixExp3",
+    "MatrixLog3",
+    "RpToTrans",
+    "TransToRp",
+    "TransInv",
+    "VecTose3",
+    "se3ToVec",
+    "Adjoint",
+    "ScrewToAxis",
+    "AxisAng6",
+    "MatrixExp6",
+    "MatrixLog6",
+    "ProjectToSO3",
+    "ProjectToSE3",
+    "DistanceToSO3",
+    "DistanceToSE3",
+    "TestIfSO3",
+    "TestIfSE3",
+]
 
 rng = np.random.default_rng(11)
 # Away from the book's failure bands: angles in [0.01, pi - 0.01].
@@ -26,8 +48,9 @@ X = np.concatenate([W, rng.normal(size=(50, 3))], axis=1)
 RS = ml.rotation_from_exp_coords(W)
 TS = ml.transform_from_exp_coords(X)
 NOISY = RS + 1e-2 * rng.normal(size=RS.shape)
-NOISY4 = np.concatenate([np.concatenate([NOISY, X[:, 3:, None]], 2),
-                         np.tile([[[0, 0, 0, 1.0]]], (50, 1, 1))], 1)
+NOISY4 = np.concatenate(
+    [np.concatenate([NOISY, X[:, 3:, None]], 2), np.tile([[[0, 0, 0, 1.0]]], (50, 1, 1))], 1
+)
 
 
 def same(a, b, atol=1e-9):
@@ -90,7 +113,7 @@ def test_right_where_the_book_is_wrong_near_pi(axis):
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
             book_error = np.abs(book.MatrixExp3(book.MatrixLog3(R)) - R).max()
-        assert not book_error < 1e-4                     # the book's library fails (or is NaN) here
+        assert not book_error < 1e-4  # the book's library fails (or is NaN) here
         assert np.abs(mr.MatrixExp3(mr.MatrixLog3(R)) - R).max() < 1e-14
         T = ml.rp_to_transform(R, [1, 2, 3])
         assert np.abs(mr.MatrixExp6(mr.MatrixLog6(T)) - T).max() < 1e-14
@@ -99,7 +122,7 @@ def test_right_where_the_book_is_wrong_near_pi(axis):
 def test_tiny_angles_are_kept():
     so3mat = mr.VecToso3([1e-8, 0, 0])
     assert mr.MatrixExp3(so3mat)[2, 1] == pytest.approx(1e-8)
-    assert book.MatrixExp3(so3mat)[2, 1] == 0.0          # the book rounds to the identity
+    assert book.MatrixExp3(so3mat)[2, 1] == 0.0  # the book rounds to the identity
 
 
 def test_the_facade_takes_stacks():
@@ -110,17 +133,20 @@ def test_the_facade_takes_stacks():
     assert mr.TestIfSO3(RS).all()
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: mr.Normalize([0, 0, 0]), "nonzero vector"),
-    (lambda: mr.AxisAng3([0, 0, 0]), "nonzero vector"),
-    (lambda: mr.AxisAng6(np.zeros(6)), "nonzero vector"),
-    (lambda: mr.MatrixExp3(np.ones((3, 3))), "skew-symmetric"),
-    (lambda: mr.MatrixLog3(np.ones((3, 3))), "rotation matrix"),
-    (lambda: mr.TransInv(np.ones((4, 4))), "transformation matrix"),
-    (lambda: mr.MatrixExp6(np.eye(4)), r"se\(3\)"),
-    (lambda: mr.RpToTrans(np.eye(3), [1, 2]), "p_ab must have shape"),
-    (lambda: mr.NearZero("x"), "z must be a real number"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: mr.Normalize([0, 0, 0]), "nonzero vector"),
+        (lambda: mr.AxisAng3([0, 0, 0]), "nonzero vector"),
+        (lambda: mr.AxisAng6(np.zeros(6)), "nonzero vector"),
+        (lambda: mr.MatrixExp3(np.ones((3, 3))), "skew-symmetric"),
+        (lambda: mr.MatrixLog3(np.ones((3, 3))), "rotation matrix"),
+        (lambda: mr.TransInv(np.ones((4, 4))), "transformation matrix"),
+        (lambda: mr.MatrixExp6(np.eye(4)), r"se\(3\)"),
+        (lambda: mr.RpToTrans(np.eye(3), [1, 2]), "p_ab must have shape"),
+        (lambda: mr.NearZero("x"), "z must be a real number"),
+    ],
+)
 def test_the_facade_validates(call, match):
     with pytest.raises(ValueError, match=match):
         call()

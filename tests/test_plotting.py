@@ -12,7 +12,12 @@ matplotlib.use("Agg")  # in this test module only: no display needed
 import matplotlib.colors as mcolors
 import matplotlib.pyplot as plt
 
-from modernrobotics_lib import constraints, plotting, rotation_from_axis_angle, transform_from_screw_axis
+from modernrobotics_lib import (
+    constraints,
+    plotting,
+    rotation_from_axis_angle,
+    transform_from_screw_axis,
+)
 from modernrobotics_lib.plotting import AXIS_COLORS
 
 T_CAR = [[-1, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]
@@ -30,13 +35,18 @@ def texts(fig):
 
 
 def quiver_colors(ax):
-    return [mcolors.to_hex(c.get_color()[0]) for c in ax.collections
-            if type(c).__name__ == "Line3DCollection"]
+    return [
+        mcolors.to_hex(c.get_color()[0])
+        for c in ax.collections
+        if type(c).__name__ == "Line3DCollection"
+    ]
 
 
 def test_import_does_not_load_matplotlib():
-    code = ("import sys, modernrobotics_lib, modernrobotics_lib.plotting; "
-            "print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)")
+    code = (
+        "import sys, modernrobotics_lib, modernrobotics_lib.plotting; "
+        "print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False", "False"], out.stdout + out.stderr
 
@@ -95,7 +105,9 @@ def test_plot_rotation_matches_the_rodrigues_example():
 def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
     R_sb = rotation_from_axis_angle([1, 0, 0], 0.3)
     result = plotting.plot_rotation([0, 0, 1], 0.5, R_start=R_sb)
-    np.testing.assert_allclose(result.data["R_sb_new"], rotation_from_axis_angle([0, 0, 1], 0.5) @ R_sb)
+    np.testing.assert_allclose(
+        result.data["R_sb_new"], rotation_from_axis_angle([0, 0, 1], 0.5) @ R_sb
+    )
     labels = texts(result.figure)
     assert "{b}" in labels and "{b'}" in labels
 
@@ -103,7 +115,9 @@ def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
 def test_plot_screw_motion_reports_the_published_screw_axis():
     result = plotting.plot_screw_motion([3, 0, 0], [0, 0, 1], 2, np.pi / 2)
     np.testing.assert_allclose(result.data["S"], [0, 0, 1, 0, -3, 2])
-    np.testing.assert_allclose(result.data["T_end"], transform_from_screw_axis([0, 0, 1, 0, -3, 2], np.pi / 2))
+    np.testing.assert_allclose(
+        result.data["T_end"], transform_from_screw_axis([0, 0, 1, 0, -3, 2], np.pi / 2)
+    )
     path = result.data["path"]
     # the origin stays at distance 3 from the axis and rises h * theta
     np.testing.assert_allclose(np.hypot(path[:, 0] - 3, path[:, 1]), 3.0)
@@ -157,8 +171,9 @@ def test_plot_four_bar_cspace_configurations_close_the_loop():
     for branch in result.data["branches"].values():
         assert branch.shape[1] == 4 and len(branch) > 0
         np.testing.assert_allclose(constraints.four_bar_loop(branch, lengths), 0, atol=1e-9)
-    np.testing.assert_allclose(constraints.four_bar_loop(result.data["theta"], lengths), 0,
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        constraints.four_bar_loop(result.data["theta"], lengths), 0, atol=1e-9
+    )
     assert "one-dimensional" in result.text
     assert "joint 3" in texts(result.figure)
 
@@ -200,9 +215,11 @@ def test_rolling_coin_straight_line():
 
 
 def test_interactive_helpers_draw_a_static_figure_without_a_kernel():
-    for result in (plotting.interactive_rotation(OMEGA, 0.5),
-                   plotting.interactive_screw(),
-                   plotting.interactive_2r(1.0, 0.6, (0.8, 1.2))):
+    for result in (
+        plotting.interactive_rotation(OMEGA, 0.5),
+        plotting.interactive_screw(),
+        plotting.interactive_2r(1.0, 0.6, (0.8, 1.2)),
+    ):
         assert result.widget is None
         assert result.figure.axes and result.text
     result = plotting.interactive_2r(1.0, 0.6, (0.0, 0.0))

@@ -8,15 +8,24 @@ import pytest
 import modernrobotics_lib as ml
 from modernrobotics_lib import mr
 
-PUBLIC = sorted(name for name, obj in vars(ml).items()
-                if callable(obj) and not name.startswith("_") and inspect.isfunction(obj))
-FACADE = sorted(name for name, obj in vars(mr).items()
-                if inspect.isfunction(obj) and not name.startswith("_") and obj.__module__ == mr.__name__)
+PUBLIC = sorted(
+    name
+    for name, obj in vars(ml).items()
+    if callable(obj) and not name.startswith("_") and inspect.isfunction(obj)
+)
+FACADE = sorted(
+    name
+    for name, obj in vars(mr).items()
+    if inspect.isfunction(obj) and not name.startswith("_") and obj.__module__ == mr.__name__
+)
 
 
 def required(fn):
-    return [p.name for p in inspect.signature(fn).parameters.values()
-            if p.default is inspect.Parameter.empty and p.kind is p.POSITIONAL_OR_KEYWORD]
+    return [
+        p.name
+        for p in inspect.signature(fn).parameters.values()
+        if p.default is inspect.Parameter.empty and p.kind is p.POSITIONAL_OR_KEYWORD
+    ]
 
 
 @pytest.mark.parametrize("garbage", ["abc", [[1, 2], [3]], np.nan])
@@ -27,8 +36,26 @@ def test_garbage_is_refused_by_name(name, garbage):
     with pytest.raises(ValueError) as info:
         fn(*[garbage] * len(args))
     message = str(info.value)
-    assert any(message.startswith(arg) or f" {arg} " in message or message.startswith(f"the rotation part of {arg}")
-               for arg in args + ["v", "omega", "omega_mat", "omega_theta", "S_theta", "V", "V_mat", "R", "M", "T", "s_hat", "p"]), message
+    assert any(
+        message.startswith(arg)
+        or f" {arg} " in message
+        or message.startswith(f"the rotation part of {arg}")
+        for arg in args
+        + [
+            "v",
+            "omega",
+            "omega_mat",
+            "omega_theta",
+            "S_theta",
+            "V",
+            "V_mat",
+            "R",
+            "M",
+            "T",
+            "s_hat",
+            "p",
+        ]
+    ), message
 
 
 def test_the_readme_maps_every_public_function():

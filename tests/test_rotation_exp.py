@@ -14,11 +14,15 @@ R_312 = [[0.866, -0.250, 0.433], [0.250, 0.967, 0.058], [-0.433, 0.058, 0.899]]
 
 
 def test_published_rodrigues_example():
-    np.testing.assert_allclose(ml.rotation_from_axis_angle(AXIS_312, np.radians(30)), R_312, atol=1e-3)
+    np.testing.assert_allclose(
+        ml.rotation_from_axis_angle(AXIS_312, np.radians(30)), R_312, atol=1e-3
+    )
     # The published, rounded axis is accepted with a looser tolerance only.
     with pytest.raises(ValueError, match="omega_hat must be a unit vector"):
         ml.rotation_from_axis_angle([0, 0.866, 0.5], np.radians(30))
-    np.testing.assert_allclose(ml.rotation_from_axis_angle([0, 0.866, 0.5], np.radians(30), tol=1e-4), R_312, atol=1e-3)
+    np.testing.assert_allclose(
+        ml.rotation_from_axis_angle([0, 0.866, 0.5], np.radians(30), tol=1e-4), R_312, atol=1e-3
+    )
 
 
 @given(unit_axes, edge_angles)
@@ -41,7 +45,9 @@ def test_log_inverts_exp(axis, theta):
 
 @given(rotations)
 def test_exp_inverts_log(R):
-    np.testing.assert_allclose(ml.rotation_from_exp_coords(ml.exp_coords_from_rotation(R)), R, rtol=0, atol=4e-15)
+    np.testing.assert_allclose(
+        ml.rotation_from_exp_coords(ml.exp_coords_from_rotation(R)), R, rtol=0, atol=4e-15
+    )
 
 
 def test_identity_and_zero():
@@ -57,7 +63,9 @@ def test_tiny_angles_are_not_rounded_to_zero():
     np.testing.assert_allclose(ml.exp_coords_from_rotation(R), w, rtol=1e-12)
 
 
-@pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 2, 2], [-1, 2, -3]])
+@pytest.mark.parametrize(
+    "axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 2, 2], [-1, 2, -3]]
+)
 def test_log_at_pi_about_any_axis(axis):
     """theta = pi: the book's library is wrong here for non-coordinate axes."""
     axis = np.asarray(axis, float) / np.linalg.norm(axis)
@@ -107,17 +115,35 @@ def test_inputs_are_not_modified():
     np.testing.assert_array_equal(R, R0)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: ml.rotation_from_axis_angle([1, 1, 0], 0.3), r"omega_hat must be a unit vector \(norm 1\); got norm 1\.41421"),
-    (lambda: ml.rotation_from_axis_angle([0, 0, 0], 0.3), "omega_hat must be a unit vector.*got the zero vector"),
-    (lambda: ml.rotation_from_axis_angle([0, 0, 1], np.nan), "theta must be finite"),
-    (lambda: ml.rotation_from_axis_angle([0, 0, 1], "30 degrees"), "theta must be a real number"),
-    (lambda: ml.rotation_from_exp_coords([[1, 2]]), r"omega_theta must have shape \(\.\.\., 3\)"),
-    (lambda: ml.exp_coords_from_rotation(np.eye(3) * 1.01), r"R must be a rotation matrix: R\^T R differs from I by 2\.0e-02"),
-    (lambda: ml.exp_coords_from_rotation(np.diag([-1.0, 1, 1])), "reflection"),
-    (lambda: ml.axis_angle_from_exp_coords([0, 0, 0]), "omega_theta must be a nonzero vector"),
-    (lambda: ml.exp_coords_from_axis_angle([0, 0, 2], 1.0), "omega_hat must be a unit vector"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (
+            lambda: ml.rotation_from_axis_angle([1, 1, 0], 0.3),
+            r"omega_hat must be a unit vector \(norm 1\); got norm 1\.41421",
+        ),
+        (
+            lambda: ml.rotation_from_axis_angle([0, 0, 0], 0.3),
+            "omega_hat must be a unit vector.*got the zero vector",
+        ),
+        (lambda: ml.rotation_from_axis_angle([0, 0, 1], np.nan), "theta must be finite"),
+        (
+            lambda: ml.rotation_from_axis_angle([0, 0, 1], "30 degrees"),
+            "theta must be a real number",
+        ),
+        (
+            lambda: ml.rotation_from_exp_coords([[1, 2]]),
+            r"omega_theta must have shape \(\.\.\., 3\)",
+        ),
+        (
+            lambda: ml.exp_coords_from_rotation(np.eye(3) * 1.01),
+            r"R must be a rotation matrix: R\^T R differs from I by 2\.0e-02",
+        ),
+        (lambda: ml.exp_coords_from_rotation(np.diag([-1.0, 1, 1])), "reflection"),
+        (lambda: ml.axis_angle_from_exp_coords([0, 0, 0]), "omega_theta must be a nonzero vector"),
+        (lambda: ml.exp_coords_from_axis_angle([0, 0, 2], 1.0), "omega_hat must be a unit vector"),
+    ],
+)
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()
@@ -128,7 +154,7 @@ def test_batches_larger_than_a_block_match_single_calls():
 
     rng = np.random.default_rng(8)
     w = rng.normal(size=(BLOCK * 2 + 5, 3))
-    w[::7] *= np.pi / np.linalg.norm(w[::7], axis=1, keepdims=True)   # some at theta = pi exactly
+    w[::7] *= np.pi / np.linalg.norm(w[::7], axis=1, keepdims=True)  # some at theta = pi exactly
     R = ml.rotation_from_exp_coords(w)
     logs = ml.exp_coords_from_rotation(R)
     for i in (0, 7, BLOCK - 1, BLOCK, BLOCK * 2 + 4):

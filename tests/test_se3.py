@@ -62,7 +62,7 @@ def test_batches():
     T = ml.rp_to_transform(R, p)
     assert T.shape == (6, 4, 4)
     np.testing.assert_array_equal(ml.transform_inverse(T)[4], ml.transform_inverse(T[4]))
-    assert ml.rp_to_transform(R, [0, 0, 1]).shape == (6, 4, 4)     # p broadcasts
+    assert ml.rp_to_transform(R, [0, 0, 1]).shape == (6, 4, 4)  # p broadcasts
     assert ml.is_transform(T).shape == (6,)
     assert ml.transform_point(T, p).shape == (6, 3)
 
@@ -76,19 +76,31 @@ def test_inputs_are_not_modified():
     np.testing.assert_array_equal(T, T_EX)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: ml.rp_to_transform(2 * np.eye(3), [0, 0, 0]), "R_ab must be a rotation matrix"),
-    (lambda: ml.rp_to_transform(np.eye(3), [0, 0]), r"p_ab must have shape \(\.\.\., 3\)"),
-    (lambda: ml.rp_to_transform(np.stack([np.eye(3)] * 2), np.zeros((3, 3))), "matching batch shapes"),
-    (lambda: ml.transform_to_rp(np.eye(3)), r"T_ab must have shape \(\.\.\., 4, 4\)"),
-    (lambda: ml.transform_inverse(np.diag([1.0, 1, 1, 2])), r"last row must be \[0, 0, 0, 1\]; got \[0.0, 0.0, 0.0, 2.0\]"),
-    (lambda: ml.transform_inverse(np.diag([1.0, 2, 1, 1])), "the rotation part of T_ab must be a rotation matrix"),
-    (lambda: ml.is_transform([[np.nan] * 4] * 4), "T must be finite"),
-    (lambda: ml.project_to_se3(np.eye(3)), "M must have shape"),
-    (lambda: ml.distance_to_se3("T"), "M must be an array of real numbers"),
-    (lambda: ml.transform_point(T_EX, [1, 2]), "p_b must have shape"),
-    (lambda: ml.transform_vector(2 * T_EX, [1, 2, 3]), "T_ab must be a transformation matrix"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: ml.rp_to_transform(2 * np.eye(3), [0, 0, 0]), "R_ab must be a rotation matrix"),
+        (lambda: ml.rp_to_transform(np.eye(3), [0, 0]), r"p_ab must have shape \(\.\.\., 3\)"),
+        (
+            lambda: ml.rp_to_transform(np.stack([np.eye(3)] * 2), np.zeros((3, 3))),
+            "matching batch shapes",
+        ),
+        (lambda: ml.transform_to_rp(np.eye(3)), r"T_ab must have shape \(\.\.\., 4, 4\)"),
+        (
+            lambda: ml.transform_inverse(np.diag([1.0, 1, 1, 2])),
+            r"last row must be \[0, 0, 0, 1\]; got \[0.0, 0.0, 0.0, 2.0\]",
+        ),
+        (
+            lambda: ml.transform_inverse(np.diag([1.0, 2, 1, 1])),
+            "the rotation part of T_ab must be a rotation matrix",
+        ),
+        (lambda: ml.is_transform([[np.nan] * 4] * 4), "T must be finite"),
+        (lambda: ml.project_to_se3(np.eye(3)), "M must have shape"),
+        (lambda: ml.distance_to_se3("T"), "M must be an array of real numbers"),
+        (lambda: ml.transform_point(T_EX, [1, 2]), "p_b must have shape"),
+        (lambda: ml.transform_vector(2 * T_EX, [1, 2, 3]), "T_ab must be a transformation matrix"),
+    ],
+)
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()

@@ -1,4 +1,4 @@
-"""Tests of modernrobotics_lib.so3: SO(3) membership, inverse, projection, so(3) (notes 1.5, 1.6)."""
+"""Tests of modernrobotics_lib.so3: SO(3) membership, inverse, projection, so(3) (1.5, 1.6)."""
 
 import numpy as np
 import pytest
@@ -39,9 +39,9 @@ def test_skew_and_unskew_batch_shapes():
 
 def test_is_rotation():
     assert ml.is_rotation(RZ90) is True
-    assert ml.is_rotation(np.diag([1.0, 1, -1])) is False          # a reflection
+    assert ml.is_rotation(np.diag([1.0, 1, -1])) is False  # a reflection
     assert ml.is_rotation(2 * np.eye(3)) is False
-    assert ml.is_rotation(RZ90 + 1e-9) is True                      # within the tolerance
+    assert ml.is_rotation(RZ90 + 1e-9) is True  # within the tolerance
     assert ml.is_rotation(RZ90 + 1e-4, tol=1e-3) is True
     np.testing.assert_array_equal(ml.is_rotation(np.stack([RZ90, -RZ90])), [True, False])
 
@@ -74,7 +74,7 @@ def test_distance_to_so3():
     assert ml.distance_to_so3(RZ90) == pytest.approx(0, abs=1e-15)
     assert ml.distance_to_so3(np.diag([1.0, 1, -1])) == np.inf
     M = np.diag([1.1, 1, 1])
-    assert ml.distance_to_so3(M) == pytest.approx(0.21)   # ||M^T M - I||_F = 1.21 - 1
+    assert ml.distance_to_so3(M) == pytest.approx(0.21)  # ||M^T M - I||_F = 1.21 - 1
     np.testing.assert_allclose(ml.distance_to_so3(np.stack([RZ90, M])), [0, 0.21], atol=1e-15)
 
 
@@ -91,20 +91,29 @@ def test_inputs_are_not_modified():
     np.testing.assert_array_equal(M, RZ90 + 0.01)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: ml.skew([1, 2]), r"omega must have shape \(\.\.\., 3\); got a list of shape \(2,\)"),
-    (lambda: ml.skew([1, np.nan, 2]), "omega must be finite; got nan"),
-    (lambda: ml.skew("abc"), "omega must be an array of real numbers"),
-    (lambda: ml.unskew(np.ones((3, 3))), r"omega_mat must be skew-symmetric .* by 2\.0e\+00"),
-    (lambda: ml.is_rotation(np.eye(4)), r"R must have shape \(\.\.\., 3, 3\)"),
-    (lambda: ml.rotation_inverse(2 * np.eye(3)), r"R_ab must be a rotation matrix: R_ab\^T R_ab differs from I by 3\.0e\+00"),
-    (lambda: ml.rotation_inverse(np.diag([1.0, 1, -1])), "determinant -1.*a reflection"),
-    (lambda: ml.rotation_inverse(np.stack([np.eye(3), 2 * np.eye(3)])), r"at index 1"),
-    (lambda: ml.project_to_so3([[1, 2], [3, 4]]), r"M must have shape"),
-    (lambda: ml.distance_to_so3(np.full((3, 3), np.inf)), "M must be finite"),
-    (lambda: ml.normalize([0, 0, 0]), "v must be a nonzero vector; got the zero vector"),
-    (lambda: ml.normalize(3.0), "v must have shape"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (
+            lambda: ml.skew([1, 2]),
+            r"omega must have shape \(\.\.\., 3\); got a list of shape \(2,\)",
+        ),
+        (lambda: ml.skew([1, np.nan, 2]), "omega must be finite; got nan"),
+        (lambda: ml.skew("abc"), "omega must be an array of real numbers"),
+        (lambda: ml.unskew(np.ones((3, 3))), r"omega_mat must be skew-symmetric .* by 2\.0e\+00"),
+        (lambda: ml.is_rotation(np.eye(4)), r"R must have shape \(\.\.\., 3, 3\)"),
+        (
+            lambda: ml.rotation_inverse(2 * np.eye(3)),
+            r"R_ab must be a rotation matrix: R_ab\^T R_ab differs from I by 3\.0e\+00",
+        ),
+        (lambda: ml.rotation_inverse(np.diag([1.0, 1, -1])), "determinant -1.*a reflection"),
+        (lambda: ml.rotation_inverse(np.stack([np.eye(3), 2 * np.eye(3)])), r"at index 1"),
+        (lambda: ml.project_to_so3([[1, 2], [3, 4]]), r"M must have shape"),
+        (lambda: ml.distance_to_so3(np.full((3, 3), np.inf)), "M must be finite"),
+        (lambda: ml.normalize([0, 0, 0]), "v must be a nonzero vector; got the zero vector"),
+        (lambda: ml.normalize(3.0), "v must have shape"),
+    ],
+)
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()

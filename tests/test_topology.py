@@ -6,8 +6,14 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from modernrobotics_lib.constraints import numerical_jacobian
-from modernrobotics_lib.topology import (chart_is_singular, sphere_chart, sphere_from_chart,
-                                         torus_angles, torus_point, wrap_angle)
+from modernrobotics_lib.topology import (
+    chart_is_singular,
+    sphere_chart,
+    sphere_from_chart,
+    torus_angles,
+    torus_point,
+    wrap_angle,
+)
 
 NORTH, SOUTH = [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]
 
@@ -17,14 +23,17 @@ def random_unit_vectors(rng, n):
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-@pytest.mark.parametrize("point, latitude, longitude", [
-    ([1, 0, 0], 0.0, 0.0),
-    ([0, 1, 0], 0.0, np.pi / 2),
-    ([0, -1, 0], 0.0, -np.pi / 2),
-    ([-1, 0, 0], 0.0, np.pi),
-    ([-1, -0.0, 0], 0.0, np.pi),  # the seam: longitude -pi is reported as pi
-    ([0.5, 0.5, np.sqrt(0.5)], np.pi / 4, np.pi / 4),
-])
+@pytest.mark.parametrize(
+    "point, latitude, longitude",
+    [
+        ([1, 0, 0], 0.0, 0.0),
+        ([0, 1, 0], 0.0, np.pi / 2),
+        ([0, -1, 0], 0.0, -np.pi / 2),
+        ([-1, 0, 0], 0.0, np.pi),
+        ([-1, -0.0, 0], 0.0, np.pi),  # the seam: longitude -pi is reported as pi
+        ([0.5, 0.5, np.sqrt(0.5)], np.pi / 4, np.pi / 4),
+    ],
+)
 def test_sphere_chart_known_points(point, latitude, longitude):
     lat, lon = sphere_chart(point)
     assert lat == pytest.approx(latitude, abs=1e-15)
@@ -53,10 +62,12 @@ def test_sphere_from_chart_broadcasts_and_gives_unit_vectors():
 
 def test_every_longitude_gives_the_same_pole():
     lon = np.linspace(-np.pi, np.pi, 13)
-    np.testing.assert_allclose(sphere_from_chart(np.pi / 2, lon), np.tile(NORTH, (13, 1)),
-                               atol=1e-15)
-    np.testing.assert_allclose(sphere_from_chart(-np.pi / 2, lon), np.tile(SOUTH, (13, 1)),
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        sphere_from_chart(np.pi / 2, lon), np.tile(NORTH, (13, 1)), atol=1e-15
+    )
+    np.testing.assert_allclose(
+        sphere_from_chart(-np.pi / 2, lon), np.tile(SOUTH, (13, 1)), atol=1e-15
+    )
 
 
 def test_the_chart_map_loses_rank_exactly_at_the_poles():
@@ -86,8 +97,11 @@ def test_chart_is_singular_at_the_poles_only():
 
 
 def test_sphere_chart_refuses_the_poles():
-    with pytest.raises(ValueError, match=r"^point must not be at a pole .* longitude is "
-                                         r"undefined; got \[0.0, 0.0, -1.0\] \(at index 2\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"^point must not be at a pole .* longitude is "
+        r"undefined; got \[0.0, 0.0, -1.0\] \(at index 2\)",
+    ):
         sphere_chart([[1, 0, 0], [0, 1, 0], SOUTH])
     with pytest.raises(ValueError, match=r"^point must not be at a pole"):
         sphere_chart([1e-3, 0, np.sqrt(1 - 1e-6)], tol=1e-2)
@@ -129,8 +143,11 @@ def test_sphere_chart_bad_point(func):
 
 
 def test_sphere_from_chart_bad_input():
-    with pytest.raises(ValueError, match=r"^latitude and longitude must have shapes that "
-                                         r"broadcast together; got shapes \(2,\) and \(3,\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"^latitude and longitude must have shapes that "
+        r"broadcast together; got shapes \(2,\) and \(3,\)",
+    ):
         sphere_from_chart([0.0, 0.1], [0.0, 0.1, 0.2])
     with pytest.raises(ValueError, match=r"^longitude must be finite"):
         sphere_from_chart(0.0, np.inf)
@@ -139,14 +156,26 @@ def test_sphere_from_chart_bad_input():
 
 
 def test_sphere_from_chart_goes_on_over_the_pole():
-    np.testing.assert_allclose(sphere_from_chart(np.pi / 2 + 0.1, 0.0),
-                               sphere_from_chart(np.pi / 2 - 0.1, np.pi), atol=1e-15)
+    np.testing.assert_allclose(
+        sphere_from_chart(np.pi / 2 + 0.1, 0.0),
+        sphere_from_chart(np.pi / 2 - 0.1, np.pi),
+        atol=1e-15,
+    )
 
 
-@pytest.mark.parametrize("theta, wrapped", [
-    (0.0, 0.0), (np.pi, np.pi), (-np.pi, np.pi), (3 * np.pi, np.pi), (2 * np.pi, 0.0),
-    (3 * np.pi / 2, -np.pi / 2), (-3 * np.pi / 2, np.pi / 2), (-1e-20, -1e-20),
-])
+@pytest.mark.parametrize(
+    "theta, wrapped",
+    [
+        (0.0, 0.0),
+        (np.pi, np.pi),
+        (-np.pi, np.pi),
+        (3 * np.pi, np.pi),
+        (2 * np.pi, 0.0),
+        (3 * np.pi / 2, -np.pi / 2),
+        (-3 * np.pi / 2, np.pi / 2),
+        (-1e-20, -1e-20),
+    ],
+)
 def test_wrap_angle_known_values(theta, wrapped):
     result = wrap_angle(theta)
     assert isinstance(result, float)
@@ -186,8 +215,9 @@ def test_torus_point_lies_on_the_torus_and_is_periodic():
     assert p.shape == (200, 3)
     rho = np.hypot(p[:, 0], p[:, 1])
     np.testing.assert_allclose(np.hypot(rho - major, p[:, 2]), minor, atol=1e-14)
-    np.testing.assert_allclose(torus_point(theta1 + 2 * np.pi, theta2 - 4 * np.pi, major, minor),
-                               p, atol=1e-12)
+    np.testing.assert_allclose(
+        torus_point(theta1 + 2 * np.pi, theta2 - 4 * np.pi, major, minor), p, atol=1e-12
+    )
 
 
 def test_torus_point_for_a_surface_plot():
@@ -201,8 +231,9 @@ def test_torus_point_for_a_surface_plot():
 def test_torus_angles_inverts_torus_point():
     rng = np.random.default_rng(8)
     theta = rng.uniform(-np.pi, np.pi, size=(2, 300))
-    theta1, theta2 = torus_angles(torus_point(*theta, major_radius=2.5, minor_radius=1.5),
-                                  major_radius=2.5, minor_radius=1.5)
+    theta1, theta2 = torus_angles(
+        torus_point(*theta, major_radius=2.5, minor_radius=1.5), major_radius=2.5, minor_radius=1.5
+    )
     np.testing.assert_allclose(theta1, theta[0], atol=1e-12)
     np.testing.assert_allclose(theta2, theta[1], atol=1e-12)
     t1, t2 = torus_angles(torus_point(7.0, -7.0))
@@ -210,8 +241,11 @@ def test_torus_angles_inverts_torus_point():
 
 
 def test_torus_functions_bad_input():
-    with pytest.raises(ValueError, match=r"^major_radius must be greater than minor_radius .*; "
-                                         r"got major_radius = 1.0, minor_radius = 1.0"):
+    with pytest.raises(
+        ValueError,
+        match=r"^major_radius must be greater than minor_radius .*; "
+        r"got major_radius = 1.0, minor_radius = 1.0",
+    ):
         torus_point(0.0, 0.0, major_radius=1, minor_radius=1)
     with pytest.raises(ValueError, match=r"^minor_radius must be positive"):
         torus_point(0.0, 0.0, minor_radius=0)
@@ -221,8 +255,11 @@ def test_torus_functions_bad_input():
         torus_point([0.0, 1.0], [0.0, 1.0, 2.0])
     with pytest.raises(ValueError, match=r"^theta2 must be finite"):
         torus_point(0.0, np.nan)
-    with pytest.raises(ValueError, match=r"^point must lie on the torus with major_radius = 2.0, minor_radius = 1.0; "
-                                         r"got \[0.0, 0.0, 0.0\] \(at index 1\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"^point must lie on the torus with major_radius = 2.0, minor_radius = 1.0; "
+        r"got \[0.0, 0.0, 0.0\] \(at index 1\)",
+    ):
         torus_angles([[3, 0, 0], [0, 0, 0]])
     with pytest.raises(ValueError, match=r"^point must have shape \(\.\.\., 3\)"):
         torus_angles([3, 0])

@@ -1,4 +1,4 @@
-"""Tests of modernrobotics_lib.twists: twists, screws, the adjoint, exp and log on SE(3) (notes 1.9)."""
+"""Tests of modernrobotics_lib.twists: twists, screws, the adjoint, exp, log on SE(3) (1.9)."""
 
 import numpy as np
 import pytest
@@ -18,7 +18,9 @@ V_B = np.array([0, 0, -2, 2.8, 4, 0.0])
 def test_car_twist():
     np.testing.assert_allclose(ml.change_twist_frame(T_SB, V_B), V_S, atol=1e-15)
     np.testing.assert_allclose(ml.adjoint(T_SB) @ V_B, V_S, atol=1e-15)
-    np.testing.assert_allclose(ml.change_twist_frame(ml.transform_inverse(T_SB), V_S), V_B, atol=1e-15)
+    np.testing.assert_allclose(
+        ml.change_twist_frame(ml.transform_inverse(T_SB), V_S), V_B, atol=1e-15
+    )
     # and from the rotation centre: omega_s = (0, 0, 2) about r_s = (2, -1, 0)
     np.testing.assert_allclose(V_S[3:], np.cross(-V_S[:3], [2, -1, 0]))
 
@@ -50,8 +52,9 @@ def test_screw_axis_velocity_of_the_origin(q, s, h):
 @given(transforms, transforms)
 def test_adjoint_is_a_homomorphism(T1, T2):
     np.testing.assert_allclose(ml.adjoint(T1 @ T2), ml.adjoint(T1) @ ml.adjoint(T2), atol=1e-10)
-    np.testing.assert_allclose(np.linalg.inv(ml.adjoint(T1)), ml.adjoint(ml.transform_inverse(T1)),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        np.linalg.inv(ml.adjoint(T1)), ml.adjoint(ml.transform_inverse(T1)), atol=1e-9
+    )
 
 
 @given(vectors6)
@@ -85,14 +88,19 @@ def test_pure_translation_exp_and_log():
 def test_log_inverts_exp(axis, v, theta):
     x = np.concatenate([axis, v]) * theta
     got = ml.exp_coords_from_transform(ml.transform_from_exp_coords(x))
-    atol = 1e-14 * max(1, np.abs(x).max())   # a few ulps of the largest entry
+    atol = 1e-14 * max(1, np.abs(x).max())  # a few ulps of the largest entry
     # at theta = pi x and its mirror are both right; elsewhere only x is
     assert ml.exp_coords_close(got, x, atol=atol, rtol=0), (got, x)
 
 
 @given(transforms)
 def test_exp_inverts_log(T):
-    np.testing.assert_allclose(ml.transform_from_exp_coords(ml.exp_coords_from_transform(T)), T, rtol=0, atol=1e-14 * max(1, np.abs(T).max()))
+    np.testing.assert_allclose(
+        ml.transform_from_exp_coords(ml.exp_coords_from_transform(T)),
+        T,
+        rtol=0,
+        atol=1e-14 * max(1, np.abs(T).max()),
+    )
 
 
 def test_screw_motion_moves_along_the_axis():
@@ -109,39 +117,78 @@ def test_batches_match_single_calls():
     T = ml.transform_from_exp_coords(x)
     assert T.shape == (3, 4, 4, 4)
     np.testing.assert_array_equal(T[1, 2], ml.transform_from_exp_coords(x[1, 2]))
-    np.testing.assert_allclose(ml.exp_coords_from_transform(T)[1, 2], ml.exp_coords_from_transform(T[1, 2]), atol=0)
+    np.testing.assert_allclose(
+        ml.exp_coords_from_transform(T)[1, 2], ml.exp_coords_from_transform(T[1, 2]), atol=0
+    )
     assert ml.adjoint(T).shape == (3, 4, 6, 6)
     assert ml.change_twist_frame(T, x).shape == (3, 4, 6)
-    assert ml.transform_from_screw_axis(np.array([0, 0, 1, 0, 0, 0.0]), [0.1, 0.2]).shape == (2, 4, 4)
+    assert ml.transform_from_screw_axis(np.array([0, 0, 1, 0, 0, 0.0]), [0.1, 0.2]).shape == (
+        2,
+        4,
+        4,
+    )
 
 
 def test_inputs_are_not_modified():
     x = np.array([0.1, 0.2, 0.3, 1, 2, 3])
     T = T_SB.copy()
-    ml.transform_from_exp_coords(x), ml.exp_coords_from_transform(T), ml.adjoint(T), ml.change_twist_frame(T, x)
+    (
+        ml.transform_from_exp_coords(x),
+        ml.exp_coords_from_transform(T),
+        ml.adjoint(T),
+        ml.change_twist_frame(T, x),
+    )
     np.testing.assert_array_equal(x, [0.1, 0.2, 0.3, 1, 2, 3])
     np.testing.assert_array_equal(T, T_SB)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: ml.twist_to_se3([1, 2, 3]), r"V must have shape \(\.\.\., 6\)"),
-    (lambda: ml.se3_to_twist(np.ones((4, 4))), r"V_mat must be in se\(3\): its last row must be \[0, 0, 0, 0\]"),
-    (lambda: ml.se3_to_twist(np.eye(4) - np.diag([0, 0, 0, 1])), "the rotation part of V_mat must be skew-symmetric"),
-    (lambda: ml.adjoint(np.eye(3)), "T_ab must have shape"),
-    (lambda: ml.screw_axis([0, 0, 0], [0, 0, 2], 1), "s_hat must be a unit vector"),
-    (lambda: ml.screw_axis([0, 0, np.nan], [0, 0, 1], 1), "q must be finite"),
-    (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], np.nan), "h must be a real number"),
-    (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], "big"), "h must be a real number"),
-    (lambda: ml.transform_from_screw_axis([0, 0, 2, 0, 0, 0], 1.0), r"S must be a screw axis with \|\|omega\|\| = 1, or omega = 0 and \|\|v\|\| = 1; got \|\|omega\|\| = 2"),
-    (lambda: ml.transform_from_screw_axis([0, 0, 0, 0, 0, 3], 1.0), r"got \|\|omega\|\| = 0, \|\|v\|\| = 3"),
-    (lambda: ml.transform_from_screw_axis([0, 0, 1, 0, 0, 0], np.inf), "theta must be finite"),
-    (lambda: ml.transform_from_exp_coords(np.zeros(5)), "S_theta must have shape"),
-    (lambda: ml.exp_coords_from_transform(np.diag([1.0, 1, 1, 0])), "T must be a transformation matrix"),
-    (lambda: ml.screw_axis_angle_from_exp_coords(np.zeros(6)), "S_theta must be a nonzero vector"),
-    (lambda: ml.body_twist(2 * np.eye(4), np.zeros((4, 4))), "T_sb must be a transformation matrix"),
-    (lambda: ml.body_twist(np.eye(4), np.ones((4, 4))), r"T_sb\^-1 T_sb_dot must be in se\(3\)"),
-    (lambda: ml.change_twist_frame(T_SB, [1, 2, 3]), "V_b must have shape"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: ml.twist_to_se3([1, 2, 3]), r"V must have shape \(\.\.\., 6\)"),
+        (
+            lambda: ml.se3_to_twist(np.ones((4, 4))),
+            r"V_mat must be in se\(3\): its last row must be \[0, 0, 0, 0\]",
+        ),
+        (
+            lambda: ml.se3_to_twist(np.eye(4) - np.diag([0, 0, 0, 1])),
+            "the rotation part of V_mat must be skew-symmetric",
+        ),
+        (lambda: ml.adjoint(np.eye(3)), "T_ab must have shape"),
+        (lambda: ml.screw_axis([0, 0, 0], [0, 0, 2], 1), "s_hat must be a unit vector"),
+        (lambda: ml.screw_axis([0, 0, np.nan], [0, 0, 1], 1), "q must be finite"),
+        (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], np.nan), "h must be a real number"),
+        (lambda: ml.screw_axis([0, 0, 0], [0, 0, 1], "big"), "h must be a real number"),
+        (
+            lambda: ml.transform_from_screw_axis([0, 0, 2, 0, 0, 0], 1.0),
+            r"S must be a screw axis with \|\|omega\|\| = 1, or omega = 0 and \|\|v\|\| = 1; "
+            r"got \|\|omega\|\| = 2",
+        ),
+        (
+            lambda: ml.transform_from_screw_axis([0, 0, 0, 0, 0, 3], 1.0),
+            r"got \|\|omega\|\| = 0, \|\|v\|\| = 3",
+        ),
+        (lambda: ml.transform_from_screw_axis([0, 0, 1, 0, 0, 0], np.inf), "theta must be finite"),
+        (lambda: ml.transform_from_exp_coords(np.zeros(5)), "S_theta must have shape"),
+        (
+            lambda: ml.exp_coords_from_transform(np.diag([1.0, 1, 1, 0])),
+            "T must be a transformation matrix",
+        ),
+        (
+            lambda: ml.screw_axis_angle_from_exp_coords(np.zeros(6)),
+            "S_theta must be a nonzero vector",
+        ),
+        (
+            lambda: ml.body_twist(2 * np.eye(4), np.zeros((4, 4))),
+            "T_sb must be a transformation matrix",
+        ),
+        (
+            lambda: ml.body_twist(np.eye(4), np.ones((4, 4))),
+            r"T_sb\^-1 T_sb_dot must be in se\(3\)",
+        ),
+        (lambda: ml.change_twist_frame(T_SB, [1, 2, 3]), "V_b must have shape"),
+    ],
+)
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()

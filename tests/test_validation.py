@@ -12,18 +12,23 @@ def test_lists_and_tuples_are_accepted_and_copied_to_float():
 
 
 def test_batch_false_refuses_stacks():
-    with pytest.raises(ValueError, match=r"x must have shape \(3,\); got an array of shape \(2, 3\)"):
+    with pytest.raises(
+        ValueError, match=r"x must have shape \(3,\); got an array of shape \(2, 3\)"
+    ):
         v.as_array(np.zeros((2, 3)), "x", (3,), batch=False)
 
 
-@pytest.mark.parametrize("value, match", [
-    (2.5, "n must be a whole number; got 2.5"),
-    ("3", "n must be a whole number; got '3'"),
-    (True, "n must be a whole number; got True"),
-    (-1, "n must be at least 0; got -1"),
-    (None, "n must be a whole number; got None"),
-    (float("nan"), "n must be a whole number"),
-])
+@pytest.mark.parametrize(
+    "value, match",
+    [
+        (2.5, "n must be a whole number; got 2.5"),
+        ("3", "n must be a whole number; got '3'"),
+        (True, "n must be a whole number; got True"),
+        (-1, "n must be at least 0; got -1"),
+        (None, "n must be a whole number; got None"),
+        (float("nan"), "n must be a whole number"),
+    ],
+)
 def test_as_count_refuses(value, match):
     with pytest.raises(ValueError, match=match):
         v.as_count(value, "n")
@@ -45,7 +50,10 @@ def test_scalar_checks():
 def test_rotation_check_reports_the_worst_item_of_a_batch():
     R = np.stack([np.eye(3)] * 3)
     R[2] *= 1.1
-    with pytest.raises(ValueError, match=r"R must be a rotation matrix: R\^T R differs from I by 2\.1e-01 \(at index 2\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"R must be a rotation matrix: R\^T R differs from I by 2\.1e-01 \(at index 2\)",
+    ):
         v.as_rotation(R)
     assert v.as_rotation(np.eye(3) * (1 + 1e-4), tol=1e-3).shape == (3, 3)
 
@@ -57,7 +65,9 @@ def test_screw_axis_check():
 
 
 def test_a_ragged_list_is_explained():
-    with pytest.raises(ValueError, match="x must be an array of real numbers of shape .*; got a ragged list"):
+    with pytest.raises(
+        ValueError, match="x must be an array of real numbers of shape .*; got a ragged list"
+    ):
         v.as_array([[1, 2, 3], [1, 2]], "x", (3,))
 
 
@@ -68,9 +78,15 @@ def test_a_bad_item_deep_in_a_large_batch_is_named_by_its_global_index():
 
     R = np.broadcast_to(np.eye(3), (2, BLOCK + 10, 3, 3)).copy()
     R[1, BLOCK + 3] *= 1.01
-    with pytest.raises(ValueError, match=rf"differs from I by 2\.0e-02 \(at index \(1, {BLOCK + 3}\)\)"):
+    with pytest.raises(
+        ValueError, match=rf"differs from I by 2\.0e-02 \(at index \(1, {BLOCK + 3}\)\)"
+    ):
         ml.exp_coords_from_rotation(R)
     T = np.broadcast_to(np.eye(4), (BLOCK * 2 + 1, 4, 4)).copy()
     T[BLOCK * 2, 3, 0] = 0.5
-    with pytest.raises(ValueError, match=rf"last row must be \[0, 0, 0, 1\]; got \[0.5, 0.0, 0.0, 1.0\] \(at index {BLOCK * 2}\)"):
+    with pytest.raises(
+        ValueError,
+        match=rf"last row must be \[0, 0, 0, 1\]; got \[0.5, 0.0, 0.0, 1.0\] "
+        rf"\(at index {BLOCK * 2}\)",
+    ):
         ml.exp_coords_from_transform(T)

@@ -5,19 +5,26 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from modernrobotics_lib.workspace import (planar_2r_fk, planar_2r_ik, planar_2r_reachable,
-                                          planar_2r_workspace)
+from modernrobotics_lib.workspace import (
+    planar_2r_fk,
+    planar_2r_ik,
+    planar_2r_reachable,
+    planar_2r_workspace,
+)
 
 L1, L2 = 2.0, 1.0
 
 
-@pytest.mark.parametrize("theta, p", [
-    ([0, 0], [3, 0]),
-    ([np.pi / 2, 0], [0, 3]),
-    ([0, np.pi], [1, 0]),
-    ([np.pi / 2, -np.pi / 2], [1, 2]),
-    ([np.pi, np.pi / 2], [-2, -1]),
-])
+@pytest.mark.parametrize(
+    "theta, p",
+    [
+        ([0, 0], [3, 0]),
+        ([np.pi / 2, 0], [0, 3]),
+        ([0, np.pi], [1, 0]),
+        ([np.pi / 2, -np.pi / 2], [1, 2]),
+        ([np.pi, np.pi / 2], [-2, -1]),
+    ],
+)
 def test_planar_2r_fk_known_points(theta, p):
     np.testing.assert_allclose(planar_2r_fk(theta, L1, L2), p, atol=1e-15)
 
@@ -28,12 +35,13 @@ def test_planar_2r_fk_is_batched_and_periodic():
     p = planar_2r_fk(theta, L1, L2)
     assert p.shape == (4, 5, 2)
     np.testing.assert_array_equal(p[1, 2], planar_2r_fk(theta[1, 2], L1, L2))
-    np.testing.assert_allclose(planar_2r_fk(theta + [2 * np.pi, -2 * np.pi], L1, L2), p,
-                               atol=1e-14)
+    np.testing.assert_allclose(planar_2r_fk(theta + [2 * np.pi, -2 * np.pi], L1, L2), p, atol=1e-14)
 
 
-@pytest.mark.parametrize("lengths, radii", [((2, 1), (1, 3)), ((1, 2), (1, 3)),
-                                            ((1.5, 1.5), (0, 3)), ((0.3, 0.2), (0.1, 0.5))])
+@pytest.mark.parametrize(
+    "lengths, radii",
+    [((2, 1), (1, 3)), ((1, 2), (1, 3)), ((1.5, 1.5), (0, 3)), ((0.3, 0.2), (0.1, 0.5))],
+)
 def test_planar_2r_workspace(lengths, radii):
     r_min, r_max = planar_2r_workspace(*lengths)
     assert (r_min, r_max) == pytest.approx(radii)
@@ -55,10 +63,12 @@ def test_reachable_at_and_beyond_the_boundary_radii():
     # Exactly on both boundary circles: stretched (theta2 = 0) and folded (theta2 = pi) arm.
     assert planar_2r_reachable(r_max * directions, L1, L2).all()
     assert planar_2r_reachable(r_min * directions, L1, L2).all()
-    assert planar_2r_reachable(planar_2r_fk(np.stack([angles, 0 * angles], -1), L1, L2),
-                               L1, L2).all()
-    assert planar_2r_reachable(planar_2r_fk(np.stack([angles, np.pi + 0 * angles], -1), L1, L2),
-                               L1, L2).all()
+    assert planar_2r_reachable(
+        planar_2r_fk(np.stack([angles, 0 * angles], -1), L1, L2), L1, L2
+    ).all()
+    assert planar_2r_reachable(
+        planar_2r_fk(np.stack([angles, np.pi + 0 * angles], -1), L1, L2), L1, L2
+    ).all()
     # Just outside: out of reach beyond the tolerance, reachable within it.
     assert not planar_2r_reachable((r_max + 1e-3) * directions, L1, L2).any()
     assert not planar_2r_reachable((r_min - 1e-3) * directions, L1, L2).any()
@@ -119,13 +129,17 @@ def test_functions_do_not_modify_their_input():
     np.testing.assert_array_equal(p, copies[1])
 
 
-@pytest.mark.parametrize("name, lengths", [("L1", (0.0, 1.0)), ("L2", (1.0, -1.0)),
-                                           ("L1", ("two", 1.0)), ("L2", (1.0, np.inf))])
+@pytest.mark.parametrize(
+    "name, lengths",
+    [("L1", (0.0, 1.0)), ("L2", (1.0, -1.0)), ("L1", ("two", 1.0)), ("L2", (1.0, np.inf))],
+)
 def test_bad_link_lengths(name, lengths):
-    for call in (lambda: planar_2r_fk([0, 0], *lengths),
-                 lambda: planar_2r_workspace(*lengths),
-                 lambda: planar_2r_reachable([1, 0], *lengths),
-                 lambda: planar_2r_ik([1, 0], *lengths)):
+    for call in (
+        lambda: planar_2r_fk([0, 0], *lengths),
+        lambda: planar_2r_workspace(*lengths),
+        lambda: planar_2r_reachable([1, 0], *lengths),
+        lambda: planar_2r_ik([1, 0], *lengths),
+    ):
         with pytest.raises(ValueError, match=rf"^{name} must be"):
             call()
 
@@ -148,8 +162,11 @@ def test_bad_p_and_tol(func):
 
 
 def test_ik_refuses_unreachable_points():
-    with pytest.raises(ValueError, match=r"^p must be in the workspace 1 <= \|p\| <= 3; "
-                                         r"got \[0.5, 0.0\] \(at index 1\), \|p\| = 0.5"):
+    with pytest.raises(
+        ValueError,
+        match=r"^p must be in the workspace 1 <= \|p\| <= 3; "
+        r"got \[0.5, 0.0\] \(at index 1\), \|p\| = 0.5",
+    ):
         planar_2r_ik([[2.0, 0.0], [0.5, 0.0]], L1, L2)
     with pytest.raises(ValueError, match=r"^p must be in the workspace"):
         planar_2r_ik([0.0, 3.01], L1, L2)

@@ -20,7 +20,7 @@ def test_hand_holding_an_apple():
 
 
 def test_course_notes_version_of_the_apple():
-    """F_a = (0, 0, 0, 0, -mg, 0), T_af a translation by -L along x: F_f = (0, 0, -mgL, 0, -mg, 0)."""
+    """F_a = (0, 0, 0, 0, -mg, 0), T_af translates by -L along x: F_f = (0, 0, -mgL, 0, -mg, 0)"""
     mg, L = 1.0, 0.25
     T_af = ml.rp_to_transform(np.eye(3), [-L, 0, 0])
     F_f = ml.change_wrench_frame(T_af, [0, 0, 0, 0, -mg, 0])
@@ -58,15 +58,18 @@ def test_batches():
     assert isinstance(ml.power(F_A, F_A), float)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: ml.change_wrench_frame(np.eye(3), F_H), "T_ab must have shape"),
-    (lambda: ml.change_wrench_frame(T_HF, [0, -5, 0]), r"F_a must have shape \(\.\.\., 6\)"),
-    (lambda: ml.change_wrench_frame(T_HF * 2, F_H), "T_ab must be a transformation matrix"),
-    (lambda: ml.wrench_from_force([0, 0, 1], [0, 0]), "r_a must have shape"),
-    (lambda: ml.wrench_from_force([0, np.inf, 1], [0, 0, 0]), "f_a must be finite"),
-    (lambda: ml.power([1, 2, 3], F_H), "V_a must have shape"),
-    (lambda: ml.power(F_H, None), r"F_a must have shape \(\.\.\., 6\); got None"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: ml.change_wrench_frame(np.eye(3), F_H), "T_ab must have shape"),
+        (lambda: ml.change_wrench_frame(T_HF, [0, -5, 0]), r"F_a must have shape \(\.\.\., 6\)"),
+        (lambda: ml.change_wrench_frame(T_HF * 2, F_H), "T_ab must be a transformation matrix"),
+        (lambda: ml.wrench_from_force([0, 0, 1], [0, 0]), "r_a must have shape"),
+        (lambda: ml.wrench_from_force([0, np.inf, 1], [0, 0, 0]), "f_a must be finite"),
+        (lambda: ml.power([1, 2, 3], F_H), "V_a must have shape"),
+        (lambda: ml.power(F_H, None), r"F_a must have shape \(\.\.\., 6\); got None"),
+    ],
+)
 def test_bad_input_is_named_and_explained(call, match):
     with pytest.raises(ValueError, match=match):
         call()
