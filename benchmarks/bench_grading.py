@@ -20,10 +20,10 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-
 from course_tools.banks import entries, submission
 from course_tools.scratch import ScratchCourse
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def timed(fn, *args) -> float:
@@ -34,8 +34,12 @@ def timed(fn, *args) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=1,
-                        help="grade each solution notebook this many times (default 1)")
+    parser.add_argument(
+        "--repeat",
+        type=int,
+        default=1,
+        help="grade each solution notebook this many times (default 1)",
+    )
     args = parser.parse_args(argv)
     assignments = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
@@ -50,8 +54,10 @@ def main(argv: list[str] | None = None) -> int:
             runs = [timed(single.autograde, a, "solo") for _ in range(args.repeat)]
             times.extend(runs)
             print(f"| {a} | {' / '.join(f'{t:.2f}' for t in runs)} |")
-        print(f"\nmedian per notebook, one autograde call each: {statistics.median(times):.2f} s "
-              f"(max {max(times):.2f} s, {len(times)} calls)\n")
+        print(
+            f"\nmedian per notebook, one autograde call each: {statistics.median(times):.2f} s "
+            f"(max {max(times):.2f} s, {len(times)} calls)\n"
+        )
 
         bank = ScratchCourse(ROOT, Path(tmp) / "bank")
         bank.generate("*")
@@ -66,9 +72,11 @@ def main(argv: list[str] | None = None) -> int:
         count = len(bank_entries) + len(assignments)
         total = timed(bank.autograde, "*", "*")
         wrong = sum(not e.correct for e in bank_entries)
-        print(f"banks: {wrong} wrong + {len(bank_entries) - wrong} correct entries + "
-              f"{len(assignments)} releases = {count} notebooks in one autograde call: "
-              f"{total:.1f} s total, {total / count:.2f} s per notebook")
+        print(
+            f"banks: {wrong} wrong + {len(bank_entries) - wrong} correct entries + "
+            f"{len(assignments)} releases = {count} notebooks in one autograde call: "
+            f"{total:.1f} s total, {total / count:.2f} s per notebook"
+        )
     return 0
 
 

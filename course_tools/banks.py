@@ -59,8 +59,9 @@ def entries(folder: Path) -> list[Entry]:
     out = []
     for name, path in bank_modules(folder).items():
         if name not in ASSIGNMENT_OF:
-            raise ValueError(f"bank module {path} names no exercise; exercises: "
-                             f"{sorted(ASSIGNMENT_OF)}")
+            raise ValueError(
+                f"bank module {path} names no exercise; exercises: {sorted(ASSIGNMENT_OF)}"
+            )
         module = _load(path)
         for key, (keyword, source) in module.WRONG.items():
             out.append(Entry(name, key, source.strip() + "\n", False, keyword))
@@ -71,8 +72,11 @@ def entries(folder: Path) -> list[Entry]:
 
 def solution_sources(nb) -> dict[str, str]:
     """grade_id -> source of the solution cells of a notebook."""
-    return {c.metadata["nbgrader"]["grade_id"]: c.source for c in nb.cells
-            if c.metadata.get("nbgrader", {}).get("solution")}
+    return {
+        c.metadata["nbgrader"]["grade_id"]: c.source
+        for c in nb.cells
+        if c.metadata.get("nbgrader", {}).get("solution")
+    }
 
 
 def submission(course, entry: Entry, dest: Path) -> Path:
@@ -81,8 +85,9 @@ def submission(course, entry: Entry, dest: Path) -> Path:
     instructor's solution in every other solution cell; return the notebook's path."""
     name = course.notebook_name(entry.assignment)
     release = nbformat.read(course.root / "exercises" / entry.assignment / f"{name}.ipynb", 4)
-    solved = solution_sources(nbformat.read(
-        course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4))
+    solved = solution_sources(
+        nbformat.read(course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4)
+    )
     target = f"{entry.function}-solution"
     if target not in solved:
         raise KeyError(f"no solution cell {target} in {entry.assignment}")

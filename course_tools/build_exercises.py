@@ -28,8 +28,13 @@ KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "nam
 
 
 def _nbgrader(grade_id: str, *, grade: bool, solution: bool, points: int | None = None) -> dict:
-    meta = {"grade": grade, "grade_id": grade_id, "locked": not solution, "schema_version": 3,
-            "solution": solution}
+    meta = {
+        "grade": grade,
+        "grade_id": grade_id,
+        "locked": not solution,
+        "schema_version": 3,
+        "solution": solution,
+    }
     if points is not None:
         meta["points"] = points
     return {"nbgrader": meta}
@@ -44,43 +49,62 @@ def _cell(kind: str, source: str, cell_id: str, metadata: dict | None = None):
 
 def test_source(exercise: Exercise, part: str) -> str:
     """The code of the test cell of ``part``: one call of the check."""
-    call = (f"from course_tools.grading import check\n\n"
-            f'check("{exercise.name}", {exercise.name}, "{part}")')
+    call = (
+        f"from course_tools.grading import check\n\n"
+        f'check("{exercise.name}", {exercise.name}, "{part}")'
+    )
     if part == "example":
         return call
     points = exercise.points[part]
-    return (f"# Hidden tests ({points} point{'s' if points != 1 else ''}): "
-            f"{exercise.part_text(part)}.\n### BEGIN HIDDEN TESTS\n{call}\n### END HIDDEN TESTS")
+    return (
+        f"# Hidden tests ({points} point{'s' if points != 1 else ''}): "
+        f"{exercise.part_text(part)}.\n### BEGIN HIDDEN TESTS\n{call}\n### END HIDDEN TESTS"
+    )
 
 
 def _testing_text(exercise: Exercise) -> str:
     p = exercise.points
-    return (f"The next cell checks `{exercise.signature}` on the worked example ({p['example']} "
-            f"point{'s' if p['example'] != 1 else ''}). The cells after it hold hidden tests, run "
-            f"when your notebook is graded: textbook cases ({p['basic']}), seeded random cases "
-            f"({p['random']}) and edge cases ({p['edge']}), {exercise.max_score} points in all. "
-            "A failing test shows the input, the expected and the received value, and names the "
-            "likely mistake when it recognises it.")
+    return (
+        f"The next cell checks `{exercise.signature}` on the worked example ({p['example']} "
+        f"point{'s' if p['example'] != 1 else ''}). The cells after it hold hidden tests, run "
+        f"when your notebook is graded: textbook cases ({p['basic']}), seeded random cases "
+        f"({p['random']}) and edge cases ({p['edge']}), {exercise.max_score} points in all. "
+        "A failing test shows the input, the expected and the received value, and names the "
+        "likely mistake when it recognises it."
+    )
 
 
 def exercise_cells(exercise: Exercise) -> list:
     name = exercise.name
     cells = [
         _cell("markdown", exercise.instructions_text(), f"{name}-instructions"),
-        _cell("code", exercise.solution_source(), f"{name}-solution",
-              _nbgrader(f"{name}-solution", grade=False, solution=True)),
+        _cell(
+            "code",
+            exercise.solution_source(),
+            f"{name}-solution",
+            _nbgrader(f"{name}-solution", grade=False, solution=True),
+        ),
         _cell("markdown", _testing_text(exercise), f"{name}-testing"),
     ]
     for part in PARTS:
-        cells.append(_cell("code", test_source(exercise, part), f"{name}-{part}",
-                           _nbgrader(f"{name}-{part}", grade=True, solution=False,
-                                     points=exercise.points[part])))
+        cells.append(
+            _cell(
+                "code",
+                test_source(exercise, part),
+                f"{name}-{part}",
+                _nbgrader(
+                    f"{name}-{part}", grade=True, solution=False, points=exercise.points[part]
+                ),
+            )
+        )
     return cells
 
 
 def notebook(assignment: Assignment) -> nbformat.NotebookNode:
-    cells = [_cell("markdown", assignment.intro_text, "intro"),
-             _cell("code", assignment.setup, "setup")]
+    cells = [
+        _cell("markdown", assignment.intro_text, "intro"),
+        _cell("code", assignment.setup, "setup"),
+    ]
     for exercise in assignment.exercises:
         cells.extend(exercise_cells(exercise))
     nb = nbformat.v4.new_notebook(cells=cells)
@@ -98,20 +122,27 @@ def render(assignment: Assignment) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m course_tools.build_exercises",
-                                     description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="write nothing; exit 1 if a notebook in solutions/ is stale")
+    parser = argparse.ArgumentParser(
+        prog="python -m course_tools.build_exercises", description=__doc__.splitlines()[0]
+    )
+    parser.add_argument(
+        "--check",
+        action="store_true",
+        help="write nothing; exit 1 if a notebook in solutions/ is stale",
+    )
     args = parser.parse_args(argv)
     expected = {path_of(a): render(a) for a in ASSIGNMENTS}
-    stale = [p for p, text in expected.items()
-             if not p.exists() or p.read_text(encoding="utf-8") != text]
+    stale = [
+        p for p, text in expected.items() if not p.exists() or p.read_text(encoding="utf-8") != text
+    ]
     extra = sorted(set(SOLUTIONS.glob("*/*.ipynb")) - set(expected))
     if args.check:
         for path in stale:
             print(f"stale: {path.relative_to(ROOT)} (run python -m course_tools.build_exercises)")
         for path in extra:
-            print(f"no declaration: {path.relative_to(ROOT)} (declare it in course_tools/exercises)")
+            print(
+                f"no declaration: {path.relative_to(ROOT)} (declare it in course_tools/exercises)"
+            )
         return 1 if stale or extra else 0
     for path in stale:
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -54,8 +54,12 @@ class NotebookResult:
 
     def report(self) -> str:
         width = max([len(c.grade_id) for c in self.cells] + [10])
-        lines = [(f"{self.assignment}/{self.notebook}.ipynb: {_num(self.score)} / "
-                  f"{_num(self.max_score)} points")]
+        lines = [
+            (
+                f"{self.assignment}/{self.notebook}.ipynb: {_num(self.score)} / "
+                f"{_num(self.max_score)} points"
+            )
+        ]
         for c in self.cells:
             lines.append(f"  {c.grade_id:<{width}}  {_num(c.score)} / {_num(c.max_score)}")
             if c.message:
@@ -72,8 +76,9 @@ def find_course_root(start: Path) -> Path:
     for d in [start, *start.parents]:
         if (d / "nbgrader_config.py").is_file() and (d / "solutions").is_dir():
             return d
-    raise GradingError(f"no course directory (nbgrader_config.py and solutions/) at or above "
-                       f"{start}")
+    raise GradingError(
+        f"no course directory (nbgrader_config.py and solutions/) at or above {start}"
+    )
 
 
 class ScratchCourse:
@@ -84,9 +89,12 @@ class ScratchCourse:
         self.root = Path(directory).resolve()
         self.root.mkdir(parents=True, exist_ok=True)
         shutil.copy2(self.source_root / "nbgrader_config.py", self.root / "nbgrader_config.py")
-        shutil.copytree(self.source_root / "solutions", self.root / "solutions",
-                        ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"),
-                        dirs_exist_ok=True)
+        shutil.copytree(
+            self.source_root / "solutions",
+            self.root / "solutions",
+            ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"),
+            dirs_exist_ok=True,
+        )
 
     # -- nbgrader's command line ----------------------------------------------------------------
 
@@ -98,20 +106,30 @@ class ScratchCourse:
         env["PATH"] = bindir + os.pathsep + env.get("PATH", "")
         # Pin the course and its gradebook to the scratch directory, whatever a user-wide
         # nbgrader configuration says: an instructor's gradebook is never touched.
-        pinned = [f"--CourseDirectory.root={self.root}",
-                  f"--CourseDirectory.db_url=sqlite:///{self.root / 'gradebook.db'}"]
-        proc = subprocess.run([os.path.join(bindir, "nbgrader"), *args, *pinned], cwd=self.root,
-                              env=env, capture_output=True, text=True, check=False)
+        pinned = [
+            f"--CourseDirectory.root={self.root}",
+            f"--CourseDirectory.db_url=sqlite:///{self.root / 'gradebook.db'}",
+        ]
+        proc = subprocess.run(
+            [os.path.join(bindir, "nbgrader"), *args, *pinned],
+            cwd=self.root,
+            env=env,
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         if check and proc.returncode != 0:
-            raise GradingError(f"nbgrader {' '.join(args)} failed ({proc.returncode}):\n"
-                               f"{_explain(proc.stderr)}")
+            raise GradingError(
+                f"nbgrader {' '.join(args)} failed ({proc.returncode}):\n{_explain(proc.stderr)}"
+            )
         return proc
 
     def generate(self, assignment: str = "*") -> None:
         self.nbgrader("generate_assignment", assignment, "--force")
 
-    def submit(self, student: str, assignment: str, notebook: Path,
-               name: str | None = None) -> Path:
+    def submit(
+        self, student: str, assignment: str, notebook: Path, name: str | None = None
+    ) -> Path:
         """Drop ``notebook`` in as ``student``'s submission (a copy, under its source name)."""
         nb_name = name or self.notebook_name(assignment)
         dest = self.root / "submitted" / student / assignment / f"{nb_name}.ipynb"
@@ -128,8 +146,9 @@ class ScratchCourse:
     def notebook_name(self, assignment: str) -> str:
         names = sorted(p.stem for p in (self.root / "solutions" / assignment).glob("*.ipynb"))
         if len(names) != 1:
-            raise GradingError(f"assignment {assignment!r} must have exactly one notebook; "
-                               f"found {names}")
+            raise GradingError(
+                f"assignment {assignment!r} must have exactly one notebook; found {names}"
+            )
         return names[0]
 
     def result(self, assignment: str, student: str) -> NotebookResult:
@@ -148,12 +167,16 @@ class ScratchCourse:
                 submission = gb.find_submission_notebook(nb_name, assignment, student)
             except MissingEntry:
                 raise GradingError(f"no graded submission of {assignment} by {student}") from None
-            order = {c.name: i for i, c in enumerate(gb.find_notebook(nb_name, assignment)
-                                                     .grade_cells)}
+            order = {
+                c.name: i for i, c in enumerate(gb.find_notebook(nb_name, assignment).grade_cells)
+            }
             grades = sorted(submission.grades, key=lambda g: order.get(g.name, 0))
             for g in grades:
-                result.cells.append(CellResult(g.name, float(g.score or 0.0), float(g.max_score),
-                                               messages.get(g.name, "")))
+                result.cells.append(
+                    CellResult(
+                        g.name, float(g.score or 0.0), float(g.max_score), messages.get(g.name, "")
+                    )
+                )
         return result
 
 
@@ -161,9 +184,11 @@ def _explain(stderr: str) -> str:
     """nbgrader's log, led by a plain explanation of the failures it words misleadingly."""
     duplicated = sorted(set(re.findall(r"Cell with id '([^']+)' exists multiple times", stderr)))
     if duplicated:
-        return (f"the notebook holds more than one copy of the graded cell(s) "
-                f"{', '.join(duplicated)}: delete the copies (nbgrader then wrongly blames an old "
-                "metadata format)")
+        return (
+            f"the notebook holds more than one copy of the graded cell(s) "
+            f"{', '.join(duplicated)}: delete the copies (nbgrader then wrongly blames an old "
+            "metadata format)"
+        )
     errors = [line for line in stderr.splitlines() if "ERROR" in line or "Error" in line]
     return "\n".join(errors[-10:]) if errors else stderr[-3000:]
 

@@ -29,17 +29,19 @@ STUDENT = "selfcheck"
 
 def identify(course_root: Path, notebook: Path) -> str:
     """The assignment whose source notebook has the same file name as ``notebook``."""
-    matches = sorted(p.parent.name for p in (course_root / "solutions").glob(
-        f"*/{notebook.name}"))
+    matches = sorted(p.parent.name for p in (course_root / "solutions").glob(f"*/{notebook.name}"))
     if len(matches) != 1:
-        raise GradingError(f"cannot tell the assignment of {notebook.name} "
-                           f"({'none' if not matches else 'several'} in solutions/ has that "
-                           "name): pass --assignment NAME")
+        raise GradingError(
+            f"cannot tell the assignment of {notebook.name} "
+            f"({'none' if not matches else 'several'} in solutions/ has that "
+            "name): pass --assignment NAME"
+        )
     return matches[0]
 
 
-def selfcheck(notebook: Path, assignment: str | None = None,
-              course_root: Path | None = None) -> NotebookResult:
+def selfcheck(
+    notebook: Path, assignment: str | None = None, course_root: Path | None = None
+) -> NotebookResult:
     notebook = Path(notebook).resolve()
     if not notebook.is_file():
         raise GradingError(f"no such notebook: {notebook}")
@@ -64,12 +66,19 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m course_tools.selfcheck",
         description="Grade one exercise notebook against the hidden tests, with nbgrader's own "
-                    "autograder in a scratch course directory.")
+        "autograder in a scratch course directory.",
+    )
     parser.add_argument("notebook", type=Path, help="your copy of an exercise notebook")
-    parser.add_argument("--assignment", help="e.g. 1.7-exponential-coordinates (default: found "
-                        "from the notebook's file name)")
-    parser.add_argument("--course", type=Path, help="the course directory (default: the nearest "
-                        "directory above the current one with nbgrader_config.py)")
+    parser.add_argument(
+        "--assignment",
+        help="e.g. 1.7-exponential-coordinates (default: found from the notebook's file name)",
+    )
+    parser.add_argument(
+        "--course",
+        type=Path,
+        help="the course directory (default: the nearest "
+        "directory above the current one with nbgrader_config.py)",
+    )
     args = parser.parse_args(argv)
     try:
         result = selfcheck(args.notebook, args.assignment, args.course)

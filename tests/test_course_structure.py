@@ -26,7 +26,11 @@ def test_chapter_has_goals_figure_checked_examples_and_exercise(path):
     assert "**Learning goals.**" in markdown
     assert re.search(r"plotting\.(plot|interactive)_\w+\(", code), "no figure from the library"
     assert re.search(r"\bassert\b|np\.testing\.assert_", code), "no checked worked example"
-    assert re.search(rf"## Check yourself.*\(\.\./exercises/{re.escape(section)}-[\w-]+/\w+\.ipynb\)",
-                     markdown, re.DOTALL), "no check-yourself link to this section's exercise"
-    assert "import matplotlib" not in code and "ipywidgets" not in code, \
+    assert re.search(
+        rf"## Check yourself.*\(\.\./exercises/{re.escape(section)}-[\w-]+/\w+\.ipynb\)",
+        markdown,
+        re.DOTALL,
+    ), "no check-yourself link to this section's exercise"
+    assert "import matplotlib" not in code and "ipywidgets" not in code, (
         "plotting and widget code belongs in modernrobotics_lib.plotting"
+    )

@@ -18,8 +18,10 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def readme_table() -> str:
-    rows = ["| section | assignment (notebook) | functions the student writes (points) |",
-            "|---|---|---|"]
+    rows = [
+        "| section | assignment (notebook) | functions the student writes (points) |",
+        "|---|---|---|",
+    ]
     for a in ASSIGNMENTS:
         functions = ", ".join(f"`{e.signature}` ({e.max_score})" for e in a.exercises)
         rows.append(f"| {a.section} | `{a.name}` (`{a.notebook}.ipynb`) | {functions} |")
@@ -29,7 +31,8 @@ def readme_table() -> str:
 def test_the_readme_table_is_derived_from_the_declarations():
     table = readme_table()
     assert table in (ROOT / "README.md").read_text(encoding="utf-8"), (
-        "README.md must hold the table of exercises as the declarations give it:\n" + table)
+        "README.md must hold the table of exercises as the declarations give it:\n" + table
+    )
 
 
 def global_names(code: types.CodeType) -> set[str]:
@@ -45,11 +48,11 @@ def global_names(code: types.CodeType) -> set[str]:
 def test_the_solution_needs_only_what_its_notebook_defines(name):
     exercise = EXERCISES[name]
     namespace: dict = {}
-    exec(ASSIGNMENT_OF[name].setup, namespace)  # noqa: S102 - our own setup cell
+    exec(ASSIGNMENT_OF[name].setup, namespace)
     missing = global_names(exercise.solution.__code__) - set(namespace) - set(dir(builtins))
     assert not missing, f"{name}'s solution uses {missing}, which its notebook does not define"
     # The source pasted into the notebook defines the function the check calls.
-    exec(exercise.solution_source(), namespace)  # noqa: S102
+    exec(exercise.solution_source(), namespace)
     exercise.check(namespace[name], "example")
 
 

@@ -20,7 +20,7 @@ ENTRIES = entries(BANKS)
 
 def load(entry):
     namespace = {"np": np}
-    exec(compile(entry.source, f"<bank {entry.student}>", "exec"), namespace)  # noqa: S102 - the bank is our own code
+    exec(compile(entry.source, f"<bank {entry.student}>", "exec"), namespace)
     return namespace[entry.function]
 
 
@@ -42,10 +42,13 @@ def grade(entry):
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if not e.correct], ids=lambda e: e.student)
 def test_wrong_implementation_loses_points_and_is_named(entry, capfd):
     points, messages = grade(entry)
-    assert sum(points.values()) < EXERCISES[entry.function].max_score, f"{entry.student} scored full"
+    assert sum(points.values()) < EXERCISES[entry.function].max_score, (
+        f"{entry.student} scored full"
+    )
     if entry.keyword is not None:
         assert any(entry.keyword in m for m in messages), (
-            f"no message names {entry.keyword!r}:\n" + "\n---\n".join(messages))
+            f"no message names {entry.keyword!r}:\n" + "\n---\n".join(messages)
+        )
     assert capfd.readouterr().err == ""
 
 
@@ -70,10 +73,16 @@ def test_every_exercise_has_wrong_and_right_entries(name):
         assert len(wrong) >= 3 and len(right) >= 3, name
 
 
-@pytest.mark.parametrize("student, expected", [
-    ("wrong-grubler-clipped-at-zero", {"example": 1, "basic": 1, "random": 0, "edge": 0}),
-    ("wrong-rodrigues-small-angle-shortcut", {"example": 1, "basic": 1, "random": 2, "edge": 0}),
-])
+@pytest.mark.parametrize(
+    "student, expected",
+    [
+        ("wrong-grubler-clipped-at-zero", {"example": 1, "basic": 1, "random": 0, "edge": 0}),
+        (
+            "wrong-rodrigues-small-angle-shortcut",
+            {"example": 1, "basic": 1, "random": 2, "edge": 0},
+        ),
+    ],
+)
 def test_nearly_right_answers_get_partial_credit(student, expected):
     entry = next(e for e in ENTRIES if e.student == student)
     assert grade(entry)[0] == expected

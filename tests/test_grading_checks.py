@@ -3,13 +3,12 @@ explain themselves, nothing reaches stderr, inputs are protected, cases are dete
 
 from __future__ import annotations
 
+import functools
 import sys
 import warnings
 
 import numpy as np
 import pytest
-
-import functools
 
 from course_tools.exercises import ASSIGNMENTS, EXERCISES
 from course_tools.grading import PARTS, CheckFailed, check
@@ -48,8 +47,9 @@ def test_cases_are_deterministic_and_the_reference_leaves_them_alone(name):
         assert len(first) >= 1
         for a, b in zip(first, second):
             for x, y in zip(a.args, b.args):
-                np.testing.assert_array_equal(np.asarray(x, dtype=float),
-                                              np.asarray(y, dtype=float))
+                np.testing.assert_array_equal(
+                    np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+                )
     assert len(exercise.cases_of("random")) >= 10
 
 
@@ -58,9 +58,16 @@ def test_a_count_is_compared_by_value(result):
     assert check_grubler(lambda m, N, f: result, "example") is None
 
 
-@pytest.mark.parametrize("result, says", [
-    (None, "forget the `return`"), ("1", "Expected a number"), (True, "Expected a number"),
-    ([1], "Expected a number"), (1.5, "received: 1.5")])
+@pytest.mark.parametrize(
+    "result, says",
+    [
+        (None, "forget the `return`"),
+        ("1", "Expected a number"),
+        (True, "Expected a number"),
+        ([1], "Expected a number"),
+        (1.5, "received: 1.5"),
+    ],
+)
 def test_a_count_of_the_wrong_kind_is_explained(result, says):
     assert says in failure(check_grubler, lambda m, N, f: result)
 
@@ -76,8 +83,9 @@ def test_a_wrong_shape_is_explained():
 
 def test_a_column_vector_gets_a_hint():
     reference = EXERCISES["change_wrench_frame"].reference
-    message = failure(functools.partial(check, "change_wrench_frame"),
-                      lambda T, F: reference(T, F).reshape(6, 1))
+    message = failure(
+        functools.partial(check, "change_wrench_frame"), lambda T, F: reference(T, F).reshape(6, 1)
+    )
     assert "column or row vector" in message
 
 
@@ -86,8 +94,16 @@ def test_a_message_shows_input_expected_received_and_the_mistake():
         return RIGHT_RODRIGUES(w, t).T
 
     message = failure(check_rodrigues, wrong, "basic")
-    for piece in ("input:", "omega_hat = ", "theta = ", "expected: ", "received: ",
-                  "likely mistake", "sign of the sin θ term", "fails 5 of 5 basic cases"):
+    for piece in (
+        "input:",
+        "omega_hat = ",
+        "theta = ",
+        "expected: ",
+        "received: ",
+        "likely mistake",
+        "sign of the sin θ term",
+        "fails 5 of 5 basic cases",
+    ):
         assert piece in message
 
 
@@ -111,7 +127,8 @@ def test_an_exception_becomes_a_failure_with_its_message():
 
     assert "Your function raised ZeroDivisionError: boom" in failure(check_rodrigues, crash)
     assert "replace `raise NotImplementedError()`" in failure(
-        check_rodrigues, lambda w, t: (_ for _ in ()).throw(NotImplementedError()))
+        check_rodrigues, lambda w, t: (_ for _ in ()).throw(NotImplementedError())
+    )
 
 
 def test_modifying_an_input_in_place_fails():
@@ -132,7 +149,7 @@ def test_the_caller_s_objects_are_never_handed_to_the_student():
 def test_warnings_and_stderr_of_the_student_never_reach_stderr(capfd):
     def noisy(w, t):
         print("debug", file=sys.stderr)
-        warnings.warn("careful", UserWarning)
+        warnings.warn("careful", UserWarning, stacklevel=2)
         np.float64(1.0) / np.float64(0.0)  # RuntimeWarning: divide by zero
         return RIGHT_RODRIGUES(w, t)
 
@@ -143,7 +160,7 @@ def test_warnings_and_stderr_of_the_student_never_reach_stderr(capfd):
     assert capfd.readouterr().err == ""
 
     def noisy_and_wrong(w, t):
-        warnings.warn("careful", UserWarning)
+        warnings.warn("careful", UserWarning, stacklevel=2)
         return np.full((3, 3), np.nan)
 
     message = failure(check_rodrigues, noisy_and_wrong)
@@ -178,10 +195,13 @@ def test_the_log_refuses_an_angle_beyond_pi():
     failure(functools.partial(check, "log_so3"), unwrapped, "basic")
 
 
-@pytest.mark.parametrize("wrong, mistake", [
-    (lambda m, N, f: m * (N - len(f)) + sum(f), "ground link forgotten"),
-    (lambda m, N, f: 6 * (N - 1 - len(f)) + sum(f), "m = 6 for a planar"),
-])
+@pytest.mark.parametrize(
+    "wrong, mistake",
+    [
+        (lambda m, N, f: m * (N - len(f)) + sum(f), "ground link forgotten"),
+        (lambda m, N, f: 6 * (N - 1 - len(f)) + sum(f), "m = 6 for a planar"),
+    ],
+)
 def test_grubler_mistakes_are_named(wrong, mistake):
     assert mistake in failure(check_grubler, wrong, "basic")
 
@@ -204,7 +224,9 @@ def test_a_ragged_result_is_explained_silently():
 
 
 def test_an_unknown_exercise_is_refused_by_name():
-    with pytest.raises(ValueError, match="name must be an exercise, one of .*'rodrigues'.*; got 'rodriguez'"):
+    with pytest.raises(
+        ValueError, match="name must be an exercise, one of .*'rodrigues'.*; got 'rodriguez'"
+    ):
         check("rodriguez", RIGHT_RODRIGUES)
 
 

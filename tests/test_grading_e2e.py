@@ -74,8 +74,10 @@ def graded(tmp_path_factory):
                 course.submit(entry.student, entry.assignment, submission(course, entry, work))
     with ThreadPoolExecutor(max_workers=len(courses)) as pool:
         list(pool.map(lambda c: (c.autograde("*", "*"), c.nbgrader("export")), courses))
-    print(f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
-          f"{time.perf_counter() - started:.1f} s")
+    print(
+        f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
+        f"{time.perf_counter() - started:.1f} s"
+    )
     return Graded(courses, owner)
 
 
@@ -112,9 +114,10 @@ def test_correct_alternative_scores_full_marks(graded, entry):
 
 
 def test_partial_credit_between_zero_and_full(graded):
-    for student, assignment in [("wrong-grubler-clipped-at-zero", "1.1-degrees-of-freedom"),
-                                ("wrong-rodrigues-small-angle-shortcut",
-                                 "1.7-exponential-coordinates")]:
+    for student, assignment in [
+        ("wrong-grubler-clipped-at-zero", "1.1-degrees-of-freedom"),
+        ("wrong-rodrigues-small-angle-shortcut", "1.7-exponential-coordinates"),
+    ]:
         r = graded.result(assignment, student)
         assert 0 < r.score < r.max_score, r.report()
 

@@ -50,8 +50,13 @@ def test_no_other_files_in_the_assignment_folders():
 
 
 def test_sources_match_their_declarations():
-    proc = subprocess.run([sys.executable, "-m", "course_tools.build_exercises", "--check"],
-                          cwd=ROOT, capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "course_tools.build_exercises", "--check"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
@@ -60,10 +65,14 @@ def test_committed_releases_are_fresh(tmp_path):
     course.generate("*")
     fresh = sorted((tmp_path / "exercises").rglob("*"))
     assert [p.relative_to(tmp_path) for p in fresh if p.is_file()] == [
-        p.relative_to(ROOT) for p in sorted((ROOT / "exercises").rglob("*")) if p.is_file()]
-    stale = [str(p.relative_to(tmp_path)) for p in fresh
-             if p.is_file() and not filecmp.cmp(p, ROOT / p.relative_to(tmp_path), shallow=False)]
-    assert not stale, f"stale releases {stale}: run `nbgrader generate_assignment \"*\" --force`"
+        p.relative_to(ROOT) for p in sorted((ROOT / "exercises").rglob("*")) if p.is_file()
+    ]
+    stale = [
+        str(p.relative_to(tmp_path))
+        for p in fresh
+        if p.is_file() and not filecmp.cmp(p, ROOT / p.relative_to(tmp_path), shallow=False)
+    ]
+    assert not stale, f'stale releases {stale}: run `nbgrader generate_assignment "*" --force`'
 
 
 @pytest.mark.parametrize("path", SOURCES, ids=lambda p: p.parent.name)
@@ -103,16 +112,20 @@ def test_graded_cells_are_sound(path):
     # Partial credit: each function's points are split over its parts.
     functions = {nbgrader_meta(c)["grade_id"].rsplit("-", 1)[0] for c in graded}
     for f in functions:
-        parts = [nbgrader_meta(c)["grade_id"].rsplit("-", 1)[1] for c in graded
-                 if nbgrader_meta(c)["grade_id"].rsplit("-", 1)[0] == f]
+        parts = [
+            nbgrader_meta(c)["grade_id"].rsplit("-", 1)[1]
+            for c in graded
+            if nbgrader_meta(c)["grade_id"].rsplit("-", 1)[0] == f
+        ]
         assert parts == list(PARTS), f
 
 
 def test_required_functions_have_their_signatures():
     for assignment, signature in REQUIRED.items():
         (path,) = (ROOT / "solutions" / assignment).glob("*.ipynb")
-        sources = [c.source for c in nbformat.read(path, 4).cells if nbgrader_meta(c).get(
-            "solution")]
+        sources = [
+            c.source for c in nbformat.read(path, 4).cells if nbgrader_meta(c).get("solution")
+        ]
         assert any(s.startswith(signature) for s in sources), signature
     (path,) = (ROOT / "solutions" / "1.9-twists-and-wrenches").glob("*.ipynb")
     assert any(c.source.startswith(REQUIRED_WRENCH) for c in nbformat.read(path, 4).cells)
@@ -149,11 +162,16 @@ def test_releases_hold_no_solution_and_no_hidden_test(path):
     text = path.read_text(encoding="utf-8")
     for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
         assert marker not in text
-    secret = {line for c in source.cells for line in
-              _solution_lines(c.source) + _hidden_lines(c.source)}
+    secret = {
+        line for c in source.cells for line in _solution_lines(c.source) + _hidden_lines(c.source)
+    }
     # Lines that the source also shows in the open (e.g. an import) are no secret.
-    public = {line.strip() for c in source.cells if "HIDDEN" not in c.source
-              and "SOLUTION" not in c.source for line in c.source.splitlines()}
+    public = {
+        line.strip()
+        for c in source.cells
+        if "HIDDEN" not in c.source and "SOLUTION" not in c.source
+        for line in c.source.splitlines()
+    }
     secret -= public
     assert secret
     release_lines = {line.strip() for c in release.cells for line in c.source.splitlines()}

@@ -18,8 +18,13 @@ INSTRUCTOR_STATE = ("gradebook.db", "submitted", "autograded", "feedback")
 
 
 def selfcheck(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "course_tools.selfcheck", *map(str, args)],
-                          cwd=cwd, capture_output=True, text=True, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "course_tools.selfcheck", *map(str, args)],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
 
 
 def with_solution(tmp_path: Path, body: str, name="degrees_of_freedom.ipynb") -> Path:
@@ -36,8 +41,11 @@ def state():
     out = {}
     for name in INSTRUCTOR_STATE:
         p = ROOT / name
-        out[name] = sorted(str(q) for q in p.rglob("*")) if p.is_dir() else (
-            hashlib.sha256(p.read_bytes()).hexdigest() if p.exists() else None)
+        out[name] = (
+            sorted(str(q) for q in p.rglob("*"))
+            if p.is_dir()
+            else (hashlib.sha256(p.read_bytes()).hexdigest() if p.exists() else None)
+        )
     return out
 
 
@@ -53,9 +61,13 @@ def test_a_release_scores_zero_and_says_why():
 
 
 def test_a_nearly_right_answer_gets_its_points_and_the_named_mistake(tmp_path):
-    path = with_solution(tmp_path, "def grubler(m, N, joint_freedoms):\n"
-                         "    return max(0, m * (N - 1 - len(joint_freedoms)) + "
-                         "sum(joint_freedoms))\n", name="my_copy.ipynb")
+    path = with_solution(
+        tmp_path,
+        "def grubler(m, N, joint_freedoms):\n"
+        "    return max(0, m * (N - 1 - len(joint_freedoms)) + "
+        "sum(joint_freedoms))\n",
+        name="my_copy.ipynb",
+    )
     proc = selfcheck(path, "--assignment", "1.1-degrees-of-freedom")
     assert proc.returncode == 1, proc.stderr
     assert ": 2 / 6 points" in proc.stdout
@@ -64,18 +76,24 @@ def test_a_nearly_right_answer_gets_its_points_and_the_named_mistake(tmp_path):
 
 
 def test_a_right_answer_scores_full_from_anywhere(tmp_path):
-    path = with_solution(tmp_path, "def grubler(m, N, joint_freedoms):\n"
-                         "    return m * (N - 1) - sum(m - f for f in joint_freedoms)\n")
+    path = with_solution(
+        tmp_path,
+        "def grubler(m, N, joint_freedoms):\n"
+        "    return m * (N - 1) - sum(m - f for f in joint_freedoms)\n",
+    )
     proc = selfcheck(path, "--course", ROOT, cwd=tmp_path)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert ": 6 / 6 points" in proc.stdout
 
 
-@pytest.mark.parametrize("args, says", [
-    (["no_such.ipynb"], "no such notebook"),
-    (["README.md"], "not a readable notebook"),
-    ([RELEASE, "--assignment", "9.9-nothing"], "unknown assignment"),
-])
+@pytest.mark.parametrize(
+    "args, says",
+    [
+        (["no_such.ipynb"], "no such notebook"),
+        (["README.md"], "not a readable notebook"),
+        ([RELEASE, "--assignment", "9.9-nothing"], "unknown assignment"),
+    ],
+)
 def test_bad_input_gets_a_clear_error(args, says, tmp_path):
     proc = selfcheck(*[ROOT / a if a == "README.md" else a for a in args])
     assert proc.returncode == 2
@@ -90,8 +108,11 @@ def test_a_notebook_of_unknown_name_needs_the_assignment(tmp_path):
 
 def test_a_duplicated_graded_cell_is_explained(tmp_path):
     nb = nbformat.read(RELEASE, 4)
-    index = next(i for i, c in enumerate(nb.cells)
-                 if c.metadata.get("nbgrader", {}).get("grade_id") == "grubler-example")
+    index = next(
+        i
+        for i, c in enumerate(nb.cells)
+        if c.metadata.get("nbgrader", {}).get("grade_id") == "grubler-example"
+    )
     copy = nbformat.from_dict(nb.cells[index])
     copy.id = "a-copy"
     nb.cells.insert(index + 1, copy)

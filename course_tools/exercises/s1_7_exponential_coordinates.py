@@ -6,8 +6,8 @@ import numpy as np
 
 import modernrobotics_lib as ml
 
-from ..grading.harness import ATOL, RTOL, Case, Exercise, Mistake, array
 from ..grading.cases import random_axes, rotation, skew_matrix, unit, vee
+from ..grading.harness import ATOL, RTOL, Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------
@@ -108,7 +108,9 @@ for every θ, including 0 and π: no special case is needed.
         ),
         Mistake(
             "cos θ instead of (1 - cos θ) in front of [ω̂]^2",
-            lambda w, t: np.eye(3) + np.sin(t) * skew_matrix(w) + np.cos(t) * skew_matrix(w) @ skew_matrix(w),
+            lambda w, t: (
+                np.eye(3) + np.sin(t) * skew_matrix(w) + np.cos(t) * skew_matrix(w) @ skew_matrix(w)
+            ),
         ),
         Mistake(
             "θ converted from degrees: θ is already in radians",

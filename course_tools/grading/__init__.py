@@ -32,4 +32,3 @@ def check(name: str, student: Callable, part: str = "example") -> None:
     if name not in EXERCISES:
         raise ValueError(f"name must be an exercise, one of {sorted(EXERCISES)}; got {name!r}")
     EXERCISES[name].check(student, part)
-

@@ -99,8 +99,9 @@ def array(*shape: int, group: str | None = None) -> Output:
 PARTS = ("example", "basic", "random", "edge")
 POINTS = MappingProxyType({"example": 1, "basic": 1, "random": 2, "edge": 2})
 #: What the cases of a part cover, as the hidden-test cells say (the edge part says its own).
-PART_TEXT = MappingProxyType({"example": "the worked example", "basic": "textbook cases",
-                              "random": "seeded random cases"})
+PART_TEXT = MappingProxyType(
+    {"example": "the worked example", "basic": "textbook cases", "random": "seeded random cases"}
+)
 
 
 @dataclass(frozen=True)
@@ -132,8 +133,10 @@ class Exercise:
 
     def __post_init__(self):
         if tuple(self.cases) != PARTS or tuple(self.points) != PARTS:
-            raise ValueError(f"{self.name}: cases and points must have the parts {PARTS} in "
-                             f"order; got {tuple(self.cases)} and {tuple(self.points)}")
+            raise ValueError(
+                f"{self.name}: cases and points must have the parts {PARTS} in "
+                f"order; got {tuple(self.cases)} and {tuple(self.points)}"
+            )
         if "{{tolerance}}" in self.instructions and self.tolerance is None:
             raise ValueError(f"{self.name}: the instructions state a tolerance; declare it")
 
@@ -201,8 +204,13 @@ class Exercise:
             return
         index, case, expected, failure = failures[0]
         note = f" ({case.note})" if case.note else ""
-        lines = [(f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
-                  f"case {index + 1}{note}:"), failure.text]
+        lines = [
+            (
+                f"{self.signature} fails {len(failures)} of {len(cases)} {part} cases; "
+                f"case {index + 1}{note}:"
+            ),
+            failure.text,
+        ]
         # Of the known mistakes that give the received value on the case shown, name the one
         # that explains the most failing cases of the part (ties: the one listed first).
         best, best_count = None, 0
@@ -213,8 +221,11 @@ class Exercise:
             if count > best_count:
                 best, best_count = mistake, count
         if best is not None:
-            also = (f" (it explains {best_count} of the {len(failures)} failing cases)"
-                    if len(failures) > 1 else "")
+            also = (
+                f" (it explains {best_count} of the {len(failures)} failing cases)"
+                if len(failures) > 1
+                else ""
+            )
             lines.append(f"likely mistake{also}: {best.description}")
         raise CheckFailed("\n".join(lines) + failure.noise) from None
 
@@ -227,9 +238,13 @@ class Exercise:
         if run.error is not None:
             return Failure(f"{inputs}\n{_describe_error(run.error)}", None, run.noise)
         if run.modified:
-            return Failure(f"{inputs}\nYour function modified its input "
-                           f"{', '.join(run.modified)} in place; work on a copy "
-                           "(e.g. np.array(x, dtype=float)) instead.", None, run.noise)
+            return Failure(
+                f"{inputs}\nYour function modified its input "
+                f"{', '.join(run.modified)} in place; work on a copy "
+                "(e.g. np.array(x, dtype=float)) instead.",
+                None,
+                run.noise,
+            )
         value, trouble = self._convert(run.result)
         if trouble is None:
             trouble = self._membership(value)
@@ -269,19 +284,26 @@ class Exercise:
             value = np.asarray(result)
             if np.iscomplexobj(value):
                 if np.abs(value.imag).max(initial=0.0) > ATOL:
-                    return None, ("Your result is complex; the answer is real (np.real drops a "
-                                  "rounding-size imaginary part).")
+                    return None, (
+                        "Your result is complex; the answer is real (np.real drops a "
+                        "rounding-size imaginary part)."
+                    )
                 value = value.real
             value = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError):
-            return None, (f"Expected an array of numbers of shape {out.shape}; received "
-                          f"{_short(result)}.")
+            return None, (
+                f"Expected an array of numbers of shape {out.shape}; received {_short(result)}."
+            )
         if value.shape != out.shape:
-            return None, (f"Expected shape {out.shape}; received shape {value.shape}"
-                          f"{_shape_hint(out.shape, value.shape)}.")
+            return None, (
+                f"Expected shape {out.shape}; received shape {value.shape}"
+                f"{_shape_hint(out.shape, value.shape)}."
+            )
         if not np.isfinite(value).all():
-            return value, ("Your result contains NaN or inf: a division by zero "
-                           "(by θ, sin θ or a norm that is 0 here)?")
+            return value, (
+                "Your result contains NaN or inf: a division by zero "
+                "(by θ, sin θ or a norm that is 0 here)?"
+            )
         return value, None
 
     def _membership(self, value: np.ndarray) -> str | None:
@@ -297,8 +319,10 @@ class Exercise:
         if group == "SE3":
             bottom = value[3]
             if not np.allclose(bottom, [0, 0, 0, 1], atol=LAST_ROW_TOL):
-                return (f"Your result is not in SE(3): its last row is "
-                        f"{_format(bottom)}, not [0, 0, 0, 1].")
+                return (
+                    f"Your result is not in SE(3): its last row is "
+                    f"{_format(bottom)}, not [0, 0, 0, 1]."
+                )
         return None
 
     def _right(self, case: Case, expected: Any, value: Any) -> bool:
@@ -310,11 +334,21 @@ class Exercise:
         """The exercise's known mistakes, then generic ones."""
         generic = []
         if self.output.kind == "array" and len(self.output.shape) == 2:
-            generic.append(Mistake("you returned the transpose of the expected matrix",
-                                   lambda expected: np.asarray(expected, dtype=float).T, True))
+            generic.append(
+                Mistake(
+                    "you returned the transpose of the expected matrix",
+                    lambda expected: np.asarray(expected, dtype=float).T,
+                    True,
+                )
+            )
         if self.output.kind == "array":
-            generic.append(Mistake("the sign of your whole result is flipped",
-                                   lambda expected: -np.asarray(expected, dtype=float), True))
+            generic.append(
+                Mistake(
+                    "the sign of your whole result is flipped",
+                    lambda expected: -np.asarray(expected, dtype=float),
+                    True,
+                )
+            )
         return [*self.mistakes, *generic]
 
     def _explains(self, mistake: Mistake, case: Case, expected: Any, value: Any) -> bool:
@@ -360,7 +394,7 @@ def call_quietly(func: Callable, args: tuple, names: Sequence[str] | None = None
         with np.errstate(all="warn"):
             try:
                 run.result = func(*mine)
-            except Exception as exc:  # noqa: BLE001 - the student's code may raise anything
+            except Exception as exc:
                 run.error = exc
     labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(args))]
     run.modified = [label for label, a, b in zip(labels, mine, pristine) if not _identical(a, b)]
@@ -380,11 +414,16 @@ def quiet_value(func: Callable, args: tuple) -> Any:
 
 def _identical(a: Any, b: Any) -> bool:
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape
-                and np.array_equal(a, b, equal_nan=True))
+        return (
+            isinstance(a, np.ndarray)
+            and isinstance(b, np.ndarray)
+            and a.shape == b.shape
+            and np.array_equal(a, b, equal_nan=True)
+        )
     if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
-        return type(a) is type(b) and len(a) == len(b) and all(
-            _identical(x, y) for x, y in zip(a, b))
+        return (
+            type(a) is type(b) and len(a) == len(b) and all(_identical(x, y) for x, y in zip(a, b))
+        )
     try:
         return bool(a == b)
     except (TypeError, ValueError):  # e.g. an object whose == gives no truth value
@@ -414,8 +453,10 @@ def _same_value(out: Output, a: Any, b: Any, atol: float = ATOL, rtol: float = R
 
 def _describe_error(exc: BaseException) -> str:
     if isinstance(exc, NotImplementedError):
-        return ("Your function raised NotImplementedError: replace `raise NotImplementedError()` "
-                "with your code.")
+        return (
+            "Your function raised NotImplementedError: replace `raise NotImplementedError()` "
+            "with your code."
+        )
     return f"Your function raised {type(exc).__name__}: {exc}"
 
 
@@ -455,8 +496,14 @@ def _format(x: Any, indent: int = 10) -> str:
             return _short(x)
         if a.ndim == 0:
             return _number(float(a))
-        text = np.array2string(a, precision=6, suppress_small=True, separator=", ",
-                               max_line_width=100, floatmode="maxprec")
+        text = np.array2string(
+            a,
+            precision=6,
+            suppress_small=True,
+            separator=", ",
+            max_line_width=100,
+            floatmode="maxprec",
+        )
         if isinstance(x, tuple) and a.ndim == 1:
             text = "(" + text[1:-1] + ")"
         return text.replace("\n", "\n" + " " * indent)

@@ -1,44 +1,59 @@
 WRONG = {
-    "ground-forgotten": ("the ground link forgotten", '''
+    "ground-forgotten": (
+        "the ground link forgotten",
+        """
 def grubler(m, N, joint_freedoms):
     return m * (N - len(joint_freedoms)) + sum(joint_freedoms)
-'''),
-    "always-spatial": ("m = 6 for a planar mechanism", '''
+""",
+    ),
+    "always-spatial": (
+        "m = 6 for a planar mechanism",
+        """
 def grubler(m, N, joint_freedoms):
     J = len(joint_freedoms)
     return 6 * (N - 1 - J) + sum(joint_freedoms)
-'''),
-    "clipped-at-zero": ("clipped to 0", '''
+""",
+    ),
+    "clipped-at-zero": (
+        "clipped to 0",
+        """
 def grubler(m, N, joint_freedoms):
     dof = m * (N - 1 - len(joint_freedoms)) + sum(joint_freedoms)
     return max(dof, 0)
-'''),
-    "freedoms-as-constraints": ("used as constraints", '''
+""",
+    ),
+    "freedoms-as-constraints": (
+        "used as constraints",
+        """
 def grubler(m, N, joint_freedoms):
     return m * (N - 1) - sum(joint_freedoms)
-'''),
-    "returns-nothing": ("forget the `return`", '''
+""",
+    ),
+    "returns-nothing": (
+        "forget the `return`",
+        """
 def grubler(m, N, joint_freedoms):
     dof = m * (N - 1 - len(joint_freedoms)) + sum(joint_freedoms)
-'''),
+""",
+    ),
 }
 
 CORRECT = {
-    "via-constraints": '''
+    "via-constraints": """
 def grubler(m, N, joint_freedoms):
     constraints = [m - f for f in joint_freedoms]
     return m * (N - 1) - sum(constraints)
-''',
-    "numpy-scalar": '''
+""",
+    "numpy-scalar": """
 def grubler(m, N, joint_freedoms):
     f = np.asarray(joint_freedoms, dtype=np.int64)
     return np.int64(m) * (N - 1 - f.size) + f.sum()
-''',
-    "float": '''
+""",
+    "float": """
 def grubler(m, N, joint_freedoms):
     total = 0.0
     for f in joint_freedoms:
         total += f - m
     return float(m * (N - 1) + total)
-''',
+""",
 }

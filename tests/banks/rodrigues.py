@@ -1,48 +1,78 @@
-_SKEW = '''
+_SKEW = """
     w1, w2, w3 = omega_hat
     K = np.array([[0, -w3, w2], [w3, 0, -w1], [-w2, w1, 0]])
-'''
+"""
 
 WRONG = {
-    "sign-of-sin": ("sign of the sin θ term", '''
-def rodrigues(omega_hat, theta):''' + _SKEW + '''
+    "sign-of-sin": (
+        "sign of the sin θ term",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
     return np.eye(3) - np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
-'''),
-    "elementwise-square": ("element-wise", '''
-def rodrigues(omega_hat, theta):''' + _SKEW + '''
+""",
+    ),
+    "elementwise-square": (
+        "element-wise",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
     return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K**2
-'''),
-    "degrees": ("degrees", '''
-def rodrigues(omega_hat, theta):''' + _SKEW + '''
+""",
+    ),
+    "degrees": (
+        "degrees",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
     theta = np.deg2rad(theta)
     return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
-'''),
-    "cos-for-one-minus-cos": ("cos θ instead of (1 - cos θ)", '''
-def rodrigues(omega_hat, theta):''' + _SKEW + '''
+""",
+    ),
+    "cos-for-one-minus-cos": (
+        "cos θ instead of (1 - cos θ)",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
     return np.eye(3) + np.sin(theta) * K + np.cos(theta) * K @ K
-'''),
-    "transpose": ("R^T", '''
-def rodrigues(omega_hat, theta):''' + _SKEW + '''
+""",
+    ),
+    "transpose": (
+        "R^T",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
     R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
     return R.T
-'''),
-    "small-angle-shortcut": ("shortcut R = I", '''
+""",
+    ),
+    "small-angle-shortcut": (
+        "shortcut R = I",
+        """
 def rodrigues(omega_hat, theta):
     if abs(theta) < 1e-3:
-        return np.eye(3)''' + _SKEW + '''
+        return np.eye(3)"""
+        + _SKEW
+        + """
     return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
-'''),
+""",
+    ),
 }
 
 CORRECT = {
-    "scipy-expm": '''
+    "scipy-expm": """
 from scipy.linalg import expm
 
 def rodrigues(omega_hat, theta):
     w1, w2, w3 = omega_hat
     return expm(np.array([[0, -w3, w2], [w3, 0, -w1], [-w2, w1, 0]]) * theta)
-''',
-    "element-wise": '''
+""",
+    "element-wise": """
 import math
 
 def rodrigues(omega_hat, theta):
@@ -54,17 +84,17 @@ def rodrigues(omega_hat, theta):
         [x * y * v + z * s, c + y * y * v, y * z * v - x * s],
         [x * z * v - y * s, y * z * v + x * s, c + z * z * v],
     ])
-''',
-    "nested-list": '''
+""",
+    "nested-list": """
 def rodrigues(omega_hat, theta):
     w1, w2, w3 = omega_hat
     K = np.array([[0, -w3, w2], [w3, 0, -w1], [-w2, w1, 0]])
     return (np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K).tolist()
-''',
-    "scipy-rotvec": '''
+""",
+    "scipy-rotvec": """
 from scipy.spatial.transform import Rotation
 
 def rodrigues(omega_hat, theta):
     return Rotation.from_rotvec(np.asarray(omega_hat) * theta).as_matrix()
-''',
+""",
 }

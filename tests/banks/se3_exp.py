@@ -1,50 +1,78 @@
-_HEAD = '''
+_HEAD = """
 def se3_exp(S, theta):
     w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
     K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
     R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
-'''
-_TAIL = '''
+"""
+_TAIL = """
     T = np.eye(4)
     T[:3, :3] = R
     T[:3, 3] = p
     return T
-'''
+"""
 
 WRONG = {
-    "theta-missing-in-G": ("θ missing from the G(θ) term", _HEAD + '''
+    "theta-missing-in-G": (
+        "θ missing from the G(θ) term",
+        _HEAD
+        + """
     G = np.eye(3) + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
-    p = G @ v''' + _TAIL),
-    "v-w-swapped": ("(v, ω) swapped", '''
+    p = G @ v"""
+        + _TAIL,
+    ),
+    "v-w-swapped": (
+        "(v, ω) swapped",
+        """
 def se3_exp(S, theta):
     v, w = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
     K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
     R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
     G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
-    p = G @ v''' + _TAIL),
-    "translation-v-theta": ("translation taken as v θ", _HEAD + '''
-    p = v * theta''' + _TAIL),
-    "pure-translation-without-theta": ("without θ", _HEAD + '''
+    p = G @ v"""
+        + _TAIL,
+    ),
+    "translation-v-theta": (
+        "translation taken as v θ",
+        _HEAD
+        + """
+    p = v * theta"""
+        + _TAIL,
+    ),
+    "pure-translation-without-theta": (
+        "without θ",
+        _HEAD
+        + """
     if np.allclose(w, 0):
         p = v
     else:
         G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
-        p = G @ v''' + _TAIL),
-    "sign-of-one-minus-cos-in-G": ("sign of the (1 - cos θ)[ω] term", _HEAD + '''
+        p = G @ v"""
+        + _TAIL,
+    ),
+    "sign-of-one-minus-cos-in-G": (
+        "sign of the (1 - cos θ)[ω] term",
+        _HEAD
+        + """
     G = np.eye(3) * theta - (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
-    p = G @ v''' + _TAIL),
-    "normalises-omega": ("NaN", '''
+    p = G @ v"""
+        + _TAIL,
+    ),
+    "normalises-omega": (
+        "NaN",
+        """
 def se3_exp(S, theta):
     w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
     w = w / np.linalg.norm(w)
     K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
     R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
     G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
-    p = G @ v''' + _TAIL),
+    p = G @ v"""
+        + _TAIL,
+    ),
 }
 
 CORRECT = {
-    "scipy-expm": '''
+    "scipy-expm": """
 from scipy.linalg import expm
 
 def se3_exp(S, theta):
@@ -53,14 +81,14 @@ def se3_exp(S, theta):
     M[:3, :3] = [[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]]
     M[:3, 3] = v
     return expm(M * theta)
-''',
-    "scipy-rigid-transform": '''
+""",
+    "scipy-rigid-transform": """
 from scipy.spatial.transform import RigidTransform
 
 def se3_exp(S, theta):
     return RigidTransform.from_exp_coords(np.asarray(S, dtype=float) * theta).as_matrix()
-''',
-    "nested-list-with-branch": '''
+""",
+    "nested-list-with-branch": """
 def se3_exp(S, theta):
     w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
     if np.linalg.norm(w) < 1e-12:
@@ -71,5 +99,5 @@ def se3_exp(S, theta):
         G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
         p = G @ v
     return [list(R[0]) + [p[0]], list(R[1]) + [p[1]], list(R[2]) + [p[2]], [0, 0, 0, 1]]
-''',
+""",
 }
