@@ -7,8 +7,8 @@ import sys
 def test_import_does_not_pull_in_matplotlib_or_grading():
     code = (
         "import sys, modernrobotics_lib; "
-        "print(sorted(m for m in ('matplotlib', 'modernrobotics_lib.grading', "
-        "'modernrobotics_lib.plotting', 'scipy') if m in sys.modules))"
+        "print(sorted(m for m in ('matplotlib', 'modernrobotics_lib.grading', 'course_tools', "
+        "'modernrobotics_lib.plotting', 'scipy', 'nbformat') if m in sys.modules))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
