@@ -31,8 +31,8 @@ copy, delete or rename the test cells: they are graded. Save the notebook before
 #: The setup cell of an assignment whose instructions state a tolerance: its solutions use the
 #: name ``TOLERANCE``, so the number is stated once (the library's).
 SETUP_WITH_TOLERANCE = (
-    "import numpy as np\n\n# The tolerance the instructions state (the library's, "
-    "modernrobotics_lib.TOLERANCE).\nTOLERANCE = " + repr(TOLERANCE)
+    "import numpy as np\n\n# The tolerance the instructions state: use this name in your code.\n"
+    f"TOLERANCE = {TOLERANCE!r}"
 )
 
 

@@ -168,6 +168,10 @@ class Exercise:
         text = self.instructions.strip("\n")
         if self.tolerance is not None:
             text = text.replace("{{tolerance}}", latex_number(self.tolerance))
+            text += (
+                "\n\nThe setup cell at the top of the notebook defines this tolerance as "
+                "`TOLERANCE`: use the name."
+            )
         return text
 
     def cases_of(self, part: str) -> list[Case]:
