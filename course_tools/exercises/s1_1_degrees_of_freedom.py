@@ -20,8 +20,7 @@ def grubler(m, N, joint_freedoms):
     ### END SOLUTION
 
 
-def _grubler_random():
-    rng = np.random.default_rng(11)
+def _grubler_random(rng):
     cases = []
     for _ in range(12):
         m = int(rng.choice([3, 6]))
@@ -32,7 +31,7 @@ def _grubler_random():
     return cases
 
 
-def _grubler_edge():
+def _grubler_edge(rng):
     return [
         Case((3, 3, [1, 1, 1]), "three links pinned in a triangle: a structure, dof 0"),
         Case((3, 5, [1] * 8), "overconstrained planar truss: a negative count"),
@@ -78,8 +77,8 @@ Write `grubler(m, N, joint_freedoms)`:
     reference=ml.grubler,
     output=COUNT,
     cases={
-        "example": lambda: [Case((3, 4, [1, 1, 1, 1]), "four-bar linkage")],
-        "basic": lambda: [
+        "example": lambda rng: [Case((3, 4, [1, 1, 1, 1]), "four-bar linkage")],
+        "basic": lambda rng: [
             Case((3, 4, [1, 1, 1]), "planar 3R serial arm"),
             Case((3, 5, [1, 1, 1, 1, 1]), "five-bar linkage"),
             Case((3, 6, [1] * 7), "Stephenson six-bar"),

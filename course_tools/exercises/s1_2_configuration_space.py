@@ -27,13 +27,12 @@ def _chart_reference(p):
     return np.array([float(lat), float(lon)])
 
 
-def _chart_random():
-    rng = np.random.default_rng(37)
+def _chart_random(rng):
     points = random_axes(rng, 12)
     return [Case((p,), "random point of the sphere") for p in points]
 
 
-def _chart_edge():
+def _chart_edge(rng):
     return [
         Case((np.array([0, -1.0, 0]),), "x = 0: longitude -90°"),
         Case((np.array([-1.0, 0, 0]),), "longitude 180°"),
@@ -69,8 +68,10 @@ return `(latitude, longitude)` (a tuple or an array of two numbers).
     reference=_chart_reference,
     output=array(2),
     cases={
-        "example": lambda: [Case((np.array([0, 1.0, 0]),), "the point (0, 1, 0) on the equator")],
-        "basic": lambda: [
+        "example": lambda rng: [
+            Case((np.array([0, 1.0, 0]),), "the point (0, 1, 0) on the equator")
+        ],
+        "basic": lambda rng: [
             Case((np.array([1.0, 0, 0]),), "latitude 0, longitude 0"),
             Case((unit([1, 1, np.sqrt(2)]),), "latitude 45°, longitude 45°"),
             Case((sphere_point(-30, 120),), "southern hemisphere, second quadrant"),
@@ -113,12 +114,11 @@ def chart_is_singular(p):
     ### END SOLUTION
 
 
-def _singular_random():
-    rng = np.random.default_rng(41)
+def _singular_random(rng):
     return [Case((p,), "random point of the sphere") for p in random_axes(rng, 10)]
 
 
-def _singular_edge():
+def _singular_edge(rng):
     near = np.array([1e-9, -2e-9, 1.0])
     far = sphere_point(89.9, 0)
     return [
@@ -146,8 +146,8 @@ Write `chart_is_singular(p)`: `p` is a unit vector (shape (3,)); return `True` a
     reference=lambda p: ml.chart_is_singular(p, TOLERANCE),
     output=BOOL,
     cases={
-        "example": lambda: [Case((np.array([0, 0, 1.0]),), "the north pole")],
-        "basic": lambda: [
+        "example": lambda rng: [Case((np.array([0, 0, 1.0]),), "the north pole")],
+        "basic": lambda rng: [
             Case((np.array([0, 0, -1.0]),), "the south pole"),
             Case((np.array([1.0, 0, 0]),), "a point of the equator"),
             Case((sphere_point(45, 30),), "latitude 45°"),

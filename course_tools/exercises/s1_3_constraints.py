@@ -26,8 +26,7 @@ def four_bar_pfaffian(theta, lengths):
     ### END SOLUTION
 
 
-def _four_bar_random():
-    rng = np.random.default_rng(101)
+def _four_bar_random(rng):
     return [
         Case(
             (rng.uniform(-np.pi, np.pi, size=4), rng.uniform(0.2, 3, size=4)),
@@ -37,7 +36,7 @@ def _four_bar_random():
     ]
 
 
-def _four_bar_edge():
+def _four_bar_edge(rng):
     return [
         Case((np.zeros(4), np.ones(4)), "θ = 0: the links folded along x"),
         Case((np.array([np.pi, 0, np.pi, 0]), np.array([2.0, 1, 2, 1])), "folded flat"),
@@ -84,10 +83,10 @@ Write `four_bar_pfaffian(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4
     reference=ml.four_bar_pfaffian,
     output=array(3, 4),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case((np.full(4, np.pi / 2), np.ones(4)), "a unit square, every joint at π/2")
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case(
                 (np.array([np.pi / 3, 2 * np.pi / 3, np.pi / 3, 2 * np.pi / 3]), np.ones(4)),
                 "a rhombus",
@@ -136,15 +135,14 @@ def rolling_coin_pfaffian(q, r):
 # fmt: on
 
 
-def _coin_random():
-    rng = np.random.default_rng(43)
+def _coin_random(rng):
     return [
         Case((rng.uniform(-5, 5, size=4), float(rng.uniform(0.1, 3))), "random q and r")
         for _ in range(10)
     ]
 
 
-def _coin_edge():
+def _coin_edge(rng):
     return [
         Case((np.array([0, 0, np.pi, 0]), 1.0), "heading π"),
         Case((np.array([2.0, 1, 0.3, 100.0]), 1.0), "a large rolling angle θ (A ignores it)"),
@@ -181,8 +179,10 @@ $A(q)$, shape (2, 4).
     reference=ml.rolling_coin_pfaffian,
     output=array(2, 4),
     cases={
-        "example": lambda: [Case((np.array([0, 0, np.pi / 2, 0]), 2.0), "heading along y, r = 2")],
-        "basic": lambda: [
+        "example": lambda rng: [
+            Case((np.array([0, 0, np.pi / 2, 0]), 2.0), "heading along y, r = 2")
+        ],
+        "basic": lambda rng: [
             Case((np.array([0, 0, 0.0, 0]), 1.0), "heading along x"),
             Case((np.array([1.0, -2, np.pi / 3, 5]), 0.5), "heading 60°"),
             Case((np.array([3.0, 4, -2.5, -1]), 1.5), "a negative heading"),

@@ -21,8 +21,7 @@ def planar_2r_reachable(p, L1, L2):
     ### END SOLUTION
 
 
-def _reach_random():
-    rng = np.random.default_rng(47)
+def _reach_random(rng):
     cases = []
     for _ in range(12):
         L1, L2 = (float(x) for x in rng.uniform(0.5, 2.0, size=2))
@@ -30,7 +29,7 @@ def _reach_random():
     return cases
 
 
-def _reach_edge():
+def _reach_edge(rng):
     return [
         Case((np.array([0.5, 0.0]), 1.0, 2.0), "L1 < L2: the hole has radius |L1 - L2|"),
         Case((np.array([0.0, 0.0]), 1.0, 1.0), "the base, equal links"),
@@ -65,10 +64,10 @@ Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (
     reference=lambda p, L1, L2: ml.planar_2r_reachable(p, L1, L2, TOLERANCE),
     output=BOOL,
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case((np.array([2.5, 0.0]), 2.0, 1.0), "L1 = 2, L2 = 1: inside the annulus")
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case((np.array([0.5, 0.0]), 2.0, 1.0), "in the hole r < |L1 - L2|"),
             Case((np.array([0, 3.1]), 2.0, 1.0), "beyond L1 + L2"),
             Case((np.array([-1.2, -1.5]), 1.5, 1.0), "inside, third quadrant"),

@@ -23,8 +23,7 @@ def is_rotation(R):
     ### END SOLUTION
 
 
-def _is_rotation_random():
-    rng = np.random.default_rng(53)
+def _is_rotation_random(rng):
     cases = [Case((R,), "random rotation") for R in random_rotations(rng, 6)]
     for R in random_rotations(rng, 3):
         cases.append(Case((R @ np.diag([1.0, -1, 1]),), "random reflection"))
@@ -33,8 +32,7 @@ def _is_rotation_random():
     return cases
 
 
-def _is_rotation_edge():
-    rng = np.random.default_rng(59)
+def _is_rotation_edge(rng):
     R = random_rotations(rng, 1)[0]
     return [
         Case((np.round(R, 12),), "a rotation rounded to 12 decimals: within the tolerance"),
@@ -70,8 +68,10 @@ Write `is_rotation(R)`: `R` is a 3×3 numpy array; return `True` or `False`.
     reference=lambda R: ml.is_rotation(R, TOLERANCE),
     output=BOOL,
     cases={
-        "example": lambda: [Case((np.array([[0, -1.0, 0], [1, 0, 0], [0, 0, 1]]),), "90° about z")],
-        "basic": lambda: [
+        "example": lambda rng: [
+            Case((np.array([[0, -1.0, 0], [1, 0, 0], [0, 0, 1]]),), "90° about z")
+        ],
+        "basic": lambda rng: [
             Case((np.eye(3),), "the identity"),
             Case((np.diag([1.0, 1, -1]),), "a reflection: orthogonal but det R = -1"),
             Case(

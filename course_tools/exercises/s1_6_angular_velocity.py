@@ -22,8 +22,7 @@ def skew(omega):
     ### END SOLUTION
 
 
-def _skew_random():
-    rng = np.random.default_rng(61)
+def _skew_random(rng):
     return [Case((rng.uniform(-5, 5, size=3),), "random ω") for _ in range(10)]
 
 
@@ -43,13 +42,13 @@ Write `skew(omega)`: `omega` is a numpy array of shape (3,); return $[\omega]$, 
     reference=ml.skew,
     output=array(3, 3),
     cases={
-        "example": lambda: [Case((np.array([1.0, 2, 3]),), "ω = (1, 2, 3)")],
-        "basic": lambda: [
+        "example": lambda rng: [Case((np.array([1.0, 2, 3]),), "ω = (1, 2, 3)")],
+        "basic": lambda rng: [
             Case((np.array(w, dtype=float),), f"ω = {tuple(w)}")
             for w in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [-0.5, 4, 2.5])
         ],
         "random": _skew_random,
-        "edge": lambda: [
+        "edge": lambda rng: [
             Case((np.zeros(3),), "ω = 0"),
             Case((np.array([1e-12, -1e12, 3.0]),), "tiny and huge entries"),
             Case((np.array([-1.0, -1, -1]),), "negative entries"),
@@ -87,7 +86,7 @@ def _omega_cases(rng, n, note):
     return cases
 
 
-def _omega_basic():
+def _omega_basic(rng):
     Rz = rotation(np.array([0, 0, 1.0]), np.pi / 2)
     return [
         Case((Rz, skew_matrix([1.0, 0, 0]) @ Rz), "R = Rot(z, 90°), ω_s = (1, 0, 0)"),
@@ -102,8 +101,7 @@ def _omega_basic():
     ]
 
 
-def _omega_edge():
-    rng = np.random.default_rng(71)
+def _omega_edge(rng):
     R = random_rotations(rng, 1)[0]
     return [
         Case((R, np.zeros((3, 3))), "at rest: Ṙ = 0"),
@@ -136,14 +134,14 @@ return $\omega_s$, shape (3,).
     reference=ml.spatial_angular_velocity,
     output=array(3),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (np.eye(3), np.array([[0, -2.0, 0], [2, 0, 0], [0, 0, 0]])),
                 "spinning at 2 rad/s about z, at R = I",
             )
         ],
         "basic": _omega_basic,
-        "random": lambda: _omega_cases(np.random.default_rng(67), 10, "random R and ω_s"),
+        "random": lambda rng: _omega_cases(rng, 10, "random R and ω_s"),
         "edge": _omega_edge,
     },
     edge_text="a frame at rest, R = I, fast spins, half turns",

@@ -28,14 +28,13 @@ def _rodrigues_terms(w, theta, s=1.0, c=1.0, square=True, elementwise=False):
     return np.eye(3) + s * np.sin(theta) * K + c * (1 - np.cos(theta)) * K2
 
 
-def _rodrigues_random():
-    rng = np.random.default_rng(17)
+def _rodrigues_random(rng):
     axes = random_axes(rng, 12)
     angles = rng.uniform(-2 * np.pi, 2 * np.pi, size=12)
     return [Case((w, float(t)), "random axis and angle") for w, t in zip(axes, angles)]
 
 
-def _rodrigues_edge():
+def _rodrigues_edge(rng):
     w = unit([2, -1, 2])
     return [
         Case((w, 0.0), "θ = 0: the identity"),
@@ -73,10 +72,10 @@ for every θ, including 0 and π: no special case is needed.
     reference=ml.rotation_from_axis_angle,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case((np.array([0, np.sqrt(3) / 2, 0.5]), np.pi / 6), "30 degrees, book example")
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case((np.array([1.0, 0, 0]), np.pi / 2), "90 degrees about x"),
             Case((np.array([0, 1.0, 0]), np.pi / 2), "90 degrees about y"),
             Case((np.array([0, 0, 1.0]), np.pi / 2), "90 degrees about z"),
@@ -154,14 +153,13 @@ def log_so3(R):
     ### END SOLUTION
 
 
-def _log_random():
-    rng = np.random.default_rng(73)
+def _log_random(rng):
     axes = random_axes(rng, 12)
     angles = rng.uniform(0.01, np.pi - 0.01, size=12)
     return [Case((rotation(w, float(t)),), "random rotation") for w, t in zip(axes, angles)]
 
 
-def _log_edge():
+def _log_edge(rng):
     return [
         Case((np.eye(3),), "the identity: θ = 0"),
         Case((rotation(unit([2, -1, 2]), 1e-7),), "tiny θ"),
@@ -211,13 +209,13 @@ $[-1, 1]$ (clip it), and make "$R = I$" or "$\operatorname{tr} R = -1$" hold onl
     reference=ml.exp_coords_from_rotation,
     output=array(3),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (rotation(np.array([0, np.sqrt(3) / 2, 0.5]), np.pi / 6),),
                 "30 degrees about (0, 0.866, 0.5)",
             )
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case((rotation(np.array([0, 0, 1.0]), np.pi / 2),), "90° about z"),
             Case((rotation(unit([1, 2, 2]), 1.0),), "1 rad about (1, 2, 2)/3"),
             Case((rotation(unit([-1, 1, 3]), 2.5),), "2.5 rad"),

@@ -25,14 +25,11 @@ def transform_inverse(T):
     ### END SOLUTION
 
 
-def _inverse_random():
-    return [
-        Case((T,), "random transform") for T in random_transforms(np.random.default_rng(79), 12)
-    ]
+def _inverse_random(rng):
+    return [Case((T,), "random transform") for T in random_transforms(rng, 12)]
 
 
-def _inverse_edge():
-    rng = np.random.default_rng(83)
+def _inverse_edge(rng):
     return [
         Case((np.eye(4),), "the identity"),
         Case((transform(rotation(unit([0, 1, 1]), np.pi), [10.0, -20, 30]),), "a half turn"),
@@ -57,13 +54,13 @@ Write `transform_inverse(T)`: `T` is a 4×4 numpy array in SE(3); return $T^{-1}
     reference=ml.transform_inverse,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (transform(rotation([0, 0, 1.0], np.pi / 2), [1.0, 2, 3]),),
                 "90° about z, then p = (1, 2, 3)",
             )
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case((transform(np.eye(3), [4.0, -1, 0.5]),), "a pure translation"),
             Case((transform(rotation(unit([1, 1, 1]), 2.0), [0, 0, 0]),), "a pure rotation"),
             Case(

@@ -61,8 +61,7 @@ def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.
     return transform(rotation(w, d * theta), Gm @ v)
 
 
-def _se3_exp_random():
-    rng = np.random.default_rng(23)
+def _se3_exp_random(rng):
     cases = []
     for w, t in zip(random_axes(rng, 9), rng.uniform(-2 * np.pi, 2 * np.pi, size=9)):
         cases.append(
@@ -73,7 +72,7 @@ def _se3_exp_random():
     return cases
 
 
-def _se3_exp_edge():
+def _se3_exp_edge(rng):
     S = np.concatenate([unit([1, -2, 2]), [1.0, 0.5, -1.5]])
     return [
         Case((S, 0.0), "θ = 0: the identity"),
@@ -111,13 +110,13 @@ transformation matrix as a numpy array.
     reference=ml.transform_from_screw_axis,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (np.array([0, 0, 1.0, 0, -3, 2]), np.pi / 2),
                 "screw through q = (3, 0, 0) along z, pitch 2, a quarter turn",
             )
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case((np.array([0, 0, 1.0, 0, 0, 0]), np.pi / 2), "pure rotation about z"),
             Case((np.array([0, 0, 0, 1.0, 0, 0]), 2.0), "pure translation along x"),
             Case((np.array([1.0, 0, 0, 0, 2, 0]), 1.0), "rotation about an axis off the origin"),
@@ -178,7 +177,7 @@ def change_wrench_frame(T_ab, F_a):
     ### END SOLUTION
 
 
-def _wrench_example():
+def _wrench_example(rng):
     T_hf = transform(np.eye(3), [-0.1, 0, 0])
     return [
         Case(
@@ -188,7 +187,7 @@ def _wrench_example():
     ]
 
 
-def _wrench_basic():
+def _wrench_basic(rng):
     T_af = transform(np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]]), [-0.25, 0, 0])
     Rz = rotation([0, 0, 1.0], np.pi / 2)
     return [
@@ -205,16 +204,14 @@ def _wrench_basic():
     ]
 
 
-def _wrench_random():
-    rng = np.random.default_rng(29)
+def _wrench_random(rng):
     return [
         Case((T, rng.uniform(-5, 5, size=6)), "random transform and wrench")
         for T in random_transforms(rng, 12)
     ]
 
 
-def _wrench_edge():
-    rng = np.random.default_rng(31)
+def _wrench_edge(rng):
     T = random_transforms(rng, 1)[0]
     return [
         Case((np.eye(4), np.array([1.0, -2, 3, -4, 5, -6])), "identity transform"),
@@ -313,10 +310,8 @@ def adjoint(T):
     ### END SOLUTION
 
 
-def _adjoint_random():
-    return [
-        Case((T,), "random transform") for T in random_transforms(np.random.default_rng(89), 10)
-    ]
+def _adjoint_random(rng):
+    return [Case((T,), "random transform") for T in random_transforms(rng, 10)]
 
 
 def _adjoint_variant(T, block="pR", where="lower"):
@@ -349,13 +344,13 @@ Write `adjoint(T)`: `T` is a 4×4 numpy array in SE(3); return $[\text{Ad}_T]$, 
     reference=ml.adjoint,
     output=array(6, 6),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
                 "90° about x, p = (0, 0, 3)",
             )
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case(
                 (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
                 "the car's T_sb, book example",
@@ -364,7 +359,7 @@ Write `adjoint(T)`: `T` is a 4×4 numpy array in SE(3); return $[\text{Ad}_T]$, 
             Case((transform(rotation([0, 0, 1.0], 0.7), [0, 0, 0]),), "a pure rotation"),
         ],
         "random": _adjoint_random,
-        "edge": lambda: [
+        "edge": lambda rng: [
             Case((np.eye(4),), "the identity"),
             Case((transform(rotation(unit([1, -1, 0]), np.pi), [0, -2.0, 5]),), "a half turn"),
         ],
@@ -400,15 +395,14 @@ def screw_axis(q, s_hat, h):
     ### END SOLUTION
 
 
-def _screw_random():
-    rng = np.random.default_rng(97)
+def _screw_random(rng):
     return [
         Case((rng.uniform(-3, 3, size=3), s, float(rng.uniform(-2, 2))), "random screw")
         for s in random_axes(rng, 10)
     ]
 
 
-def _screw_edge():
+def _screw_edge(rng):
     return [
         Case((np.array([1.0, 2, 3]), unit([1, 0, 1]), np.inf), "h = inf: a pure translation"),
         Case((np.array([0, 0, 0.0]), np.array([0, -1.0, 0]), np.inf), "h = inf at the origin"),
@@ -447,13 +441,13 @@ possibly `np.inf`; return $\mathcal S$, shape (6,). (`np.cross(a, b)` is $a \tim
     reference=ml.screw_axis,
     output=array(6),
     cases={
-        "example": lambda: [
+        "example": lambda rng: [
             Case(
                 (np.array([3.0, 0, 0]), np.array([0, 0, 1.0]), 2.0),
                 "q = (3, 0, 0), ŝ = z, h = 2, book example",
             )
         ],
-        "basic": lambda: [
+        "basic": lambda rng: [
             Case(
                 (np.array([0, 0, 0.0]), np.array([0, 0, 1.0]), 0.0),
                 "a revolute joint at the origin",

@@ -24,6 +24,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import functools
+import hashlib
 import inspect
 import io
 import math
@@ -104,6 +105,12 @@ PART_TEXT = MappingProxyType(
 )
 
 
+def public_seed(name: str, part: str) -> int:
+    """The seed of the cases everyone can reproduce (the visible test, the self-check): one per
+    exercise and part. Graded cases may come from a seed of their own (see ``seed=``)."""
+    return int.from_bytes(hashlib.sha256(f"{name}/{part}".encode()).digest()[:8], "big")
+
+
 @dataclass(frozen=True)
 class Exercise:
     """One autograded task, declared once; the notebooks, the checks and the bank are derived.
@@ -112,7 +119,8 @@ class Exercise:
     ones the student writes, and its source (with the ``### BEGIN/END SOLUTION`` lines nbgrader
     strips from the release) is the instructor's solution cell. ``reference`` gives the
     expected values (the library). ``cases`` maps each of :data:`PARTS` to a function
-    returning that part's cases (deterministic: random parts seed their own generator).
+    ``(rng) -> cases``: fixed parts ignore the numpy Generator ``rng``, random ones draw from
+    it and from nothing else, so that a seed decides the cases (see :func:`public_seed`).
     ``accept(case, expected, received)`` replaces the plain comparison when several answers
     are right; ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the
     instructions state to the student (filled in where they say ``{{tolerance}}``).
@@ -174,13 +182,16 @@ class Exercise:
             )
         return text
 
-    def cases_of(self, part: str) -> list[Case]:
+    def cases_of(self, part: str, seed: int | None = None) -> list[Case]:
+        """The cases of ``part``, drawn from ``seed`` (default: the public seed of the part)."""
         if part not in self.cases:
             raise ValueError(f"part must be one of {', '.join(map(repr, PARTS))}; got {part!r}")
-        return list(self.cases[part]())
+        rng = np.random.default_rng(public_seed(self.name, part) if seed is None else seed)
+        return list(self.cases[part](rng))
 
-    def check(self, student: Callable[..., Any], part: str) -> None:
-        """Run every case of ``part``; raise :class:`CheckFailed` if any is wrong.
+    def check(self, student: Callable[..., Any], part: str, seed: int | None = None) -> None:
+        """Run every case of ``part`` (drawn from ``seed``, default the public one); raise
+        :class:`CheckFailed` if any is wrong.
 
         The message details the first failing case and names the likely mistake, if a known one
         gives the received value there.
@@ -193,10 +204,10 @@ class Exercise:
             # The grader's own conversions of odd results (complex, ragged, ...) stay silent;
             # the student's warnings are recorded separately by call_quietly.
             warnings.simplefilter("ignore")
-            self._check(student, part)
+            self._check(student, part, seed)
 
-    def _check(self, student: Callable[..., Any], part: str) -> None:
-        cases = self.cases_of(part)
+    def _check(self, student: Callable[..., Any], part: str, seed: int | None) -> None:
+        cases = self.cases_of(part, seed)
         failures = []
         for index, case in enumerate(cases):
             expected = self.reference(*copy.deepcopy(case.args))
