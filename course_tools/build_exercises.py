@@ -20,7 +20,7 @@ from pathlib import Path
 import nbformat
 
 from .exercises import ASSIGNMENTS, Assignment
-from .grading.harness import PARTS, Exercise
+from .grading.harness import Exercise
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
@@ -62,15 +62,31 @@ def test_source(exercise: Exercise, part: str) -> str:
     )
 
 
+def _points(n: int) -> str:
+    return f"{n} point{'s' if n != 1 else ''}"
+
+
 def _testing_text(exercise: Exercise) -> str:
     p = exercise.points
+    hidden = [
+        f"{exercise.part_text(part)} ({_points(p[part])})"
+        for part in exercise.parts
+        if part != "example"
+    ]
+    if "example" in p:
+        opening = (
+            f"The next cell checks `{exercise.signature}` on the worked example "
+            f"({_points(p['example'])}). The cells after it hold hidden tests"
+        )
+    else:
+        opening = (
+            "This task has no visible test (its answer would give it away). The next "
+            "cells hold hidden tests"
+        )
     return (
-        f"The next cell checks `{exercise.signature}` on the worked example ({p['example']} "
-        f"point{'s' if p['example'] != 1 else ''}). The cells after it hold hidden tests, run "
-        f"when your notebook is graded: textbook cases ({p['basic']}), seeded random cases "
-        f"({p['random']}) and edge cases ({p['edge']}), {exercise.max_score} points in all. "
-        "A failing test shows the input, the expected and the received value, and names the "
-        "likely mistake when it recognises it."
+        f"{opening}, run when your notebook is graded: {', '.join(hidden)}; "
+        f"{_points(exercise.max_score)} in all. A failing test shows the input, the expected "
+        "and the received value, and names the likely mistake when it recognises it."
     )
 
 
@@ -86,7 +102,7 @@ def exercise_cells(exercise: Exercise) -> list:
         ),
         _cell("markdown", _testing_text(exercise), f"{name}-testing"),
     ]
-    for part in PARTS:
+    for part in exercise.parts:
         cells.append(
             _cell(
                 "code",

@@ -76,6 +76,6 @@ def test_instructions_name_the_function_and_leave_no_placeholder(name):
 @pytest.mark.parametrize("name", sorted(EXERCISES))
 def test_every_part_has_cases_and_points(name):
     exercise = EXERCISES[name]
-    assert tuple(exercise.points) == PARTS and all(p > 0 for p in exercise.points.values())
-    for part in PARTS:
+    assert set(exercise.parts) <= set(PARTS) and all(p > 0 for p in exercise.points.values())
+    for part in exercise.parts:
         assert exercise.cases_of(part)

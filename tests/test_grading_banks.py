@@ -12,7 +12,7 @@ import pytest
 
 from course_tools.banks import bank_modules, entries
 from course_tools.exercises import EXERCISES
-from course_tools.grading import PARTS, CheckFailed
+from course_tools.grading import CheckFailed
 
 BANKS = Path(__file__).resolve().parent / "banks"
 ENTRIES = entries(BANKS)
@@ -29,7 +29,7 @@ def grade(entry):
     func = load(entry)
     exercise = EXERCISES[entry.function]
     points, messages = {}, []
-    for part in PARTS:
+    for part in exercise.parts:
         try:
             exercise.check(func, part)
             points[part] = exercise.points[part]

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from course_tools.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.grading import PARTS, CheckFailed, check
+from course_tools.grading import CheckFailed, check
 
 RIGHT_RODRIGUES = EXERCISES["rodrigues"].reference
 check_grubler = functools.partial(check, "grubler")
@@ -29,8 +29,9 @@ def failure(check, func, part="example") -> str:
     return str(info.value)
 
 
-@pytest.mark.parametrize("name", sorted(EXERCISES))
-@pytest.mark.parametrize("part", PARTS)
+@pytest.mark.parametrize(
+    "name, part", [(name, part) for name in sorted(EXERCISES) for part in EXERCISES[name].parts]
+)
 def test_the_reference_and_the_solution_pass_every_part(name, part, capfd):
     exercise = EXERCISES[name]
     assert check(name, exercise.reference, part) is None
@@ -42,7 +43,7 @@ def test_the_reference_and_the_solution_pass_every_part(name, part, capfd):
 @pytest.mark.parametrize("name", sorted(EXERCISES))
 def test_cases_are_deterministic_and_the_reference_leaves_them_alone(name):
     exercise = EXERCISES[name]
-    for part in PARTS:
+    for part in exercise.parts:
         first, second = exercise.cases_of(part), exercise.cases_of(part)
         assert len(first) >= 1
         for a, b in zip(first, second):
@@ -50,7 +51,8 @@ def test_cases_are_deterministic_and_the_reference_leaves_them_alone(name):
                 np.testing.assert_array_equal(
                     np.asarray(x, dtype=float), np.asarray(y, dtype=float)
                 )
-    assert len(exercise.cases_of("random")) >= 10
+    if "random" in exercise.parts:
+        assert len(exercise.cases_of("random")) >= 10
 
 
 @pytest.mark.parametrize("result", [1, np.int64(1), 1.0, np.float64(1.0), np.array(1)])

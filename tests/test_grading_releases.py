@@ -117,7 +117,7 @@ def test_graded_cells_are_sound(path):
             for c in graded
             if nbgrader_meta(c)["grade_id"].rsplit("-", 1)[0] == f
         ]
-        assert parts == list(PARTS), f
+        assert parts == list(EXERCISES[f].parts), f
 
 
 def test_required_functions_have_their_signatures():

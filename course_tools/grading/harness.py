@@ -140,9 +140,13 @@ class Exercise:
     rtol: float = RTOL
 
     def __post_init__(self):
-        if tuple(self.cases) != PARTS or tuple(self.points) != PARTS:
+        if (
+            not self.points
+            or tuple(self.cases) != tuple(self.points)
+            or tuple(self.points) != tuple(p for p in PARTS if p in self.points)
+        ):
             raise ValueError(
-                f"{self.name}: cases and points must have the parts {PARTS} in "
+                f"{self.name}: cases and points must name the same parts, some of {PARTS} in "
                 f"order; got {tuple(self.cases)} and {tuple(self.points)}"
             )
         if "{{tolerance}}" in self.instructions and self.tolerance is None:
@@ -161,11 +165,17 @@ class Exercise:
         return f"{self.name}({', '.join(self.params)})"
 
     @property
+    def parts(self) -> tuple[str, ...]:
+        """The graded parts, in order: all of :data:`PARTS`, or some of them (a task whose
+        answer is one number has no visible example, which would give the answer away)."""
+        return tuple(self.points)
+
+    @property
     def max_score(self) -> int:
         return sum(self.points.values())
 
     def part_text(self, part: str) -> str:
-        return self.edge_text if part == "edge" else PART_TEXT[part]
+        return f"edge cases: {self.edge_text}" if part == "edge" else PART_TEXT[part]
 
     def solution_source(self) -> str:
         """The solution function's source, as the instructor's notebook shows it."""
@@ -185,7 +195,9 @@ class Exercise:
     def cases_of(self, part: str, seed: int | None = None) -> list[Case]:
         """The cases of ``part``, drawn from ``seed`` (default: the public seed of the part)."""
         if part not in self.cases:
-            raise ValueError(f"part must be one of {', '.join(map(repr, PARTS))}; got {part!r}")
+            raise ValueError(
+                f"part must be one of {', '.join(map(repr, self.parts))}; got {part!r}"
+            )
         rng = np.random.default_rng(public_seed(self.name, part) if seed is None else seed)
         return list(self.cases[part](rng))
 
