@@ -257,6 +257,70 @@ def plot_frames(
     return PlotResult(fig, text, {"frames": {k: _as_frame(v, k) for k, v in frames.items()}})
 
 
+def plot_planar_body(x_A: float = 1.0, y_A: float = 0.5, phi: float = 0.5) -> PlotResult:
+    """A rigid body in the plane placed by three numbers: its points A, B, C counted one by one.
+
+    A is free (2 numbers: x_A, y_A), B lies on the circle of radius |AB| about A (1 number: the
+    angle phi of AB), C is fixed by its distances to A and B (0 numbers): 3 dof. No rotation
+    matrix or transform is used: the points are placed with cos and sin of phi.
+
+    Parameters
+    ----------
+    x_A, y_A : float
+        Position of the point A.
+    phi : float
+        Direction of AB in radians, from the x-axis.
+
+    Returns
+    -------
+    PlotResult
+        ``data["points"]`` (3, 2): A, B, C; ``data["q"]``: (x_A, y_A, phi).
+    """
+    plt = _pyplot()
+    x_A, y_A, phi = (as_scalar(v, n) for v, n in ((x_A, "x_A"), (y_A, "y_A"), (phi, "phi")))
+    AB, AC, angle_C = 2.0, 1.6, np.radians(50)  # the body's own shape: |AB|, |AC|, angle BAC
+    A = np.array([x_A, y_A])
+    B = A + AB * np.array([np.cos(phi), np.sin(phi)])
+    C = A + AC * np.array([np.cos(phi + angle_C), np.sin(phi + angle_C)])
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    ax.fill(*np.array([A, B, C]).T, color="#DDDDDD", zorder=0)
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(A[0] + AB * np.cos(t), A[1] + AB * np.sin(t), ":", color=ACCENT, linewidth=1)
+    ax.plot(A[0] + AC * np.cos(t), A[1] + AC * np.sin(t), "--", color="#1199EE", linewidth=1)
+    BC = np.linalg.norm(C - B)
+    ax.plot(B[0] + BC * np.cos(t), B[1] + BC * np.sin(t), "--", color="#1199EE", linewidth=1)
+    ax.plot([A[0], A[0] + 0.8], [A[1], A[1]], color=ACCENT, linewidth=1)
+    arc = np.linspace(0, phi, 30)
+    ax.plot(A[0] + 0.6 * np.cos(arc), A[1] + 0.6 * np.sin(arc), color=ACCENT, linewidth=1)
+    ax.text(*(A + 0.75 * np.array([np.cos(phi / 2), np.sin(phi / 2)])), r"$\phi$", fontsize=12)
+    for P, name, note in (
+        (A, "A", "anywhere: 2 numbers $(x_A, y_A)$"),
+        (B, "B", "on the dotted circle about $A$: 1 number, $\\phi$"),
+        (C, "C", "where the dashed circles meet: 0 numbers"),
+    ):
+        ax.plot(*P, "o", color="black")
+        ax.annotate(
+            f"${name}$: {note}",
+            P,
+            xytext=(8, -14 if name == "A" else 8),
+            textcoords="offset points",
+            fontsize=10,
+            bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.85},
+        )
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    ax.set_title(r"a planar rigid body: $2 + 1 + 0 = 3$ dof")
+    ax.margins(0.1)
+    text = (
+        f"planar rigid body: A = {_fmt(A)} (2 numbers), B = {_fmt(B)} at angle "
+        f"phi = {_fmt(phi)} rad from A (1 number), C = {_fmt(C)} fixed by |AC| and |BC| "
+        "(0 numbers): 3 dof, q = (x_A, y_A, phi)"
+    )
+    _show(fig)
+    return PlotResult(fig, text, {"points": np.array([A, B, C]), "q": (x_A, y_A, phi)})
+
+
 def _frames_figure(frames, title=None, length=1.0, styles=None, extra_points=None):
     """A new 3-D figure with labelled triads, not shown yet: (figure, axes, frame texts)."""
     plt = _pyplot()

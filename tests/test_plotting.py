@@ -250,3 +250,18 @@ def test_texts_round_to_three_decimals_and_never_show_negative_zero():
     assert "y_b' = (0, 0, 1)" in text and "z_b' = (0, -1, 0)" in text and "-0" not in text
     text = plotting.plot_2r_workspace(1.0, 0.6, theta=[np.pi / 6, np.pi / 2]).text
     assert "elbow at (0.866, 0.5)" in text
+
+
+def test_plot_planar_body_places_three_points_by_three_numbers():
+    result = plotting.plot_planar_body(x_A=1.0, y_A=0.5, phi=np.pi / 6)
+    A, B, C = result.data["points"]
+    np.testing.assert_allclose(A, [1.0, 0.5])
+    np.testing.assert_allclose(B - A, 2.0 * np.array([np.cos(np.pi / 6), np.sin(np.pi / 6)]))
+    moved = plotting.plot_planar_body(x_A=-3.0, y_A=2.0, phi=2.0).data["points"]
+
+    def distances(P):
+        return np.linalg.norm(P[:, None] - P[None], axis=-1)
+
+    # a rigid body: its distances do not change, whatever the three numbers
+    np.testing.assert_allclose(distances(moved), distances(result.data["points"]))
+    assert "3 dof" in result.text and "$" in result.figure.axes[0].get_title()
