@@ -27,6 +27,7 @@ __all__ = ["PARTS", "CheckFailed", "check"]
 def check(name: str, student: Callable, part: str = "example") -> None:
     """Check the student's function ``student`` against the exercise ``name`` on the cases of
     ``part`` (one of :data:`PARTS`); return None or raise :class:`CheckFailed`."""
+    __tracebackhide__ = True  # IPython leaves the grader's frames out of the traceback
     from ..exercises import EXERCISES  # the declarations import this package's harness
 
     if name not in EXERCISES:

@@ -14,9 +14,12 @@ A check (see :class:`Exercise`) runs the student's function on the cases of one 
 4. compares it with the reference.
 
 A part with a failing case raises :class:`CheckFailed` (an ``AssertionError``) whose message
-shows the input, the expected and the received value of the first failing case, and names the
-likely mistake when the received value matches one of the exercise's known wrong formulas (the
-one that explains the most failing cases of the part). Nothing is printed to stderr.
+starts with a failing case: its input, the expected and the received value. It names a likely
+mistake only when one of the exercise's known wrong formulas reproduces the received value on
+more than half of the part's failing cases, and then shows a case that mistake explains; a
+mistake that does not give the received value on the case shown is never named. The grader's own
+frames are hidden from the traceback a notebook shows (``__tracebackhide__``, which IPython
+honours). Nothing is printed to stderr.
 """
 
 from __future__ import annotations
@@ -33,7 +36,8 @@ import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from numbers import Integral, Real
-from types import MappingProxyType
+from pathlib import Path
+from types import MappingProxyType, TracebackType
 from typing import Any
 
 import numpy as np
@@ -54,7 +58,51 @@ LAST_ROW_TOL = 1e-9
 
 
 class CheckFailed(AssertionError):
-    """A student's function gave a wrong result (or none) on a grading case."""
+    """A student's function gave a wrong result (or none) on a grading case.
+
+    Besides the message, it tells the tests and the benchmark what it said: ``mistake`` is the
+    description of the named likely mistake (None when none is named), ``diagnosis`` what was
+    wrong with the result itself on the case shown (None returned, a wrong shape, an exception,
+    a modified input, ...; None when the result was just a wrong value).
+    """
+
+    def __init__(self, message: str, mistake: str | None = None, diagnosis: str | None = None):
+        super().__init__(message)
+        self.mistake = mistake
+        self.diagnosis = diagnosis
+
+    def _render_traceback_(self) -> list[str]:
+        """The traceback IPython shows (it calls this hook): the notebook's own frames, none of
+        the grader's, then the message. IPython's ``__tracebackhide__`` alone would still show
+        the frame that raised."""
+        __tracebackhide__ = True
+        try:
+            from IPython import get_ipython
+
+            shell = get_ipython()
+            if shell is not None:
+                tb = _without_grader_frames(self.__traceback__)
+                return shell.InteractiveTB.structured_traceback(type(self), self, tb)
+        except Exception:  # never let the rendering hide the message
+            pass
+        return [f"{type(self).__name__}: {self}"]
+
+
+#: The folder of the course's tools: frames of code in it are the grader's.
+_TOOLS = str(Path(__file__).resolve().parent.parent)
+
+
+def _without_grader_frames(tb: TracebackType | None) -> TracebackType | None:
+    """The traceback ``tb`` without the entries of the grader's own code."""
+    kept = []
+    while tb is not None:
+        if not str(Path(tb.tb_frame.f_code.co_filename).resolve()).startswith(_TOOLS):
+            kept.append(tb)
+        tb = tb.tb_next
+    out = None
+    for entry in reversed(kept):
+        out = TracebackType(out, entry.tb_frame, entry.tb_lasti, entry.tb_lineno)
+    return out
 
 
 @dataclass(frozen=True)
@@ -79,21 +127,29 @@ class Mistake:
 class Output:
     """What a function must return.
 
-    kind: ``"count"`` (a whole number), ``"bool"``, or ``"array"`` (of ``shape``).
+    kind: ``"count"`` (a whole number), ``"number"`` (a real number), ``"bool"``, ``"choice"``
+    (one of the strings ``options``) or ``"array"`` (of ``shape``).
     group: ``"SO3"`` or ``"SE3"`` when the array must be a rotation or a rigid transform.
     """
 
     kind: str
     shape: tuple[int, ...] = ()
     group: str | None = None
+    options: tuple[str, ...] = ()
 
 
 COUNT = Output("count")
+NUMBER = Output("number")
 BOOL = Output("bool")
 
 
 def array(*shape: int, group: str | None = None) -> Output:
     return Output("array", tuple(shape), group)
+
+
+def choice(*options: str) -> Output:
+    """One of the strings ``options``, exactly."""
+    return Output("choice", options=tuple(options))
 
 
 #: The parts of every exercise, in the order of their graded cells, with their default points.
@@ -122,8 +178,11 @@ class Exercise:
     ``(rng) -> cases``: fixed parts ignore the numpy Generator ``rng``, random ones draw from
     it and from nothing else, so that a seed decides the cases (see :func:`public_seed`).
     ``accept(case, expected, received)`` replaces the plain comparison when several answers
-    are right; ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the
-    instructions state to the student (filled in where they say ``{{tolerance}}``).
+    are right (``compared`` then says, for the instructions, how results are compared);
+    ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the instructions
+    state to the student (filled in where they say ``{{tolerance}}``). Where the instructions
+    say ``{{accepted}}``, :meth:`accepted_text` states what is accepted (types, shapes, the
+    comparison's tolerance, inputs left alone, the tools needed), derived from ``output``.
     """
 
     solution: Callable[..., Any]
@@ -138,6 +197,7 @@ class Exercise:
     tolerance: float | None = None
     atol: float = ATOL
     rtol: float = RTOL
+    compared: str | None = None
 
     def __post_init__(self):
         if (
@@ -181,9 +241,52 @@ class Exercise:
         """The solution function's source, as the instructor's notebook shows it."""
         return textwrap.dedent(inspect.getsource(self.solution)).strip("\n")
 
+    def accepted_text(self) -> str:
+        """What the checks accept, as the instructions state it: the types and shape of the
+        result, how it is compared, that inputs stay unmodified, and what may be used."""
+        out = self.output
+        tol = _tolerance_text(self.atol, self.rtol)
+        if out.kind == "count":
+            what = (
+                "Return a whole number: an `int`, a numpy integer, or a float with an integral "
+                "value (`3`, `np.int64(3)` and `3.0` are all accepted; `True` is not a number "
+                "here)."
+            )
+        elif out.kind == "number":
+            what = (
+                "Return a real number: an `int`, a `float` or a numpy scalar (a 0-d array is "
+                f"also accepted). It must match the expected value to within {tol}."
+            )
+        elif out.kind == "bool":
+            what = (
+                "Return `True` or `False`: a Python `bool` or a numpy bool (`np.bool_`, what a "
+                "numpy comparison gives) are both accepted; `0`, `1` or a string are not."
+            )
+        elif out.kind == "choice":
+            listed = ", ".join(f'`"{o}"`' for o in out.options)
+            what = f"Return exactly one of the strings {listed} (spelled as shown)."
+        else:
+            shape = ", ".join(map(str, out.shape)) + ("," if len(out.shape) == 1 else "")
+            what = (
+                f"Return a numpy array of shape ({shape}); a list or tuple (nested for a "
+                "matrix) of that shape is accepted too. Each entry must match the expected one "
+                f"to within {tol}."
+            )
+        if self.compared is not None:
+            what += " " + self.compared
+        return (
+            f"**What is accepted.** {what}\n\n**What you may use.** numpy and Python's `math` "
+            "are all you need. scipy is allowed too (the checks judge only the values you "
+            "return), but nothing here needs it. Do not modify the inputs: the checks give your "
+            "function copies and fail it if it changes one in place (`x = np.array(x, "
+            "dtype=float)` makes a copy you may change)."
+        )
+
     def instructions_text(self) -> str:
-        """The instructions, with the stated tolerance filled in."""
+        """The instructions, with the stated tolerance and what is accepted filled in."""
         text = self.instructions.strip("\n")
+        if "{{accepted}}" in text:
+            text = text.replace("{{accepted}}", self.accepted_text())
         if self.tolerance is not None:
             text = text.replace("{{tolerance}}", latex_number(self.tolerance))
             text += (
@@ -205,20 +308,27 @@ class Exercise:
         """Run every case of ``part`` (drawn from ``seed``, default the public one); raise
         :class:`CheckFailed` if any is wrong.
 
-        The message details the first failing case and names the likely mistake, if a known one
-        gives the received value there.
+        The message details a failing case and names the likely mistake when a known one
+        explains most failing cases of the part (see :meth:`_name`).
         """
+        __tracebackhide__ = True  # IPython leaves the grader's frames out of the traceback
         if not callable(student):
             raise CheckFailed(
-                f"{self.name} must be a function {self.signature}; got {_short(student)}"
+                f"{self.name} must be a function {self.signature}; got {_short(student)}",
+                diagnosis="not a function",
             )
         with warnings.catch_warnings():
             # The grader's own conversions of odd results (complex, ragged, ...) stay silent;
             # the student's warnings are recorded separately by call_quietly.
             warnings.simplefilter("ignore")
-            self._check(student, part, seed)
+            failed = self._check(student, part, seed)
+        if failed is not None:
+            raise failed.with_traceback(None)
 
-    def _check(self, student: Callable[..., Any], part: str, seed: int | None) -> None:
+    def _check(
+        self, student: Callable[..., Any], part: str, seed: int | None
+    ) -> CheckFailed | None:
+        """The failure of ``part`` (not raised), or None when every case passes."""
         cases = self.cases_of(part, seed)
         failures = []
         for index, case in enumerate(cases):
@@ -228,8 +338,9 @@ class Exercise:
                 failures.append((index, case, expected, failure))
         if not failures:
             print(f"{self.name}: all {len(cases)} {part} cases passed")
-            return
-        index, case, expected, failure = failures[0]
+            return None
+        mistakes, explained = self._name(failures)
+        index, case, expected, failure = explained[0] if mistakes else failures[0]
         note = f" ({case.note})" if case.note else ""
         lines = [
             (
@@ -238,23 +349,51 @@ class Exercise:
             ),
             failure.text,
         ]
-        # Of the known mistakes that give the received value on the case shown, name the one
-        # that explains the most failing cases of the part (ties: the one listed first).
-        best, best_count = None, 0
-        for mistake in self._candidates():
-            if not self._explains(mistake, case, expected, failure.value):
-                continue
-            count = sum(1 for _, c, e, f in failures if self._explains(mistake, c, e, f.value))
-            if count > best_count:
-                best, best_count = mistake, count
-        if best is not None:
+        named = None
+        if mistakes:
+            it = "it explains" if len(mistakes) == 1 else "each explains"
             also = (
-                f" (it explains {best_count} of the {len(failures)} failing cases)"
+                f" ({it} {len(explained)} of the {len(failures)} failing cases)"
                 if len(failures) > 1
                 else ""
             )
-            lines.append(f"likely mistake{also}: {best.description}")
-        raise CheckFailed("\n".join(lines) + failure.noise) from None
+            if len(mistakes) == 1:
+                named = mistakes[0].description
+                lines.append(f"likely mistake{also}: {named}")
+            else:
+                named = "\n".join(f"- {m.description}" for m in mistakes)
+                lines.append(f"likely mistake, one of these (the cases cannot tell){also}:")
+                lines.append(named)
+        return CheckFailed(
+            "\n".join(lines) + failure.noise, mistake=named, diagnosis=failure.diagnosis
+        )
+
+    def _name(self, failures: list) -> tuple[list[Mistake], list]:
+        """The known mistakes that explain the failing cases, and the failures they explain.
+
+        A mistake is named only when it reproduces the received value on more than half of
+        the failing cases. When several explain as many (the cases cannot tell them apart, e.g.
+        a heading of 0 in a swapped sine and cosine), all of them that explain a common case
+        are named together. The message shows the first failure they all explain, so a named
+        mistake always explains the case shown.
+        """
+        scored = []
+        for mistake in self._candidates():
+            explained = [f for f in failures if self._explains(mistake, f[1], f[2], f[3].value)]
+            if 2 * len(explained) > len(failures):
+                scored.append((mistake, explained))
+        if not scored:
+            return [], []
+        top = max(len(explained) for _, explained in scored)
+        tied = [(m, e) for m, e in scored if len(e) == top]
+        first, shown = tied[0]
+        names, common = [first], [f[0] for f in shown]
+        for mistake, explained in tied[1:]:
+            together = [i for i in common if i in {f[0] for f in explained}]
+            if together:
+                names.append(mistake)
+                common = together
+        return names, [f for f in shown if f[0] in common]
 
     # -- one case -------------------------------------------------------------------------------
 
@@ -263,15 +402,14 @@ class Exercise:
         inputs = self._format_inputs(case)
         run = call_quietly(student, case.args, self.params)
         if run.error is not None:
-            return Failure(f"{inputs}\n{_describe_error(run.error)}", None, run.noise)
+            described = _describe_error(run.error)
+            return Failure(f"{inputs}\n{described}", None, run.noise, described)
         if run.modified:
-            return Failure(
-                f"{inputs}\nYour function modified its input "
-                f"{', '.join(run.modified)} in place; work on a copy "
-                "(e.g. np.array(x, dtype=float)) instead.",
-                None,
-                run.noise,
+            modified = (
+                f"Your function modified its input {', '.join(run.modified)} in place; work on "
+                "a copy (e.g. np.array(x, dtype=float)) instead."
             )
+            return Failure(f"{inputs}\n{modified}", None, run.noise, modified)
         value, trouble = self._convert(run.result)
         if trouble is None:
             trouble = self._membership(value)
@@ -281,7 +419,7 @@ class Exercise:
         lines = [inputs, f"expected: {_format(expected)}", f"received: {shown}"]
         if trouble:
             lines.append(trouble)
-        return Failure("\n".join(lines), value, run.noise)
+        return Failure("\n".join(lines), value, run.noise, trouble)
 
     def _format_inputs(self, case: Case) -> str:
         pairs = [f"  {p} = {_format(a, indent=len(p) + 5)}" for p, a in zip(self.params, case.args)]
@@ -298,7 +436,19 @@ class Exercise:
             ):
                 return bool(result), None
             return None, f"Expected True or False; received {_short(result)}."
-        if out.kind == "count":
+        if out.kind == "choice":
+            if not isinstance(result, str):
+                return (
+                    None,
+                    f"Expected one of the strings {_options(out)}; received {_short(result)}.",
+                )
+            if result not in out.options:
+                return (
+                    None,
+                    f"Expected one of the strings {_options(out)}, exactly as spelled there.",
+                )
+            return result, None
+        if out.kind in ("count", "number"):
             if isinstance(result, np.ndarray) and result.shape == ():
                 result = result[()]
             if isinstance(result, (bool, np.bool_)) or not isinstance(result, Real):
@@ -395,6 +545,7 @@ class Failure:
     text: str
     value: Any
     noise: str = ""
+    diagnosis: str | None = None
 
 
 # -- running the student's code quietly ---------------------------------------------------------
@@ -462,9 +613,16 @@ def _same_value(out: Output, a: Any, b: Any, atol: float = ATOL, rtol: float = R
         return False
     if out.kind == "bool":
         return bool(a) == bool(b) and isinstance(b, (bool, np.bool_))
+    if out.kind == "choice":
+        return isinstance(a, str) and isinstance(b, str) and a == b
     if out.kind == "count":
         try:
             return abs(float(a) - float(b)) < COUNT_TOL
+        except (TypeError, ValueError):
+            return False
+    if out.kind == "number":
+        try:
+            return bool(np.isclose(float(b), float(a), rtol=rtol, atol=atol))
         except (TypeError, ValueError):
             return False
     try:
@@ -485,6 +643,10 @@ def _describe_error(exc: BaseException) -> str:
             "with your code."
         )
     return f"Your function raised {type(exc).__name__}: {exc}"
+
+
+def _options(out: Output) -> str:
+    return ", ".join(repr(o) for o in out.options)
 
 
 def _group(group: str) -> str:
@@ -510,6 +672,8 @@ def _format(x: Any, indent: int = 10) -> str:
     """A compact, readable rendering of an input or a result."""
     if isinstance(x, (bool, np.bool_)):
         return str(bool(x))
+    if isinstance(x, str):
+        return repr(x)
     if isinstance(x, (Integral, np.integer)):
         return str(int(x))
     if isinstance(x, (float, np.floating)):
@@ -543,6 +707,12 @@ def _number(v: float) -> str:
     if abs(v) < 1e-4 or abs(v) >= 1e6:
         return f"{v:.3e}"
     return f"{v:.6g}"
+
+
+def _tolerance_text(atol: float, rtol: float) -> str:
+    """|received - expected| <= atol + rtol |expected|, as the instructions state it."""
+    a, r = latex_number(atol)[1:-1], latex_number(rtol)[1:-1]
+    return rf"${a} + {r}\,|\text{{expected}}|$ (absolute difference)"
 
 
 def latex_number(x: float) -> str:
