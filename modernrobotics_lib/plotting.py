@@ -692,6 +692,31 @@ def _four_bar_points(lengths, theta):
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
+def _four_bar_curves(branches, crank_ok):
+    """The C-space curves drawn on the (theta1, phi2) square, phi2 = theta1 + theta2 the
+    coupler's direction: a list of (points (k, 2), closed, label).
+
+    A crank that turns fully gives one curve per branch from theta1 = 0 to 2 pi, closed by
+    the glued edges; a crank that rocks gives one loop, branch 1 out and branch -1 back,
+    joined at the two limit angles.
+    """
+    coupler = {b: np.unwrap(th[:, 0] + th[:, 1]) for b, th in branches.items()}
+    crank = {b: th[:, 0] for b, th in branches.items()}
+    if crank_ok.all():  # full turns: two curves, each closed on the glued square
+        return [
+            (np.column_stack([crank[b], np.mod(coupler[b], 2 * np.pi)]), False, name)
+            for b, name in ((1, "branch 1"), (-1, "branch -1"))
+        ]
+    back = coupler[-1] + 2 * np.pi * np.round((coupler[1][-1] - coupler[-1][-1]) / (2 * np.pi))
+    loop = np.vstack(
+        [
+            np.column_stack([crank[1], coupler[1]]),
+            np.column_stack([crank[-1], back])[::-1],
+        ]
+    )
+    return [(np.vstack([loop, loop[:1]]), True, "branches 1 and -1, joined at the limits")]
+
+
 def plot_four_bar_cspace(
     lengths: Sequence[float] = (1.0, 2.0, 2.0, 2.5), n: int = 721, theta1: float = 1.0
 ) -> PlotResult:
@@ -699,8 +724,11 @@ def plot_four_bar_cspace(
 
     Joint angles theta = (theta1, ..., theta4) are relative, as in
     :func:`~modernrobotics_lib.constraints.four_bar_loop`: three loop-closure equations in four
-    unknowns. Link 4 is the fixed ground link; the configurations come from
-    :func:`~modernrobotics_lib.constraints.four_bar_configuration` (theta2, theta3 in (-pi, pi]).
+    unknowns, so one number and the branch fix a configuration. The right panel draws the
+    C-space on the square of the crank angle theta1 and the coupler's direction
+    phi2 = theta1 + theta2, unwrapped (no jumps at +-pi): a crank that turns fully gives two
+    separate curves, each closed by the glued edges theta1 = 0 and 2 pi; a crank that only
+    rocks gives a single closed loop, the two branches joined at the limit angles.
 
     Parameters
     ----------
@@ -715,9 +743,10 @@ def plot_four_bar_cspace(
     -------
     PlotResult
         ``data["branches"]``: {1: (k, 4), -1: (k, 4)} closed configurations at the k sampled
-        crank angles that can be assembled; ``data["theta"]``: the drawn configuration (4,),
-        or None if theta1 cannot be assembled; ``data["share"]``: the fraction of crank angles
-        that can be assembled.
+        crank angles that can be assembled; ``data["curves"]``: the drawn curves (points
+        (m, 2) in (theta1, phi2)); ``data["theta"]``: the drawn configuration (4,), or None if
+        theta1 cannot be assembled; ``data["share"]``: the fraction of crank angles that can be
+        assembled.
     """
     plt = _pyplot()
     if len(lengths) != 4:
@@ -728,25 +757,43 @@ def plot_four_bar_cspace(
     branches, share = _four_bar_branches(lengths, crank)
     drawn_ok = _four_bar_branches(lengths, np.array([theta1]))[0][1]
     drawn = drawn_ok[0] if len(drawn_ok) else None
+    from .constraints import four_bar_can_close
 
-    fig = plt.figure(figsize=(10, 4.6))
-    left = fig.add_subplot(1, 2, 1)
-    right = fig.add_subplot(1, 2, 2, projection="3d")
-    for th, style, color, name in zip(
-        branches.values(),
-        ("-", "--"),
-        (ACCENT, "#1199EE"),
-        ("branch 1 (solid)", "branch -1 (dashed)"),
-    ):
-        pts = _break_jumps(th[:, :3])
-        right.plot(*pts.T, color=color, linestyle=style, linewidth=2, label=name)
-    right.set_xlabel("theta1")
-    right.set_ylabel("theta2")
-    right.set_zlabel("theta3")
-    right.set_title("C-space: a curve (theta4 follows)")
-    right.legend(fontsize=8, loc="upper left")
+    curves = _four_bar_curves(branches, np.atleast_1d(four_bar_can_close(crank, lengths)))
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))
+    for (pts, _, name), style, color in zip(curves, ("-", "--"), (ACCENT, "#1199EE")):
+        right.plot(*pts.T, color=color, linestyle=style, linewidth=2.2, label=name)
+    if share == 1.0:
+        for edge in (0.0, 2 * np.pi):
+            right.axvline(edge, color="#999999", linestyle=":", linewidth=1.5)
+        right.text(
+            np.pi,
+            0.15,
+            r"edges $\theta_1 = 0$ and $2\pi$ glued: two closed curves",
+            ha="center",
+            fontsize=9,
+        )
+        right.set_ylim(0, 2 * np.pi)
+    else:
+        loop = curves[0][0]
+        for edge in (loop[:, 0].min(), loop[:, 0].max()):
+            right.axvline(edge, color="#999999", linestyle=":", linewidth=1.5)
+        right.text(
+            0.03,
+            0.95,
+            "the crank rocks between the dotted limit angles:\none closed curve",
+            transform=right.transAxes,
+            va="top",
+            fontsize=9,
+        )
+    right.set_xlim(0, 2 * np.pi)
+    right.set_xlabel(r"crank angle $\theta_1$ (rad)")
+    right.set_ylabel(r"coupler direction $\phi_2 = \theta_1 + \theta_2$ (rad)")
+    right.set_title(r"C-space: a curve ($\theta_3$, $\theta_4$ follow)")
+    right.legend(fontsize=9, loc="upper right" if share == 1.0 else "lower right")
     left.plot([-lengths[3], 0], [0, 0], color="#999999", linewidth=8, solid_capstyle="round")
-    left.text(-lengths[3] / 2, -0.3, "ground (link 4)", ha="center", fontsize=9)
+    left.text(-lengths[3] / 2, -0.35, "ground (link 4)", ha="center", fontsize=9)
     if drawn is not None:
         pts = _four_bar_points(lengths, drawn)
         left.plot(pts[:, 0], pts[:, 1], color="black", linewidth=3, marker="o")
@@ -754,16 +801,29 @@ def plot_four_bar_cspace(
             left.annotate(
                 f"joint {i + 1}", pts[i], textcoords="offset points", xytext=(5, 5), fontsize=9
             )
-        right.scatter(*drawn[:3], color="black", s=40)
+        phi2 = drawn[0] + drawn[1]
+        if share == 1.0:
+            phi2 = np.mod(phi2, 2 * np.pi)
+        else:
+            ref = curves[0][0][:, 1]
+            phi2 += 2 * np.pi * np.round((np.median(ref) - phi2) / (2 * np.pi))
+        right.plot(np.mod(drawn[0], 2 * np.pi), phi2, "o", color="black", markersize=7)
     left.set_aspect("equal")
-    left.set_xlabel("x")
-    left.set_ylabel("y")
-    left.set_title(f"the four-bar at theta1 = {_fmt(theta1, 2)} rad")
+    left.set_xlabel("$x$")
+    left.set_ylabel("$y$")
+    left.set_title(f"the four-bar at $\\theta_1 = {_fmt(theta1, 2)}$ rad")
     left.margins(0.15)
+    fig.tight_layout()
+    shape = (
+        "the crank turns fully: two separate closed curves, one per branch"
+        if share == 1.0
+        else "the crank rocks between two limit angles, where the branches join into one "
+        "closed curve"
+    )
     text = (
         f"four-bar with L = {_fmt(lengths)} (link 4 fixed): 4 joint angles, 3 loop-closure "
-        "equations, so the C-space is one-dimensional: closed curves in T^4, drawn here in "
-        "(theta1, theta2, theta3).\n"
+        "equations, so the C-space is one-dimensional, drawn in (theta1, phi2 = theta1 + "
+        f"theta2).\n{shape}.\n"
         f"{share * 100:.0f}% of crank angles theta1 in [0, 2 pi] can be assembled; each gives "
         "two configurations (branch 1 solid, branch -1 dashed)."
     )
@@ -773,7 +833,15 @@ def plot_four_bar_cspace(
         text += f"\ntheta1 = {_fmt(theta1)} cannot be assembled: no linkage drawn"
     _show(fig)
     return PlotResult(
-        fig, text, {"branches": branches, "theta": drawn, "lengths": lengths, "share": share}
+        fig,
+        text,
+        {
+            "branches": branches,
+            "curves": [c[0] for c in curves],
+            "theta": drawn,
+            "lengths": lengths,
+            "share": share,
+        },
     )
 
 

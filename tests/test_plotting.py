@@ -265,3 +265,25 @@ def test_plot_planar_body_places_three_points_by_three_numbers():
     # a rigid body: its distances do not change, whatever the three numbers
     np.testing.assert_allclose(distances(moved), distances(result.data["points"]))
     assert "3 dof" in result.text and "$" in result.figure.axes[0].get_title()
+
+
+def test_four_bar_cspace_crank_rocker_draws_two_separate_curves_closed_by_the_glued_edges():
+    result = plotting.plot_four_bar_cspace((1.0, 2.0, 2.0, 2.5), n=361)
+    curves = result.data["curves"]
+    assert len(curves) == 2 and "two separate closed curves" in result.text
+    for pts in curves:
+        np.testing.assert_allclose(pts[[0, -1], 0], [0, 2 * np.pi])  # across the square
+        np.testing.assert_allclose(pts[0, 1], pts[-1, 1], atol=1e-9)  # edges glue: closed
+        assert np.abs(np.diff(pts[:, 1])).max() < 0.1  # unwrapped: no jump inside
+    low, high = sorted(curves, key=lambda c: c[:, 1].mean())
+    assert low[:, 1].max() < high[:, 1].min()  # separate: the branches never meet
+    assert "$" in result.figure.axes[1].get_xlabel()
+
+
+def test_four_bar_cspace_long_crank_joins_the_branches_into_one_loop():
+    result = plotting.plot_four_bar_cspace((3.0, 2.0, 2.0, 2.5), n=721, theta1=2.5)
+    (loop,) = result.data["curves"]
+    np.testing.assert_allclose(loop[0], loop[-1])  # a closed curve
+    steps = np.linalg.norm(np.diff(loop, axis=0), axis=1)
+    assert steps.max() < 0.3  # drawn without jumps, the branches meeting at the limits
+    assert "one closed curve" in result.text
