@@ -22,6 +22,13 @@ def grubler(m, N, joint_freedoms):
     return max(dof, 0)
 """,
     ),
+    "absolute-value": (
+        "the absolute value of a negative count",
+        """
+def grubler(m, N, joint_freedoms):
+    return abs(m * (N - 1 - len(joint_freedoms)) + sum(joint_freedoms))
+""",
+    ),
     "freedoms-as-constraints": (
         "used as constraints",
         """
@@ -29,11 +36,42 @@ def grubler(m, N, joint_freedoms):
     return m * (N - 1) - sum(joint_freedoms)
 """,
     ),
+    "freedoms-subtracted": (
+        "the freedoms subtracted",
+        """
+def grubler(m, N, joint_freedoms):
+    return m * (N - 1 - len(joint_freedoms)) - sum(joint_freedoms)
+""",
+    ),
+    "sum-left-out": (
+        "sum f_i left out",
+        """
+def grubler(m, N, joint_freedoms):
+    return m * (N - 1 - len(joint_freedoms))
+""",
+    ),
+    "distinct-freedoms": (
+        None,
+        """
+def grubler(m, N, joint_freedoms):
+    J = len(set(int(f) for f in joint_freedoms))
+    return m * (N - 1 - J) + sum(joint_freedoms)
+""",
+    ),
     "returns-nothing": (
         "forget the `return`",
         """
 def grubler(m, N, joint_freedoms):
     dof = m * (N - 1 - len(joint_freedoms)) + sum(joint_freedoms)
+""",
+    ),
+    "list-only": (
+        None,
+        """
+def grubler(m, N, joint_freedoms):
+    if not isinstance(joint_freedoms, list):
+        raise TypeError("joint_freedoms must be a list")
+    return m * (N - 1 - len(joint_freedoms)) + sum(joint_freedoms)
 """,
     ),
 }
