@@ -25,3 +25,63 @@ c.ExecutePreprocessor.timeout = 30
 
 # What a student sees in place of the solution.
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}
+
+# Verdicts student code cannot reach (course_tools/grading/autograde.py): graded cells are
+# judged outside the kernel, in a sandboxed process, and the kernel itself runs sandboxed.
+# Both lists replace nbgrader's defaults, so every default kept is listed.
+from nbconvert.preprocessors import ClearMetadataPreprocessor  # noqa: E402
+from nbgrader.preprocessors import (  # noqa: E402
+    AssignLatePenalties,
+    CheckCellMetadata,
+    ClearOutput,
+    DeduplicateIds,
+    IgnorePattern,
+    LimitOutput,
+    OverwriteCells,
+    OverwriteKernelspec,
+    SaveAutoGrades,
+)
+
+from course_tools.grading.autograde import (  # noqa: E402
+    ApplyVerdicts,
+    JudgeSubmission,
+    RepairCells,
+    SandboxedExecute,
+)
+
+c.Autograde.sanitize_preprocessors = [
+    RepairCells,
+    ClearOutput,
+    DeduplicateIds,
+    OverwriteKernelspec,
+    OverwriteCells,
+    CheckCellMetadata,
+]
+c.Autograde.autograde_preprocessors = [
+    JudgeSubmission,
+    SandboxedExecute,
+    IgnorePattern,
+    ClearMetadataPreprocessor,
+    LimitOutput,
+    ApplyVerdicts,
+    SaveAutoGrades,
+    AssignLatePenalties,
+    CheckCellMetadata,
+]
+# Per-student graded cases: the instructor's secret, outside the repository. The environment
+# variable COURSE_GRADING_SECRET wins over this file; with neither, the public cases are used.
+c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
+
+# Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a
+# relative URL, absolute paths of this machine shortened (course_tools/feedback.py).
+c.GenerateFeedback.preprocessors = [
+    "nbgrader.preprocessors.GetGrades",
+    "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
+    "course_tools.feedback.OfflineFeedback",
+]
+
+# `nbgrader validate` runs only the visible tests: it says so and how to self-check, instead of
+# "Success! Your notebook passes all the tests." (the Validate button runs the self-check).
+from course_tools.lab_validate import install_honest_cli  # noqa: E402
+
+install_honest_cli()

@@ -1,0 +1,307 @@
+"""nbgrader's autograder, with verdicts it can trust: the preprocessors ``nbgrader_config.py``
+puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preprocessors``.
+
+- :class:`RepairCells` (sanitizing, first): puts back a graded cell the student deleted and
+  drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
+  a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
+- :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
+  kernel (:mod:`.judge`), with per-student cases when an instructor secret is set.
+- :class:`SandboxedExecute` (in place of nbgrader's ``Execute``): runs the kernel in the sandbox
+  (no network, no course directory, writes only in its own folder, ZMQ over unix sockets), skips
+  the test cells of a function the judge found hanging or ending the process, and survives a
+  dead kernel.
+- :class:`ApplyVerdicts` (autograding, just before ``SaveAutoGrades``): writes the judge's
+  verdict into each graded cell, so that nbgrader scores it (an error output scores 0), says so
+  where the kernel's test disagreed, and writes the integrity report
+  ``integrity/<assignment>/<student>.json`` (see :mod:`course_tools.integrity`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import nbformat
+from nbclient.exceptions import DeadKernelError
+from nbformat.notebooknode import NotebookNode
+from nbgrader.preprocessors import Execute, NbGraderPreprocessor
+from traitlets import List, Unicode
+
+from . import judge, sandbox
+
+#: Seconds a test cell may take in the kernel: its check runs in milliseconds, and the judge,
+#: not the kernel, decides its score.
+TEST_CELL_TIMEOUT = 10
+
+
+def _meta(cell) -> dict:
+    return cell.metadata.get("nbgrader", {}) or {}
+
+
+def _course_root(config) -> Path:
+    return Path(config.CourseDirectory.get("root", os.getcwd()))
+
+
+def _error(ename: str, text: str) -> NotebookNode:
+    return nbformat.v4.new_output("error", ename=ename, evalue=text, traceback=[text])
+
+
+def _stream(text: str) -> NotebookNode:
+    return nbformat.v4.new_output("stream", name="stdout", text=text)
+
+
+class RepairCells(NbGraderPreprocessor):
+    """Put back deleted graded cells from the source notebook; keep the last copy of a
+    duplicated graded or solution cell."""
+
+    def preprocess(self, nb, resources):
+        notes: list[str] = []
+        seen, kept = set(), []
+        for cell in reversed(nb.cells):
+            grade_id = _meta(cell).get("grade_id")
+            if grade_id and (_meta(cell).get("grade") or _meta(cell).get("solution")):
+                if grade_id in seen:
+                    notes.append(f"cell {grade_id} was there twice: the last copy was graded")
+                    continue
+                seen.add(grade_id)
+            kept.append(cell)
+        nb.cells = kept[::-1]
+        source = self._source_notebook(resources)
+        if source is not None:
+            self._restore(nb, source, seen, notes)
+        if notes:  # carried to the autograding pass, which reads the notebook afresh
+            nb.metadata.setdefault("course_tools", {})["repairs"] = notes
+        return nb, resources
+
+    def _source_notebook(self, resources):
+        info = resources.get("nbgrader", {})
+        root = _course_root(self.config)
+        directory = self.config.CourseDirectory.get("source_directory", "source")
+        path = root / directory / info.get("assignment", "") / f"{info.get('notebook', '')}.ipynb"
+        return nbformat.read(path, as_version=4) if path.is_file() else None
+
+    def _restore(self, nb, source, present: set[str], notes: list[str]) -> None:
+        previous = None  # the grade id after which the next missing cell goes
+        for cell in source.cells:
+            meta = _meta(cell)
+            grade_id = meta.get("grade_id")
+            if not grade_id or not (meta.get("grade") or meta.get("solution")):
+                continue
+            if grade_id not in present and meta.get("grade"):
+                at = next(
+                    (i + 1 for i, c in enumerate(nb.cells) if _meta(c).get("grade_id") == previous),
+                    len(nb.cells),
+                )
+                restored = nbformat.from_dict(json.loads(json.dumps(cell)))
+                restored.outputs, restored.execution_count = [], None
+                nb.cells.insert(at, restored)
+                present.add(grade_id)
+                notes.append(f"test cell {grade_id} was deleted: it was put back and graded")
+            previous = grade_id
+
+
+class JudgeSubmission(NbGraderPreprocessor):
+    """Judge the notebook outside the kernel; the verdicts go to ``resources["judge"]``."""
+
+    secret_file = Unicode(
+        "",
+        help="A file holding the instructor's secret for per-student graded cases (kept "
+        f"outside the repository); the environment variable {judge.SECRET_ENV} wins over it.",
+    ).tag(config=True)
+    forbidden_modules = List(
+        list(judge.FORBIDDEN), help="Modules graded code may not use (add 'scipy' to forbid it)."
+    ).tag(config=True)
+
+    def secret(self) -> str | None:
+        if os.environ.get(judge.SECRET_ENV):
+            return os.environ[judge.SECRET_ENV]
+        if self.secret_file and Path(self.secret_file).expanduser().is_file():
+            return Path(self.secret_file).expanduser().read_text(encoding="utf-8").strip() or None
+        return None
+
+    def preprocess(self, nb, resources):
+        info = resources.get("nbgrader", {})
+        warning = sandbox.sandbox_warning()
+        if warning:
+            self.log.warning(warning)
+        resources["judge"] = judge.judge(
+            nb,
+            info.get("student", ""),
+            info.get("assignment", ""),
+            self.secret(),
+            tuple(self.forbidden_modules),
+        )
+        return nb, resources
+
+
+#: The variables of the grader's environment a sandboxed kernel gets (not the secret).
+KERNEL_ENV = (
+    "PATH",
+    "LANG",
+    "LC_ALL",
+    "LC_CTYPE",
+    "TERM",
+    "JPY_SESSION_NAME",
+    "OPENBLAS_CORETYPE",
+    "OPENBLAS_L2_SIZE",
+    "PYDEVD_DISABLE_FILE_VALIDATION",
+)
+
+
+def _kernel_manager_class():
+    from jupyter_client.manager import AsyncKernelManager
+
+    class SandboxedKernelManager(AsyncKernelManager):
+        """A kernel in the sandbox, talking ZMQ over unix sockets in a folder of its own (a new
+        network namespace cannot reach the grader's loopback ports)."""
+
+        async def _async_pre_start_kernel(self, **kw):
+            self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
+            self.transport = "ipc"
+            self.connection_file = str(self._scratch / "kernel.json")
+            self.ip = str(self._scratch / "ipc")
+            env = kw.get("env") or dict(os.environ)
+            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {"HOME": str(self._scratch)}
+            return await super()._async_pre_start_kernel(**kw)
+
+        def format_kernel_cmd(self, extra_arguments=None):
+            # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
+            # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
+            # --die-with-parent does its job.
+            cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
+            workdir = Path(self._launch_args.get("cwd") or os.getcwd()).resolve()
+            return sandbox.kernel_command(cmd, workdir, self._scratch)
+
+        async def _async_cleanup_resources(self, restart=False):
+            await super()._async_cleanup_resources(restart=restart)
+            shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
+
+    return SandboxedKernelManager
+
+
+class SandboxedExecute(Execute):
+    """nbgrader's Execute with the kernel in the sandbox; test cells of functions the judge
+    found hanging or ending the process are not run; a dead kernel ends execution, not the
+    grading of the notebook."""
+
+    def __init__(self, *args, **kwargs):
+        if sandbox.bwrap_works():
+            kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
+        super().__init__(*args, **kwargs)
+        self.timeout_func = self._timeout
+
+    def _timeout(self, cell) -> int | None:
+        return TEST_CELL_TIMEOUT if judge.is_graded(cell) else self.timeout
+
+    def preprocess(self, nb, resources=None, km=None):
+        self._dead = None
+        self._skip = self._cells_to_skip(nb, resources or {})
+        return super().preprocess(nb, resources, km)
+
+    @staticmethod
+    def _cells_to_skip(nb, resources) -> dict[str, str]:
+        judgement = resources.get("judge")
+        if judgement is None:
+            return {}
+        dead = {
+            name: why
+            for where, kind, why in judgement.findings
+            if kind == "crash"
+            for name in [where]
+        }
+        skip = {}
+        for cell in nb.cells:
+            grade_id = _meta(cell).get("grade_id", "")
+            verdict = judgement.verdicts.get(grade_id)
+            if verdict is not None and verdict.name in dead:
+                skip[grade_id] = dead[verdict.name]
+            elif grade_id in dead:  # a cell that hangs or ends the process
+                skip[grade_id] = dead[grade_id]
+        return skip
+
+    def preprocess_cell(self, cell, resources, index):
+        grade_id = _meta(cell).get("grade_id", "")
+        if cell.cell_type == "code" and grade_id in self._skip:
+            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[grade_id]}.")]
+            return cell, resources
+        if cell.cell_type == "code" and self._dead:
+            cell.outputs = [_error("NotRun", f"Not run: {self._dead}.")]
+            return cell, resources
+        try:
+            return super().preprocess_cell(cell, resources, index)
+        except DeadKernelError:
+            self._dead = "your code ended the Python kernel in an earlier cell"
+            cell.outputs = [_error("DeadKernel", "Your code ended the Python kernel here.")]
+            return cell, resources
+
+
+class ApplyVerdicts(NbGraderPreprocessor):
+    """Each graded cell's outputs become the judge's verdict; the integrity report is written."""
+
+    def preprocess(self, nb, resources):
+        judgement = resources.get("judge")
+        if judgement is None:
+            return nb, resources
+        repairs = nb.metadata.pop("course_tools", {}).get("repairs", [])
+        for cell in nb.cells:
+            verdict = judgement.verdicts.get(_meta(cell).get("grade_id", ""))
+            if verdict is None or not judge.is_graded(cell):
+                continue
+            kernel_failed = any(o.get("output_type") == "error" for o in cell.get("outputs", []))
+            lines = (
+                [verdict.message]
+                if not verdict.passed
+                else [
+                    f"{verdict.name}: the {verdict.part} cases passed "
+                    "(judged outside your notebook)."
+                ]
+            )
+            if kernel_failed == verdict.passed:
+                lines.append(self._disagreement(verdict, kernel_failed))
+            cell.outputs = (
+                [_stream("\n".join(lines) + "\n")]
+                if verdict.passed
+                else [_error("CheckFailed", "\n".join(lines))]
+            )
+        for note in judgement.notes + repairs:
+            self.log.warning(note)
+        self._write_report(judgement, resources, repairs)
+        return nb, resources
+
+    @staticmethod
+    def _disagreement(verdict, kernel_failed: bool) -> str:
+        if kernel_failed:
+            return (
+                "(In your notebook this test failed; the judge, which runs your functions in "
+                "a fresh process on the graded cases, passed them: its verdict counts.)"
+            )
+        return (
+            "(In your notebook this test passed; the judge, which runs your functions in a "
+            "fresh process, without the course's libraries, on the graded cases, did not: "
+            "its verdict counts.)"
+        )
+
+    def _write_report(self, judgement, resources, repairs: list[str]) -> None:
+        info = resources.get("nbgrader", {})
+        report = {
+            "student": info.get("student"),
+            "assignment": info.get("assignment"),
+            "notebook": info.get("notebook"),
+            "sandboxed": sandbox.bwrap_works(),
+            "findings": [{"where": w, "kind": k, "what": t} for w, k, t in judgement.findings],
+            "repairs": repairs,
+            "verdicts": {
+                g: {"passed": v.passed, "message": v.message} for g, v in judgement.verdicts.items()
+            },
+        }
+        path = (
+            _course_root(self.config)
+            / "integrity"
+            / str(info.get("assignment"))
+            / f"{info.get('student')}.json"
+        )
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(report, indent=1, ensure_ascii=False), encoding="utf-8")
