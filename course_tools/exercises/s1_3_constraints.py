@@ -1,14 +1,114 @@
-"""1.3 Configuration and velocity constraints: the four-bar's and the rolling coin's Pfaffian
-constraints."""
+"""1.3 Configuration and velocity constraints: the four-bar's loop closure and its Pfaffian
+constraint, testing a velocity against a Pfaffian constraint, the rolling coin, and the dimension
+a set of constraints leaves."""
 
 from __future__ import annotations
 
 import numpy as np
 
 import modernrobotics_lib as ml
+from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import Case, Exercise, Mistake, array
-from . import Assignment
+from ..grading.harness import BOOL, COUNT, Case, Exercise, Mistake, array
+from . import SETUP_WITH_TOLERANCE, Assignment
+
+# -- the four-bar's loop closure ----------------------------------------------------------------
+
+
+def four_bar_loop(theta, lengths):
+    """The loop-closure constraints g(theta) of the planar four-bar; zero when it closes."""
+    ### BEGIN SOLUTION
+    phi = np.cumsum(theta)
+    L = np.asarray(lengths, dtype=float)
+    return np.array([L @ np.cos(phi), L @ np.sin(phi), phi[3] - 2 * np.pi])
+    ### END SOLUTION
+
+
+def _loop_variant(theta, lengths, *, cumulative=True, swap=False, turn=2 * np.pi):
+    theta, L = np.asarray(theta, dtype=float), np.asarray(lengths, dtype=float)
+    phi = np.cumsum(theta) if cumulative else theta
+    c, sn = (np.sin(phi), np.cos(phi)) if swap else (np.cos(phi), np.sin(phi))
+    return np.array([L @ c, L @ sn, phi[3] - turn])
+
+
+def _loop_random(rng):
+    return [
+        Case(
+            (rng.uniform(-np.pi, np.pi, size=4), rng.uniform(0.2, 3, size=4)),
+            "random angles and lengths",
+        )
+        for _ in range(10)
+    ]
+
+
+FOUR_BAR_LOOP = Exercise(
+    solution=four_bar_loop,
+    instructions=r"""
+## Exercise: the four-bar's loop closure
+
+Place joint 1 of a planar four-bar linkage at the origin, with the ground link (link 4) along
+the x-axis. Link $i$ has length $L_i$ and $\theta_i$ is the angle of joint $i$, link $i$
+relative to link $i - 1$ (link 0 is link 4), so link $i$ points at the absolute angle
+$\phi_i = \theta_1 + \dots + \theta_i$. Going once around the loop brings you back to joint 1,
+pointing the way you started:
+
+$$g(\theta) = \begin{bmatrix} \sum_{i=1}^{4} L_i\cos\phi_i \\ \sum_{i=1}^{4} L_i\sin\phi_i \\
+\phi_4 - 2\pi \end{bmatrix} = 0 .$$
+
+Three holonomic constraints on four angles leave a one-dimensional C-space.
+
+Write `four_bar_loop(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4)$ in radians and
+`lengths` $= (L_1, \dots, L_4)$ are numpy arrays of shape (4,); return $g(\theta)$, shape (3,),
+for any $\theta$, closed or not (`np.cumsum` gives the $\phi_i$). A unit square with every
+joint at $\pi/2$ closes: $g = 0$.
+
+{{accepted}}
+""",
+    reference=ml.four_bar_loop,
+    output=array(3),
+    cases={
+        "example": lambda rng: [
+            Case((np.full(4, np.pi / 2), np.ones(4)), "a unit square, every joint at π/2")
+        ],
+        "basic": lambda rng: [
+            Case(
+                (np.array([np.pi / 3, 2 * np.pi / 3, np.pi / 3, 2 * np.pi / 3]), np.ones(4)),
+                "a rhombus: closed",
+            ),
+            Case(
+                (np.array([1.2, 0.9, 2.0, 0.4]), np.array([0.5, 1, 1, 1.2])),
+                "an open chain: g is not 0",
+            ),
+            Case((np.array([0.5, 1.0, 1.5, 2.0]), np.array([1.0, 2, 1.5, 2.5])), "unequal links"),
+        ],
+        "random": _loop_random,
+        "edge": lambda rng: [
+            Case((np.zeros(4), np.ones(4)), "θ = 0: the links stretched along x"),
+            Case((np.array([7.0, -8.0, 13.0, 0.1]), np.ones(4)), "angles beyond 2π"),
+            Case((np.array([np.pi, 0, np.pi, 0]), np.array([2.0, 1, 2, 1])), "folded flat"),
+        ],
+    },
+    edge_text="θ = 0, angles beyond 2π, a linkage folded flat",
+    mistakes=[
+        Mistake(
+            "θ_i used as the absolute angle of link i: link i points at φ_i = θ_1 + ... + θ_i "
+            "(np.cumsum(theta))",
+            lambda t, L: _loop_variant(t, L, cumulative=False),
+        ),
+        Mistake(
+            "cos and sin swapped: the x row sums L_i cos φ_i, the y row L_i sin φ_i",
+            lambda t, L: _loop_variant(t, L, swap=True),
+        ),
+        Mistake(
+            "the third row without the full turn: it is φ_4 - 2π",
+            lambda t, L: _loop_variant(t, L, turn=0.0),
+        ),
+        Mistake(
+            "the third row as φ_4 - π: going around the loop once turns by 2π",
+            lambda t, L: _loop_variant(t, L, turn=np.pi),
+        ),
+    ],
+)
 
 # -- the four-bar's Pfaffian constraint ---------------------------------------------------------
 
@@ -79,6 +179,9 @@ $$A_{1j} = -\sum_{i=j}^{4} L_i\sin\phi_i, \qquad A_{2j} = \sum_{i=j}^{4} L_i\cos
 Write `four_bar_pfaffian(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4)$ and
 `lengths` $= (L_1, \dots, L_4)$ are numpy arrays of shape (4,); return $A(\theta)$, shape
 (3, 4). ($A$ is defined for every $\theta$, closed or not; `np.cumsum` gives the $\phi_i$.)
+You may differentiate your `four_bar_loop` numerically instead: the tolerance below allows it.
+
+{{accepted}}
 """,
     reference=ml.four_bar_pfaffian,
     output=array(3, 4),
@@ -117,6 +220,150 @@ Write `four_bar_pfaffian(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4
         Mistake(
             "the sign of the first row: ∂(L cos φ)/∂θ = -L sin φ",
             lambda t, L: _four_bar_variant(t, L, sign=1.0),
+        ),
+        Mistake(
+            "the third row as zeros: ∂(φ_4 - 2π)/∂θ_j = 1 for every j",
+            lambda t, L: np.vstack([_four_bar_variant(t, L)[:2], np.zeros(4)]),
+        ),
+    ],
+)
+
+# -- does a velocity satisfy a Pfaffian constraint? ---------------------------------------------
+
+
+def satisfies_pfaffian(A, theta_dot):
+    """Whether the velocity theta_dot satisfies the Pfaffian constraint A theta_dot = 0."""
+    ### BEGIN SOLUTION
+    residual = np.asarray(A, dtype=float) @ np.asarray(theta_dot, dtype=float)
+    return bool(np.max(np.abs(residual), initial=0.0) <= TOLERANCE)
+    ### END SOLUTION
+
+
+def _null_velocity(A, rng):
+    """A velocity in the null space of A (A θ̇ = 0 up to rounding), of size about 1."""
+    _, _, vt = np.linalg.svd(A)
+    basis = vt[np.linalg.matrix_rank(A) :]
+    return rng.normal(size=len(basis)) @ basis
+
+
+def _pfaffian_random(rng):
+    cases = []
+    for i in range(12):
+        k = int(rng.integers(1, 4))
+        n = int(rng.integers(k + 1, 6))
+        A = rng.uniform(-2, 2, size=(k, n))
+        v = _null_velocity(A, rng) if i % 2 == 0 else rng.uniform(-1, 1, size=n)
+        cases.append(
+            Case(
+                (A, v),
+                "random A, " + ("a velocity it allows" if i % 2 == 0 else "a random velocity"),
+            )
+        )
+    return cases
+
+
+def _pfaffian_basic(rng):
+    A_coin = ml.rolling_coin_pfaffian([0.0, 0.0, 0.0, 0.0], 0.5)
+    theta = ml.four_bar_configuration(1.0, [1.0, 3.0, 2.0, 3.0])
+    A_bar = ml.four_bar_pfaffian(theta, [1.0, 3.0, 2.0, 3.0])
+    v_bar = _null_velocity(A_bar, np.random.default_rng(13))
+    return [
+        Case((A_coin, np.array([0, 0.5, 0, 1.0])), "the coin slides sideways: not allowed"),
+        Case((A_coin, np.array([0, 0, 2.0, 0])), "the coin turns on the spot: allowed"),
+        Case((A_bar, v_bar), "a closed four-bar moving along its C-space"),
+        Case((A_bar, v_bar + np.array([0, 0, 0, 1e-3])), "the same, one joint off by 1e-3"),
+    ]
+
+
+def _pfaffian_edge(rng):
+    row = np.array([[1.0, 0.0]])
+    return [
+        Case((row, np.array([1e-6, 5.0])), "the residual exactly at the tolerance: satisfied"),
+        Case((row, np.array([9e-7, 5.0])), "the residual 9e-7: inside the tolerance"),
+        Case((row, np.array([1.1e-6, 5.0])), "the residual 1.1e-6: outside the tolerance"),
+        Case((row, np.array([-2e-6, 5.0])), "a negative residual -2e-6: not satisfied"),
+        Case((row, np.array([-5e-7, 5.0])), "a negative residual -5e-7: satisfied"),
+        Case(
+            (np.array([[1.0, 0, 0], [0, 1.0, 0]]), np.array([8e-7, -8e-7, 3.0])),
+            "two residuals of 8e-7: each inside the tolerance (their norm is not)",
+        ),
+        Case(
+            (np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]), np.array([6e-7, 6e-7, 6e-7])),
+            "three residuals of 6e-7: each inside",
+        ),
+        Case((np.array([[2.0, -1.0, 3.0]]), np.zeros(3)), "θ̇ = 0 always satisfies it"),
+        Case((np.array([[1e3, 2e3]]), np.array([2.0, -1.0])), "large entries, residual exactly 0"),
+        Case((np.array([[3e-3, 0.0]]), np.array([1e-2, 0.0])), "small entries, residual 3e-5"),
+    ]
+
+
+SATISFIES_PFAFFIAN = Exercise(
+    solution=satisfies_pfaffian,
+    instructions=r"""
+## Exercise: does a velocity satisfy a Pfaffian constraint?
+
+A Pfaffian constraint $A(\theta)\dot\theta = 0$ says which velocities are allowed at a
+configuration: $A$ has one row per constraint ($k$ rows) and one column per coordinate ($n$
+columns). Computed numbers are rounded, so test the residual $A\dot\theta$ with a tolerance:
+the velocity is allowed when **every entry** of the residual is at most {{tolerance}} in
+absolute value,
+
+$$\max_i \left|(A\dot\theta)_i\right| \le \varepsilon, \qquad \varepsilon = \text{TOLERANCE}$$
+
+(the boundary counts as satisfied; compare the largest entry, not the norm of the residual).
+
+Write `satisfies_pfaffian(A, theta_dot)`: `A` is a numpy array of shape (k, n), `theta_dot` one
+of shape (n,); return whether $\dot\theta$ satisfies the constraint.
+
+{{accepted}}
+""",
+    reference=lambda A, theta_dot: ml.satisfies_pfaffian(A, theta_dot, TOLERANCE),
+    output=BOOL,
+    cases={
+        "example": lambda rng: [
+            Case(
+                (ml.rolling_coin_pfaffian([0.0, 0.0, 0.0, 0.0], 0.5), np.array([0.5, 0, 0, 1.0])),
+                "a coin of radius 0.5 rolling forward at heading 0",
+            )
+        ],
+        "basic": _pfaffian_basic,
+        "random": _pfaffian_random,
+        "edge": _pfaffian_edge,
+    },
+    edge_text="residuals at, just inside and just outside the tolerance, negative residuals, "
+    "several small residuals whose norm exceeds it, θ̇ = 0, large entries",
+    tolerance=TOLERANCE,
+    mistakes=[
+        Mistake(
+            "a strict inequality: a residual equal to the tolerance is satisfied (<=)",
+            lambda A, v: bool(np.abs(A @ v).max() < TOLERANCE),
+        ),
+        Mistake(
+            "the norm of the residual compared: the test is on its largest entry, "
+            "max_i |(A θ̇)_i| <= TOLERANCE",
+            lambda A, v: bool(np.linalg.norm(A @ v) <= TOLERANCE),
+        ),
+        Mistake(
+            "the sum of the |residual| entries compared: the test is on the largest entry",
+            lambda A, v: bool(np.abs(A @ v).sum() <= TOLERANCE),
+        ),
+        Mistake(
+            "no absolute value: a negative residual is as wrong as a positive one, "
+            "compare |(A θ̇)_i|",
+            lambda A, v: bool((A @ v).max() <= TOLERANCE),
+        ),
+        Mistake(
+            "an exact test A θ̇ == 0: rounded residuals are never exactly 0, use the tolerance",
+            lambda A, v: bool(np.all(A @ v == 0)),
+        ),
+        Mistake(
+            "a stricter tolerance than stated (np.allclose's default atol is 1e-8): use "
+            "TOLERANCE = 1e-6",
+            lambda A, v: bool(np.abs(A @ v).max() <= 1e-8),
+        ),
+        Mistake(
+            "a looser tolerance than stated (np.isclose's rtol is 1e-5): use TOLERANCE = 1e-6",
+            lambda A, v: bool(np.abs(A @ v).max() <= 1e-5),
         ),
     ],
 )
@@ -175,6 +422,8 @@ nonholonomic): the coin can reach every configuration.
 
 Write `rolling_coin_pfaffian(q, r)`: `q` is a numpy array of shape (4,), `r > 0` a float; return
 $A(q)$, shape (2, 4).
+
+{{accepted}}
 """,
     reference=ml.rolling_coin_pfaffian,
     output=array(2, 4),
@@ -208,6 +457,83 @@ $A(q)$, shape (2, 4).
     ],
 )
 
+# -- the dimension a set of constraints leaves ------------------------------------------------
+
+
+def cspace_dimension(n, constraints):
+    """The dimension of the C-space of n coordinates under the given constraints."""
+    ### BEGIN SOLUTION
+    return n - sum(1 for c in constraints if c == "holonomic")
+    ### END SOLUTION
+
+
+def _dimension_random(rng):
+    cases = []
+    for _ in range(10):
+        n = int(rng.integers(1, 13))
+        k = int(rng.integers(0, n + 1))
+        kinds = list(rng.choice(["holonomic", "nonholonomic"], size=k))
+        cases.append(Case((n, [str(c) for c in kinds]), "random constraints"))
+    return cases
+
+
+CSPACE_DIMENSION = Exercise(
+    solution=cspace_dimension,
+    instructions=r"""
+## Exercise: the dimension of a constrained C-space
+
+$k$ independent **holonomic** constraints $g(\theta) = 0$ on $n$ coordinates leave a C-space of
+dimension $n - k$: a surface in $\mathbb{R}^n$ (the four-bar: $n = 4$, $k = 3$, a curve). A
+**nonholonomic** constraint restricts only the velocities (a Pfaffian constraint that is not
+the derivative of any $g$): it does not reduce the dimension. The rolling coin has two of them
+and reaches every configuration of its 4-dimensional C-space.
+
+Write `cspace_dimension(n, constraints)`: `n` is the number of coordinates (a whole number
+$\ge 1$); `constraints` is a list (or tuple) of strings, each `"holonomic"` or
+`"nonholonomic"`, the constraints independent and at most $n$ of them holonomic; return the
+dimension of the C-space, e.g. `cspace_dimension(4, ["holonomic"] * 3)` is 1. (Mind that the
+string `"holonomic"` is part of `"nonholonomic"`.)
+
+{{accepted}}
+""",
+    reference=lambda n, constraints: n - list(constraints).count("holonomic"),
+    output=COUNT,
+    cases={
+        "example": lambda rng: [Case((4, ["holonomic"] * 3), "the four-bar linkage")],
+        "basic": lambda rng: [
+            Case((4, ["nonholonomic"] * 2), "the rolling coin"),
+            Case((3, ["holonomic"]), "a point on a sphere in space"),
+            Case((6, []), "a 6R arm with no constraint"),
+            Case((5, ["holonomic", "nonholonomic"]), "one of each"),
+        ],
+        "random": _dimension_random,
+        "edge": lambda rng: [
+            Case((3, ["holonomic"] * 3), "as many holonomic constraints as coordinates: 0"),
+            Case((2, ("nonholonomic", "holonomic")), "the constraints as a tuple"),
+            Case((1, []), "one coordinate, no constraint"),
+            Case((7, ["nonholonomic"] * 5), "only nonholonomic constraints"),
+            Case((2, ["nonholonomic"] * 3), "more constraints than coordinates, none holonomic"),
+        ],
+    },
+    edge_text="dimension 0, a tuple of constraints, no constraints, only nonholonomic ones",
+    mistakes=[
+        Mistake(
+            "the nonholonomic constraints subtracted too (a substring test such as "
+            "'holonomic' in c also matches 'nonholonomic'): only holonomic constraints reduce "
+            "the dimension",
+            lambda n, c: n - len(c),
+        ),
+        Mistake(
+            "the nonholonomic constraints subtracted instead of the holonomic ones",
+            lambda n, c: n - list(c).count("nonholonomic"),
+        ),
+        Mistake(
+            "the number of constraints returned: the dimension is n minus the holonomic ones",
+            lambda n, c: list(c).count("holonomic"),
+        ),
+    ],
+)
+
 ASSIGNMENT = Assignment(
     name="1.3-constraints",
     notebook="constraints",
@@ -218,5 +544,12 @@ Holonomic constraints $g(\theta) = 0$ restrict the configuration and reduce the 
 C-space; differentiating them gives velocity constraints $A(\theta)\dot\theta = 0$ in Pfaffian
 form. Some Pfaffian constraints are not the derivative of any $g$: they are nonholonomic.
 """,
-    exercises=(FOUR_BAR_PFAFFIAN, ROLLING_COIN_PFAFFIAN),
+    exercises=(
+        FOUR_BAR_LOOP,
+        FOUR_BAR_PFAFFIAN,
+        SATISFIES_PFAFFIAN,
+        ROLLING_COIN_PFAFFIAN,
+        CSPACE_DIMENSION,
+    ),
+    setup=SETUP_WITH_TOLERANCE,
 )

@@ -23,6 +23,38 @@ def rolling_coin_pfaffian(q, r):
     return np.array([[1, 0, 0, -r * np.cos(phi)], [0, 1, 0, -r * np.sin(phi)]]).T
 """,
     ),
+    "cos-sin-swapped": (
+        "cos φ and sin φ swapped",
+        """
+def rolling_coin_pfaffian(q, r):
+    phi = q[2]
+    return np.array([[1, 0, 0, -r * np.sin(phi)], [0, 1, 0, -r * np.cos(phi)]])
+""",
+    ),
+    "radius-left-out": (
+        "the radius r left out",
+        """
+def rolling_coin_pfaffian(q, r):
+    phi = q[2]
+    return np.array([[1, 0, 0, -np.cos(phi)], [0, 1, 0, -np.sin(phi)]])
+""",
+    ),
+    "degrees": (
+        None,
+        """
+def rolling_coin_pfaffian(q, r):
+    phi = np.radians(q[2])
+    return np.array([[1, 0, 0, -r * np.cos(phi)], [0, 1, 0, -r * np.sin(phi)]])
+""",
+    ),
+    "phi-column": (
+        None,
+        """
+def rolling_coin_pfaffian(q, r):
+    phi = q[2]
+    return np.array([[1, 0, -r * np.cos(phi), 0], [0, 1, -r * np.sin(phi), 0]])
+""",
+    ),
 }
 
 CORRECT = {
@@ -32,5 +64,12 @@ import math
 def rolling_coin_pfaffian(q, r):
     phi = float(q[2])
     return [[1, 0, 0, -r * math.cos(phi)], [0, 1, 0, -r * math.sin(phi)]]
+""",
+    "zeros-filled": """
+def rolling_coin_pfaffian(q, r):
+    A = np.zeros((2, 4))
+    A[0, 0] = A[1, 1] = 1
+    A[:, 3] = -r * np.array([np.cos(q[2]), np.sin(q[2])])
+    return A
 """,
 }
