@@ -74,10 +74,18 @@ c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
 
 # Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a
 # relative URL, absolute paths of this machine shortened (course_tools/feedback.py).
+from course_tools import feedback as offline_feedback  # noqa: E402
+
 c.GenerateFeedback.preprocessors = [
     "nbgrader.preprocessors.GetGrades",
     "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
     "course_tools.feedback.OfflineFeedback",
+]
+# nbgrader's feedback page with the local MathJax (template in course_tools/templates/).
+c.HTMLExporter.template_name = offline_feedback.TEMPLATE
+c.HTMLExporter.extra_template_basedirs = [
+    offline_feedback.NBGRADER_TEMPLATES,
+    str(offline_feedback.TEMPLATES),
 ]
 
 # `nbgrader validate` runs only the visible tests: it says so and how to self-check, instead of

@@ -1,0 +1,167 @@
+"""An honest Validate: the button runs the self-check; ``nbgrader validate`` says what ran.
+
+nbgrader's Validate runs only the tests a student's copy contains, the visible ones, and then
+says "Success! Your notebook passes all the tests." although the hidden tests may still fail.
+
+- The JupyterLab button. This Jupyter server extension serves the two URLs the button calls
+  (``/nbgrader_version`` and ``/assignments/validate``, in place of nbgrader's
+  ``validate_assignment`` extension, which the course's Jupyter configurations switch off).
+  Validate first makes nbgrader's own static checks (a test cell edited or changed in type),
+  then grades the saved notebook with the self-check, hidden tests included, as the grader will
+  (:func:`course_tools.selfcheck.selfcheck`). The button's dialog then lists each test cell that
+  lost points, with its points and the failure message; its "Success!" appears only at full
+  marks on the hidden tests too.
+- The command line. :func:`install_honest_cli`, called from ``nbgrader_config.py``, makes
+  ``nbgrader validate`` say that the visible tests passed and how to self-check, instead of
+  claiming that all tests did.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import html
+import json
+from pathlib import Path
+
+import nbformat
+
+SELF_CHECK_HINT = (
+    "Only the visible tests (the worked examples) ran; the hidden tests that grade the "
+    "notebook did not. Grade your saved notebook with the hidden tests too:\n"
+    "    make check NB={path}\n"
+    "or: python -m course_tools.selfcheck {path}\n"
+    "(the Validate button in JupyterLab runs that self-check).\n"
+)
+
+
+def _is_grade(cell) -> bool:
+    return bool(cell.metadata.get("nbgrader", {}).get("grade"))
+
+
+def validate(notebook: Path, course_root: Path) -> dict:
+    """What the Validate button shows for ``notebook``, in the reply format nbgrader's uses.
+
+    ``{"success": True, "value": {}}`` shows "Success!"; ``value`` with ``changed``,
+    ``type_changed`` or ``failed`` lists those cells; ``success: False`` shows ``value`` as an
+    error.
+    """
+    from nbgrader.validator import Validator
+
+    from .scratch import GradingError
+    from .selfcheck import selfcheck
+
+    nb = nbformat.read(notebook, as_version=4)
+    if not any(_is_grade(c) for c in nb.cells):
+        return {
+            "success": False,
+            "value": f"{notebook.name} has no tests: Validate checks the exercise notebooks "
+            "(under exercises/ in your workspace).",
+        }
+    # nbgrader's own checks that need no run: a test cell edited, a cell's type changed.
+    static = Validator()
+    type_changed = static._get_type_changed_cells(nb)
+    if type_changed:
+        return {
+            "success": True,
+            "value": {
+                "type_changed": [
+                    {
+                        "source": c.source.strip(),
+                        "old_type": c.cell_type,
+                        "new_type": c.metadata.nbgrader.cell_type,
+                    }
+                    for c in type_changed
+                ]
+            },
+        }
+    changed = static._get_changed_cells(nb)
+    if changed:
+        return {
+            "success": True,
+            "value": {"changed": [{"source": c.source.strip()} for c in changed]},
+        }
+    try:
+        result = selfcheck(notebook, course_root=course_root)
+    except GradingError as exc:
+        return {"success": False, "value": f"The self-check could not grade {notebook.name}: {exc}"}
+    if result.score == result.max_score:
+        return {"success": True, "value": {}}
+    sources = {c.metadata.nbgrader.grade_id: c.source.strip() for c in nb.cells if _is_grade(c)}
+    failed = []
+    for cell in result.cells:
+        if cell.score < cell.max_score:
+            source = (
+                f"{sources.get(cell.grade_id, cell.grade_id)}\n"
+                f"-> {cell.grade_id}: {cell.score:g} / {cell.max_score:g} points "
+                f"(self-check with the hidden tests: {result.score:g} / {result.max_score:g} "
+                "points for the notebook)"
+            )
+            message = cell.message or "no message"
+            failed.append({"source": source, "error": html.escape(message), "raw_error": message})
+    return {"success": True, "value": {"failed": failed}}
+
+
+def install_honest_cli() -> None:
+    """Make ``nbgrader validate`` say that only the visible tests ran, and how to self-check."""
+    from nbgrader.validator import Validator
+
+    if getattr(Validator, "_course_tools_honest", False):
+        return
+    validate_and_print = Validator.validate_and_print
+    print_num_failed = Validator._print_num_failed
+
+    def remembering(self, filename):
+        self._course_tools_filename = filename
+        return validate_and_print(self, filename)
+
+    def honest(self, num_failed):
+        if num_failed:
+            return print_num_failed(self, num_failed)
+        path = getattr(self, "_course_tools_filename", "YOUR_NOTEBOOK.ipynb")
+        self.stream.write("The visible tests pass. " + SELF_CHECK_HINT.format(path=path))
+
+    Validator.validate_and_print = remembering
+    Validator._print_num_failed = honest
+    Validator._course_tools_honest = True
+
+
+# -- the Jupyter server extension ---------------------------------------------------------------
+
+
+def _jupyter_server_extension_points():
+    return [{"module": "course_tools.lab_validate"}]
+
+
+def _load_jupyter_server_extension(server_app):
+    from jupyter_server.base.handlers import JupyterHandler
+    from jupyter_server.utils import url_path_join
+    from nbgrader.server_extensions.validate_assignment.handlers import NbGraderVersionHandler
+    from tornado import web
+
+    from .scratch import find_course_root
+
+    root_dir = Path(server_app.root_dir).resolve()
+    # The server runs in the course directory (course_tools.workspace starts it there).
+    course_root = find_course_root(Path.cwd())
+
+    class ValidateHandler(JupyterHandler):
+        @web.authenticated
+        async def post(self):
+            path = self.get_argument("path", None) or (self.get_json_body() or {}).get("path")
+            if not path:
+                raise web.HTTPError(400, "no path given")
+            target = (root_dir / path).resolve()
+            if not target.is_relative_to(root_dir) or not target.is_file():
+                raise web.HTTPError(403, "not a notebook of this server")
+            reply = await asyncio.to_thread(validate, target, course_root)
+            self.finish(json.dumps(reply))
+
+    base = server_app.web_app.settings["base_url"]
+    server_app.web_app.add_handlers(
+        ".*$",
+        [
+            (url_path_join(base, "assignments/validate"), ValidateHandler),
+            (url_path_join(base, "nbgrader_version"), NbGraderVersionHandler),
+        ],
+    )
+    server_app.log.info("course_tools.lab_validate: Validate runs the self-check")
