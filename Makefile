@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab test bench bench-grading check course exercises format clean
+.PHONY: lab instructor test bench bench-grading check course exercises format clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -15,11 +15,15 @@ $(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $@
 
-# Jupyter refuses to run as root unless told to (containers, CI machines).
-ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
-
+# Students: copy the course and the exercises into my-work/ (once; later runs add only what is
+# new and say so), then open JupyterLab on my-work/ with the student's tools.
 lab: $(STAMP)
-	$(BIN)/jupyter lab --notebook-dir=. $(ROOT_FLAG) course/index.ipynb
+	$(BIN)/python -m course_tools.workspace lab
+
+# Instructors: JupyterLab on the course directory, with formgrader and Create Assignment; the
+# venv's bin on PATH (nbgrader runs alembic by name) and gradebook.db created before it starts.
+instructor: $(STAMP)
+	$(BIN)/python -m course_tools.workspace instructor
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
@@ -30,10 +34,13 @@ bench: $(STAMP)
 bench-grading: $(STAMP)
 	$(BIN)/python benchmarks/bench_grading.py
 
-# Self-check for self-study: grade your copy of an exercise against the hidden tests.
+# Self-check for self-study: grade your copy of an exercise against the hidden tests. Fewer
+# points is an ordinary answer, not a failure of make (python -m course_tools.selfcheck exits 1
+# for it); a notebook that cannot be graded fails (exit 2).
 check: $(STAMP)
 	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
-	$(BIN)/python -m course_tools.selfcheck $(NB)
+	@$(BIN)/python -m course_tools.selfcheck "$(NB)"; status=$$?; \
+	  if [ $$status -ne 1 ]; then exit $$status; fi
 
 # Authors: rebuild course/*.ipynb from their text sources course/*.md.
 course: $(STAMP)

@@ -67,6 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         prog="python -m course_tools.selfcheck",
         description="Grade one exercise notebook against the hidden tests, with nbgrader's own "
         "autograder in a scratch course directory.",
+        epilog="Exit status: 0 full marks, 1 fewer points, 2 the notebook cannot be graded.",
     )
     parser.add_argument("notebook", type=Path, help="your copy of an exercise notebook")
     parser.add_argument(
@@ -83,10 +84,17 @@ def main(argv: list[str] | None = None) -> int:
     try:
         result = selfcheck(args.notebook, args.assignment, args.course)
     except GradingError as exc:
-        print(f"selfcheck: {exc}", file=sys.stderr)
+        print(f"selfcheck: cannot grade this notebook: {exc}", file=sys.stderr)
         return 2
     print(result.report())
-    return 0 if result.score == result.max_score else 1
+    if result.score == result.max_score:
+        print("Full marks: the visible and the hidden tests pass.")
+        return 0
+    print(
+        "Not full marks yet: each test cell above that lost points says what went wrong. "
+        "Fix it, save, and check again."
+    )
+    return 1
 
 
 if __name__ == "__main__":
