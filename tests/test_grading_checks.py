@@ -181,7 +181,8 @@ def test_either_sign_at_pi_is_accepted_by_the_log():
 
     def other_sign(R):
         w = ref(R)
-        return -w if np.isclose(np.linalg.norm(w), np.pi) else w
+        # only at θ = π itself: the edge cases also visit θ = π - 1e-5
+        return -w if abs(np.linalg.norm(w) - np.pi) < 1e-12 else w
 
     check("log_so3", other_sign, "edge")
 

@@ -62,6 +62,65 @@ def rodrigues(omega_hat, theta):
     return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
 """,
     ),
+    "shortcut-below-1e-6": (
+        "shortcut R = I",
+        """
+def rodrigues(omega_hat, theta):
+    if abs(theta) < 1e-6:
+        return np.eye(3)"""
+        + _SKEW
+        + """
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+""",
+    ),
+    "first-order-for-small": (
+        "first-order formula",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
+    if abs(theta) < 0.1:
+        return np.eye(3) + theta * K
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+""",
+    ),
+    "K-not-squared": (
+        "[ω̂] instead of [ω̂]^2",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K
+""",
+    ),
+    "identity-left-out": (
+        "the identity I left out",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
+    return np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+""",
+    ),
+    "one-minus-cos-sign": (
+        "sign of the (1 - cos θ) term",
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
+    return np.eye(3) + np.sin(theta) * K - (1 - np.cos(theta)) * K @ K
+""",
+    ),
+    "angle-taken-modulo-pi": (
+        None,
+        """
+def rodrigues(omega_hat, theta):"""
+        + _SKEW
+        + """
+    theta = theta % np.pi
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+""",
+    ),
 }
 
 CORRECT = {
@@ -96,5 +155,12 @@ from scipy.spatial.transform import Rotation
 
 def rodrigues(omega_hat, theta):
     return Rotation.from_rotvec(np.asarray(omega_hat) * theta).as_matrix()
+""",
+    "outer-product-form": """
+def rodrigues(omega_hat, theta):
+    # R = cos θ I + sin θ [ω̂] + (1 - cos θ) ω̂ ω̂^T
+    w = np.asarray(omega_hat, dtype=float)
+    K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    return np.cos(theta) * np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * np.outer(w, w)
 """,
 }
