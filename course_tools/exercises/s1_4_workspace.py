@@ -1,4 +1,5 @@
-"""1.4 Task space and workspace: the planar 2R arm's workspace."""
+"""1.4 Task space and workspace: the planar 2R arm's forward kinematics, its workspace annulus,
+whether it reaches a point, and both inverse-kinematics solutions."""
 
 from __future__ import annotations
 
@@ -7,8 +8,170 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import BOOL, Case, Exercise, Mistake
+from ..grading.harness import BOOL, Case, Exercise, Mistake, array
 from . import SETUP_WITH_TOLERANCE, Assignment
+
+# -- forward kinematics -------------------------------------------------------------------------
+
+
+def planar_2r_fk(theta, L1, L2):
+    """The tip (x, y) of the planar 2R arm at the joint angles theta = (theta1, theta2)."""
+    ### BEGIN SOLUTION
+    t1, t2 = theta
+    return np.array(
+        [L1 * np.cos(t1) + L2 * np.cos(t1 + t2), L1 * np.sin(t1) + L2 * np.sin(t1 + t2)]
+    )
+    ### END SOLUTION
+
+
+def _fk(theta, L1, L2, *, absolute=False, swap=False, lengths_swapped=False):
+    t1, t2 = (float(t) for t in theta)
+    t12 = t2 if absolute else t1 + t2
+    if lengths_swapped:
+        L1, L2 = L2, L1
+    c, s = (np.sin, np.cos) if swap else (np.cos, np.sin)
+    return np.array([L1 * c(t1) + L2 * c(t12), L1 * s(t1) + L2 * s(t12)])
+
+
+def _fk_random(rng):
+    return [
+        Case(
+            (rng.uniform(-np.pi, np.pi, size=2), *(float(x) for x in rng.uniform(0.3, 2, 2))),
+            "random angles and links",
+        )
+        for _ in range(10)
+    ]
+
+
+PLANAR_2R_FK = Exercise(
+    solution=planar_2r_fk,
+    instructions=r"""
+## Exercise: where is the tip of a 2R arm?
+
+A planar 2R arm has its base (joint 1) at the origin, link 1 of length $L_1$ at the angle
+$\theta_1$ from the x-axis, and link 2 of length $L_2$ at the angle $\theta_2$ **relative to
+link 1** (so at $\theta_1 + \theta_2$ from the x-axis; counterclockwise is positive). Its tip is
+
+$$p = \begin{bmatrix} L_1\cos\theta_1 + L_2\cos(\theta_1 + \theta_2) \\
+L_1\sin\theta_1 + L_2\sin(\theta_1 + \theta_2) \end{bmatrix}.$$
+
+Its C-space is the torus $T^2$ of $(\theta_1, \theta_2)$; its task space is the plane of $p$.
+
+Write `planar_2r_fk(theta, L1, L2)`: `theta` $= (\theta_1, \theta_2)$ in radians (a numpy array
+of shape (2,)), `L1` and `L2` positive floats; return $p = (x, y)$.
+
+{{accepted}}
+""",
+    reference=ml.planar_2r_fk,
+    output=array(2),
+    cases={
+        "example": lambda rng: [
+            Case((np.array([0.0, np.pi / 2]), 2.0, 1.0), "θ = (0, π/2), L1 = 2, L2 = 1")
+        ],
+        "basic": lambda rng: [
+            Case((np.array([0.0, 0.0]), 2.0, 1.0), "stretched along x"),
+            Case((np.array([np.pi / 2, -np.pi / 2]), 2.0, 1.0), "up, then back parallel to x"),
+            Case((np.array([np.pi / 4, np.pi / 3]), 1.0, 1.5), "L1 < L2"),
+            Case((np.array([2.5, -1.0]), 1.2, 0.8), "second quadrant"),
+        ],
+        "random": _fk_random,
+        "edge": lambda rng: [
+            Case((np.array([0.3, np.pi]), 2.0, 1.0), "folded: θ2 = π"),
+            Case((np.array([-7.0, 13.0]), 1.0, 2.0), "angles beyond 2π"),
+            Case((np.array([1.0, 0.0]), 1e-3, 1e3), "very unequal links"),
+            Case(((0.5, -0.25), 1.0, 1.0), "θ as a tuple"),
+        ],
+    },
+    edge_text="a folded arm, angles beyond 2π, very unequal links, θ as a tuple",
+    mistakes=[
+        Mistake(
+            "θ2 used as the absolute angle of link 2: it is relative to link 1, so link 2 points "
+            "at θ1 + θ2",
+            lambda t, L1, L2: _fk(t, L1, L2, absolute=True),
+        ),
+        Mistake(
+            "cos and sin swapped: x uses the cosines, y the sines",
+            lambda t, L1, L2: _fk(t, L1, L2, swap=True),
+        ),
+        Mistake(
+            "L1 and L2 swapped: L1 is the link at the base",
+            lambda t, L1, L2: _fk(t, L1, L2, lengths_swapped=True),
+        ),
+        Mistake(
+            "θ converted from degrees: θ is already in radians",
+            lambda t, L1, L2: _fk(np.deg2rad(t), L1, L2),
+        ),
+    ],
+)
+
+# -- the workspace ------------------------------------------------------------------------------
+
+
+def planar_2r_workspace(L1, L2):
+    """The inner and outer radii (r_min, r_max) of the planar 2R arm's workspace."""
+    ### BEGIN SOLUTION
+    return abs(L1 - L2), L1 + L2
+    ### END SOLUTION
+
+
+PLANAR_2R_WORKSPACE = Exercise(
+    solution=planar_2r_workspace,
+    instructions=r"""
+## Exercise: the workspace of a 2R arm
+
+The workspace is the set of points the tip can reach. Without joint limits the 2R arm's tip
+reaches every point between the arm folded back ($\theta_2 = \pi$) and stretched out
+($\theta_2 = 0$): an annulus $r_{\min} \le \|p\| \le r_{\max}$ (a disc when $L_1 = L_2$).
+Work out the two radii from the law of cosines, $\|p\|^2 = L_1^2 + L_2^2 + 2L_1L_2\cos\theta_2$.
+
+Write `planar_2r_workspace(L1, L2)`: `L1` and `L2` are positive floats, in either order of
+size; return $(r_{\min}, r_{\max})$, in this order.
+
+{{accepted}}
+""",
+    reference=lambda L1, L2: np.array(ml.planar_2r_workspace(L1, L2)),
+    output=array(2),
+    cases={
+        "example": lambda rng: [Case((2.0, 1.0), "L1 = 2, L2 = 1")],
+        "basic": lambda rng: [
+            Case((1.5, 0.5), "L1 = 1.5, L2 = 0.5"),
+            Case((0.4, 0.9), "L1 < L2"),
+            Case((3.0, 2.5), "long links"),
+        ],
+        "random": lambda rng: [
+            Case(tuple(float(x) for x in rng.uniform(0.1, 3, 2)), "random links") for _ in range(10)
+        ],
+        "edge": lambda rng: [
+            Case((1.0, 1.0), "equal links: a disc, r_min = 0"),
+            Case((0.5, 2.0), "L2 four times L1"),
+            Case((1e-3, 1.0), "a tiny first link"),
+            Case((2, 3), "whole-number lengths"),
+        ],
+    },
+    edge_text="equal links (a disc), L1 < L2, a tiny link, whole-number lengths",
+    mistakes=[
+        Mistake(
+            "the abs forgotten: r_min = |L1 - L2|, which is not L1 - L2 when L1 < L2",
+            lambda L1, L2: np.array([L1 - L2, L1 + L2]),
+        ),
+        Mistake(
+            "no hole: r_min = |L1 - L2| (the arm folded back), not 0",
+            lambda L1, L2: np.array([0.0, L1 + L2]),
+        ),
+        Mistake(
+            "the radii in the wrong order: return (r_min, r_max)",
+            lambda L1, L2: np.array([L1 + L2, abs(L1 - L2)]),
+        ),
+        Mistake(
+            "r_min = min(L1, L2): the arm folded back reaches |L1 - L2|",
+            lambda L1, L2: np.array([min(L1, L2), L1 + L2]),
+        ),
+        Mistake(
+            "squared radii: the law of cosines gives ||p||^2, take the square root",
+            lambda L1, L2: np.array([(L1 - L2) ** 2, (L1 + L2) ** 2]),
+        ),
+    ],
+)
 
 # -- is a point in the 2R arm's workspace? ------------------------------------------------------
 
@@ -37,12 +200,17 @@ def _reach_edge(rng):
         Case((np.array([0.0, -1.0]), 2.0, 1.0), "on the inner circle"),
         Case((np.array([0.0, 0.0]), 1.0, 2.0), "the base, unequal links"),
         Case((np.array([1.6, 1.2]), 1.5, 0.5), "on the outer circle, off the axes"),
+        Case((np.array([3.0 + 9e-7, 0.0]), 2.0, 1.0), "9e-7 beyond the outer circle: reached"),
+        Case((np.array([3.0 + 1.1e-6, 0.0]), 2.0, 1.0), "1.1e-6 beyond the outer circle: not"),
+        Case((np.array([0.0, 1.0 - 9e-7]), 2.0, 1.0), "9e-7 inside the inner circle: reached"),
+        Case((np.array([-(1.0 - 1.1e-6), 0.0]), 1.0, 2.0), "1.1e-6 inside the inner circle"),
+        Case((np.array([1e-7, 0.0]), 0.5, 0.5), "equal links, next to the base"),
     ]
 
 
-def _reach(p, lo, hi, strict=False):
+def _reach(p, lo, hi, strict=False, slack=TOLERANCE):
     r = float(np.hypot(p[0], p[1]))
-    return bool(lo < r < hi) if strict else bool(lo - TOLERANCE <= r <= hi + TOLERANCE)
+    return bool(lo < r < hi) if strict else bool(lo - slack <= r <= hi + slack)
 
 
 PLANAR_2R_REACHABLE = Exercise(
@@ -56,10 +224,13 @@ points whose distance from the base lies between the arm folded and the arm stre
 $$|L_1 - L_2| \le \|p\| \le L_1 + L_2 .$$
 
 The boundary circles are reachable. Allow a slack $\varepsilon$ of {{tolerance}} on both, for
-rounding: $|L_1 - L_2| - \varepsilon \le \|p\| \le L_1 + L_2 + \varepsilon$.
+rounding: $|L_1 - L_2| - \varepsilon \le \|p\| \le L_1 + L_2 + \varepsilon$ (a point exactly
+$\varepsilon$ outside still counts as reached). You may call your `planar_2r_workspace`.
 
 Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (2,)), `L1` and
-`L2` positive floats; return `True` or `False`.
+`L2` positive floats; return whether the arm reaches `p`.
+
+{{accepted}}
 """,
     reference=lambda p, L1, L2: ml.planar_2r_reachable(p, L1, L2, TOLERANCE),
     output=BOOL,
@@ -76,7 +247,8 @@ Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (
         "random": _reach_random,
         "edge": _reach_edge,
     },
-    edge_text="L1 < L2, the base, points on the boundary circles",
+    edge_text="L1 < L2, the base, points on the boundary circles and just inside and outside "
+    "the slack",
     tolerance=TOLERANCE,
     mistakes=[
         Mistake(
@@ -93,9 +265,159 @@ Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (
             lambda p, L1, L2: _reach(p, abs(L1 - L2), L1 + L2, True),
         ),
         Mistake(
+            "no slack: allow TOLERANCE = 1e-6 beyond both circles for rounding",
+            lambda p, L1, L2: _reach(p, abs(L1 - L2), L1 + L2, slack=0.0),
+        ),
+        Mistake(
+            "a looser slack than stated: allow exactly TOLERANCE = 1e-6 beyond the circles",
+            lambda p, L1, L2: _reach(p, abs(L1 - L2), L1 + L2, slack=1e-5),
+        ),
+        Mistake(
+            "the slack only on the outer circle: allow it on the inner circle too",
+            lambda p, L1, L2: bool(abs(L1 - L2) <= np.hypot(p[0], p[1]) <= L1 + L2 + TOLERANCE),
+        ),
+        Mistake(
             "the squared distance compared with the radii: compare sqrt(x^2 + y^2), or "
             "x^2 + y^2 with the squared radii",
             lambda p, L1, L2: _reach(np.array([p[0] ** 2 + p[1] ** 2, 0.0]), abs(L1 - L2), L1 + L2),
+        ),
+    ],
+)
+
+# -- inverse kinematics: both elbows ------------------------------------------------------------
+
+
+def planar_2r_ik(p, L1, L2):
+    """Both joint-angle solutions (theta1, theta2) of the planar 2R arm reaching p, as rows:
+    theta2 >= 0 first, theta2 <= 0 second."""
+    ### BEGIN SOLUTION
+    x, y = p
+    c2 = np.clip((x * x + y * y - L1**2 - L2**2) / (2 * L1 * L2), -1.0, 1.0)
+    rows = []
+    for t2 in (np.arccos(c2), -np.arccos(c2)):
+        t1 = np.arctan2(y, x) - np.arctan2(L2 * np.sin(t2), L1 + L2 * np.cos(t2))
+        rows.append([t1, t2])
+    return np.array(rows)
+    ### END SOLUTION
+
+
+def _ik_reference(p, L1, L2):
+    theta_pos, theta_neg = ml.planar_2r_ik(p, L1, L2, TOLERANCE)
+    return np.array([theta_pos, theta_neg])
+
+
+def _angles_equal(a, b):
+    """Equal entry by entry up to whole turns: the same configuration of the torus."""
+    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
+    return bool(np.all(np.abs(d) <= 1e-7))
+
+
+def _ik(p, L1, L2, *, order=1, sign=-1.0, atan=False, law=False):
+    x, y = (float(c) for c in p)
+    num = (x * x + y * y - L1**2 - L2**2) if not law else (x * x + y * y + L1**2 - L2**2)
+    c2 = np.clip(num / (2 * L1 * L2), -1.0, 1.0)
+    rows = []
+    for t2 in (np.arccos(c2), -np.arccos(c2))[::order]:
+        to_p = np.arctan(y / x) if atan else np.arctan2(y, x)
+        rows.append([to_p + sign * np.arctan2(L2 * np.sin(t2), L1 + L2 * np.cos(t2)), t2])
+    return np.array(rows)
+
+
+def _ik_random(rng):
+    cases = []
+    for _ in range(10):
+        L1, L2 = (float(x) for x in rng.uniform(0.5, 2.0, size=2))
+        r = rng.uniform(abs(L1 - L2) + 0.05, L1 + L2 - 0.05)
+        a = rng.uniform(-np.pi, np.pi)
+        cases.append(Case((r * np.array([np.cos(a), np.sin(a)]), L1, L2), "random reachable"))
+    return cases
+
+
+def _ik_edge(rng):
+    a = 2.2
+    return [
+        Case(
+            ((3.0 + 5e-7) * np.array([np.cos(a), np.sin(a)]), 2.0, 1.0),
+            "5e-7 beyond the outer circle (within the tolerance): clip cos θ2 to 1",
+        ),
+        Case(
+            (ml.planar_2r_fk([-3.0, 0.0], 0.7, 0.3), 0.7, 0.3),
+            "stretched out: rounding puts cos θ2 just above 1",
+        ),
+        Case(
+            (np.array([0.0, -1.0 + 5e-7]), 2.0, 1.0),
+            "5e-7 inside the inner circle: clip cos θ2 to -1",
+        ),
+        Case((np.array([-1.5, 0.0]), 1.0, 1.0), "on the negative x-axis"),
+        Case((np.array([-0.5, -1.2]), 0.6, 1.4), "third quadrant, L1 < L2"),
+        Case((np.array([1e-3, 1.5]), 1.0, 1.0), "x close to 0"),
+    ]
+
+
+PLANAR_2R_IK = Exercise(
+    solution=planar_2r_ik,
+    instructions=r"""
+## Exercise: both inverse-kinematics solutions of a 2R arm
+
+Inside its workspace the 2R arm reaches each point $p = (x, y)$ with two configurations, one
+with the elbow bent each way; on the boundary circles the two coincide. From the law of
+cosines, and then the angle of $p$ minus the angle at which $p$ is seen from link 1:
+
+$$\cos\theta_2 = \frac{x^2 + y^2 - L_1^2 - L_2^2}{2L_1L_2}, \qquad
+\theta_2 = \pm\arccos(\cos\theta_2), \qquad
+\theta_1 = \operatorname{atan2}(y, x) - \operatorname{atan2}(L_2\sin\theta_2,\ L_1 + L_2\cos\theta_2).$$
+
+`p` comes within {{tolerance}} of the workspace (it may lie up to that far outside a boundary
+circle, or have $\cos\theta_2$ a rounding beyond $\pm 1$): clip $\cos\theta_2$ into $[-1, 1]$
+before `np.arccos`. $p \ne 0$.
+
+Write `planar_2r_ik(p, L1, L2)`: `p` is a numpy array of shape (2,), `L1` and `L2` positive
+floats; return the two solutions as the rows of a 2×2 array: first $(\theta_1, \theta_2)$ with
+$\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row with your
+`planar_2r_fk`.
+
+{{accepted}}
+""",
+    reference=_ik_reference,
+    output=array(2, 2),
+    equivalent=_angles_equal,
+    compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration and are "
+    "accepted.",
+    cases={
+        "example": lambda rng: [
+            Case((np.array([2.0, 1.0]), 2.0, 1.0), "p = (2, 1), L1 = 2, L2 = 1")
+        ],
+        "basic": lambda rng: [
+            Case((np.array([1.0, 1.0]), 1.0, 1.0), "p = (1, 1), equal links"),
+            Case((np.array([-0.5, 1.5]), 1.2, 0.9), "second quadrant"),
+            Case((np.array([0.3, -1.1]), 0.8, 0.7), "below the x-axis"),
+        ],
+        "random": _ik_random,
+        "edge": _ik_edge,
+    },
+    edge_text="points on and within the tolerance of the boundary circles (clip), the negative "
+    "x-axis, the third quadrant with L1 < L2, x close to 0",
+    tolerance=TOLERANCE,
+    mistakes=[
+        Mistake(
+            "the rows in the wrong order: first the solution with θ2 >= 0, then θ2 <= 0",
+            lambda p, L1, L2: _ik(p, L1, L2, order=-1),
+        ),
+        Mistake(
+            "the sign in θ1: θ1 = atan2(y, x) - atan2(L2 sin θ2, L1 + L2 cos θ2), minus",
+            lambda p, L1, L2: _ik(p, L1, L2, sign=1.0),
+        ),
+        Mistake(
+            "np.arctan(y / x) for the angle of p: it loses the quadrant, use np.arctan2(y, x)",
+            lambda p, L1, L2: _ik(p, L1, L2, atan=True),
+        ),
+        Mistake(
+            "the law of cosines with a wrong sign: cos θ2 = (x^2 + y^2 - L1^2 - L2^2) / (2 L1 L2)",
+            lambda p, L1, L2: _ik(p, L1, L2, law=True),
+        ),
+        Mistake(
+            "the same θ1 for both solutions: each elbow has its own θ1",
+            lambda p, L1, L2: (lambda a: np.array([a[0], [a[0][0], a[1][1]]]))(_ik(p, L1, L2)),
         ),
     ],
 )
@@ -108,8 +430,8 @@ ASSIGNMENT = Assignment(
 
 The workspace is the set of configurations the end-effector can reach; it is distinct from the
 C-space (two joint angles for a 2R arm) and from the task space. For a planar 2R arm it is an
-annulus.
+annulus. The tasks build on one another: a later one may call your functions from earlier ones.
 """,
-    exercises=(PLANAR_2R_REACHABLE,),
+    exercises=(PLANAR_2R_FK, PLANAR_2R_WORKSPACE, PLANAR_2R_REACHABLE, PLANAR_2R_IK),
     setup=SETUP_WITH_TOLERANCE,
 )

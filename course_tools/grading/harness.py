@@ -179,6 +179,8 @@ class Exercise:
     it and from nothing else, so that a seed decides the cases (see :func:`public_seed`).
     ``accept(case, expected, received)`` replaces the plain comparison when several answers
     are right (``compared`` then says, for the instructions, how results are compared);
+    ``equivalent(a, b)``, for arrays, is an equivalence (angles equal up to 2π) that replaces
+    the plain comparison both in grading and in recognising a known mistake;
     ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the instructions
     state to the student (filled in where they say ``{{tolerance}}``). Where the instructions
     say ``{{accepted}}``, :meth:`accepted_text` states what is accepted (types, shapes, the
@@ -198,6 +200,7 @@ class Exercise:
     atol: float = ATOL
     rtol: float = RTOL
     compared: str | None = None
+    equivalent: Callable[[np.ndarray, np.ndarray], bool] | None = None
 
     def __post_init__(self):
         if (
@@ -505,6 +508,8 @@ class Exercise:
     def _right(self, case: Case, expected: Any, value: Any) -> bool:
         if self.accept is not None:
             return bool(self.accept(case, expected, value))
+        if self.equivalent is not None:
+            return self._equivalent(expected, value)
         return _same_value(self.output, expected, value, self.atol, self.rtol)
 
     def _candidates(self) -> list[Mistake]:
@@ -536,8 +541,21 @@ class Exercise:
             wrong = mistake.formula(expected)
         else:
             wrong = quiet_value(mistake.formula, case.args)
-        same = functools.partial(_same_value, self.output, atol=self.atol, rtol=self.rtol)
-        return wrong is not None and same(wrong, value) and not same(wrong, expected)
+        if wrong is None:
+            return False
+        if self.equivalent is not None:
+            same = self._equivalent
+        else:
+            same = functools.partial(_same_value, self.output, atol=self.atol, rtol=self.rtol)
+        return same(wrong, value) and not same(wrong, expected)
+
+    def _equivalent(self, a: Any, b: Any) -> bool:
+        try:
+            x = np.asarray(a, dtype=np.float64)
+            y = np.asarray(b, dtype=np.float64)
+        except (TypeError, ValueError):
+            return False
+        return x.shape == y.shape and bool(self.equivalent(x, y))
 
 
 @dataclass
