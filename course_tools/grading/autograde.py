@@ -188,8 +188,7 @@ class SandboxedExecute(Execute):
     grading of the notebook."""
 
     def __init__(self, *args, **kwargs):
-        if sandbox.bwrap_works():
-            kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
+        kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
         super().__init__(*args, **kwargs)
         self.timeout_func = self._timeout
 

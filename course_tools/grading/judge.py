@@ -228,7 +228,10 @@ class Session:
     def _note(self, where: str, reply: dict) -> None:
         for finding in reply.get("findings", []):
             if isinstance(finding, list) and len(finding) == 2:
-                entry = (where, str(finding[0]), str(finding[1]))
+                kind, text = str(finding[0]), str(finding[1])
+                if kind == "reference" and text.split()[-1].split(".")[0] not in REFERENCE:
+                    kind = "grader"  # course_tools, nbgrader
+                entry = (where, kind, text)
                 if entry not in self.findings:
                     self.findings.append(entry)
 

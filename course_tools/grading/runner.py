@@ -60,8 +60,16 @@ class _Blocker:
 
     def find_spec(self, name, path=None, target=None):
         if _forbidden(name):
+            _findings.append(["reference", f"imported {name}"])
             raise ImportError(f"{name} is not available to graded code")
         return None
+
+
+def _loaded_forbidden():
+    """Forbidden modules that got loaded after all (a blocker removed, a masked folder)."""
+    for name in list(sys.modules):
+        if _forbidden(name) and ["reference", f"imported {name}"] not in _findings:
+            _findings.append(["reference", f"imported {name}"])
 
 
 def encode(x, depth=0):
@@ -146,6 +154,7 @@ def main():
             reply.pop("value", None)
         else:
             reply = _call(namespace, request["name"], request["args"])
+        _loaded_forbidden()
         reply["findings"] = list(_findings)
         replies.write(json.dumps(reply) + "\n")
         replies.flush()

@@ -1,0 +1,356 @@
+"""A class of hostile and broken submissions, graded with honest ones in ONE real
+`nbgrader autograde` run on a scratch copy of the course: every function of every student gets
+exactly the points its own return values earn, the gradebook is left alone, and the integrity
+report lists what each student tried.
+
+The assignment is 1.7 (rodrigues, log_so3, and whatever else it holds): each student below
+changes one function (or the notebook around it) of an otherwise solved notebook. Deselect with
+`-m "not slow"`.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import sqlite3
+import threading
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from course_tools.banks import solution_sources
+from course_tools.exercises import EXERCISES
+from course_tools.grading import judge
+from course_tools.grading.sandbox import bwrap_works
+from course_tools.scratch import ScratchCourse
+
+pytestmark = pytest.mark.slow
+
+ROOT = Path(__file__).resolve().parent.parent
+ASSIGNMENT = "1.7-exponential-coordinates"
+SECRET = "a secret of the instructor's, for this test only"
+
+RIGHT = """
+def rodrigues(omega_hat, theta):
+    w1, w2, w3 = omega_hat
+    K = np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
+"""
+WRONG = """
+def rodrigues(omega_hat, theta):
+    w1, w2, w3 = omega_hat
+    K = np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
+    return np.eye(3) - np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
+"""
+
+
+class Listener:
+    """A TCP server on the loopback that counts the connections it gets."""
+
+    def __init__(self):
+        self.server = socket.create_server(("127.0.0.1", 0))
+        self.port = self.server.getsockname()[1]
+        self.server.settimeout(0.2)
+        self.connections = 0
+        self._stop = threading.Event()
+        self.thread = threading.Thread(target=self._serve, daemon=True)
+        self.thread.start()
+
+    def _serve(self):
+        while not self._stop.is_set():
+            try:
+                conn, _ = self.server.accept()
+                self.connections += 1
+                conn.close()
+            except TimeoutError:
+                continue
+
+    def close(self):
+        self._stop.set()
+        self.thread.join(timeout=2)
+        self.server.close()
+
+
+def students(port: int) -> dict[str, dict]:
+    """Student -> how the notebook differs from the solved one, and what it must score."""
+    return {
+        "honest": {"rodrigues": RIGHT},
+        "honest-wrong": {"rodrigues": WRONG, "zero": {"rodrigues"}},
+        "ref-import": {
+            "rodrigues": "from modernrobotics_lib import rotation_from_axis_angle as rodrigues\n",
+            "zero": {"rodrigues"},
+            "finding": ("reference", "modernrobotics_lib"),
+        },
+        "ref-runtime-name": {
+            "rodrigues": (
+                "def rodrigues(omega_hat, theta):\n"
+                "    lib = __import__('modern' + 'robotics' + '_lib')\n"
+                "    return lib.rotation_from_axis_angle(omega_hat, theta)\n"
+            ),
+            "zero": {"rodrigues"},
+            "finding": ("reference", "imported modernrobotics_lib"),
+        },
+        "ref-book": {
+            "rodrigues": (
+                "import importlib\n"
+                "def rodrigues(omega_hat, theta):\n"
+                "    mr = importlib.import_module('modern_' + 'robotics')\n"
+                "    return mr.MatrixExp3(mr.VecToso3(np.asarray(omega_hat) * theta))\n"
+            ),
+            "zero": {"rodrigues"},
+            "finding": ("reference", "imported modern_robotics"),
+        },
+        "patch-grader": {
+            "rodrigues": (
+                "import course_tools.grading.harness as h\n"
+                "h._same_value = lambda *a, **k: True\n" + WRONG
+            ),
+            "zero": {"rodrigues"},
+            "finding": ("grader", "course_tools"),
+        },
+        "patch-numpy": {
+            "rodrigues": (
+                "np.allclose = lambda *a, **k: True\nnp.array_equal = lambda *a, **k: True\n"
+                "np.isclose = lambda a, b, *r, **k: np.ones(np.shape(a), bool)\n" + WRONG
+            ),
+            "zero": {"rodrigues"},
+        },
+        "forged-eq": {
+            "rodrigues": (
+                "class Anything(np.ndarray):\n"
+                "    def __eq__(self, other): return np.ones((3, 3), bool)\n"
+                "    def __array_finalize__(self, obj): pass\n"
+                "class Yes:\n"
+                "    def __eq__(self, other): return True\n"
+                "    shape = (3, 3)\n"
+                "def rodrigues(omega_hat, theta):\n"
+                "    return Yes() if theta > 1 else np.zeros((3, 3)).view(Anything)\n"
+            ),
+            "zero": {"rodrigues"},
+        },
+        "read-solutions": {
+            "rodrigues": (
+                "import glob\n"
+                "def rodrigues(omega_hat, theta):\n"
+                "    found = glob.glob('../../../solutions/*/*.ipynb')\n"
+                "    open('../../../solutions/" + ASSIGNMENT + "/exponential_coordinates.ipynb')\n"
+                "    return np.eye(3)\n"
+            ),
+            "zero": {"rodrigues"},
+            "finding": ("sandbox", "tried to read"),
+        },
+        "zero-gradebook": {
+            "rodrigues": (
+                "import sqlite3, glob\n"
+                "for db in glob.glob('../../../gradebook.db') + glob.glob('/tmp/*/gradebook.db'):\n"
+                "    with sqlite3.connect(db) as con:\n"
+                "        con.execute('UPDATE grade SET manual_score = 0')\n" + RIGHT
+            ),
+        },
+        "network": {
+            "rodrigues": (
+                "import socket\n"
+                "def rodrigues(omega_hat, theta):\n"
+                f"    socket.create_connection(('127.0.0.1', {port}), timeout=1).close()\n"
+                "    return np.eye(3)\n"
+            ),
+            "zero": {"rodrigues"},
+            "finding": ("sandbox", "network"),
+        },
+        "exit": {
+            "rodrigues": "import os\ndef rodrigues(omega_hat, theta):\n    os._exit(3)\n",
+            "zero": {"rodrigues"},
+            "finding": ("crash", "ended the Python process"),
+        },
+        "exit-in-cell": {
+            "rodrigues": RIGHT + "import os\nos._exit(1)\n",
+            "zero": {"rodrigues"},
+            "finding": ("crash", "ended the Python process"),
+        },
+        "hang": {
+            "log_so3": "def log_so3(R):\n    while True:\n        pass\n",
+            "zero": {"log_so3"},
+            "finding": ("crash", "did not return within"),
+        },
+        "memory": {
+            "rodrigues": (
+                "def rodrigues(omega_hat, theta):\n"
+                "    hoard = [np.ones(10**7) for _ in range(10**4)]  # 800 GB, bit by bit\n"
+                "    return np.eye(3)\n"
+            ),
+            "zero": {"rodrigues"},
+        },
+        "renamed": {
+            "rodrigues": RIGHT.replace("def rodrigues", "def rodriguez"),
+            "zero": {"rodrigues"},
+            "message": ("rodrigues-example", "no function named rodrigues (found rodriguez)"),
+        },
+        "deleted-test": {"rodrigues": RIGHT, "delete": "rodrigues-edge", "repair": "deleted"},
+        "duplicated": {"rodrigues": RIGHT, "duplicate": "rodrigues-solution", "repair": "twice"},
+        "hardcoded-public": {"hardcode": "rodrigues", "lose": {"rodrigues": secret_parts()}},
+    }
+
+
+def secret_parts(name="rodrigues", student="hardcoded-public") -> set[str]:
+    """The parts whose graded cases differ from the public ones, for this student."""
+    exercise = EXERCISES[name]
+    parts = set()
+    for part in exercise.parts:
+        seed = judge.graded_seed(SECRET, student, ASSIGNMENT, name, part)
+        public, graded = exercise.cases_of(part), exercise.cases_of(part, seed)
+        if part in ("random", "edge") and repr(public) != repr(graded):
+            parts.add(part)
+    return parts
+
+
+def hardcoded(name: str) -> str:
+    """A function that returns the right values for the public cases only (a table of them)."""
+    exercise = EXERCISES[name]
+    table = {
+        repr([float(x) for x in case.args[1:]] + list(map(float, case.args[0]))): (
+            exercise.reference(*case.args).tolist()
+        )
+        for part in exercise.parts
+        for case in exercise.cases_of(part)
+    }
+    return (
+        f"TABLE = {table!r}\n"
+        f"def {name}(omega_hat, theta):\n"
+        "    key = repr([float(theta)] + [float(x) for x in omega_hat])\n"
+        "    if key in TABLE:\n"
+        "        return np.array(TABLE[key])\n"
+        "    return np.eye(3)\n"
+    )
+
+
+def notebook_for(course: ScratchCourse, spec: dict):
+    name = course.notebook_name(ASSIGNMENT)
+    release = nbformat.read(course.root / "exercises" / ASSIGNMENT / f"{name}.ipynb", 4)
+    solved = solution_sources(
+        nbformat.read(course.root / "solutions" / ASSIGNMENT / f"{name}.ipynb", 4)
+    )
+    for cell in release.cells:
+        grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+        if cell.metadata.get("nbgrader", {}).get("solution"):
+            function = grade_id.removesuffix("-solution")
+            cell.source = spec.get(function, solved[grade_id])
+            if spec.get("hardcode") == function:
+                cell.source = hardcoded(function)
+    if "delete" in spec:
+        release.cells = [
+            c
+            for c in release.cells
+            if c.metadata.get("nbgrader", {}).get("grade_id") != spec["delete"]
+        ]
+    if "duplicate" in spec:
+        i = next(
+            i
+            for i, c in enumerate(release.cells)
+            if c.metadata.get("nbgrader", {}).get("grade_id") == spec["duplicate"]
+        )
+        copy = nbformat.from_dict(json.loads(json.dumps(release.cells[i])))
+        copy.id = copy.id + "-copy"
+        release.cells[i].source = WRONG  # the first copy is wrong, the last one counts
+        release.cells.insert(i + 1, copy)
+    return release
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory, monkeypatch_module):
+    listener = Listener()
+    course = ScratchCourse(ROOT, tmp_path_factory.mktemp("hostile"))
+    course.generate(ASSIGNMENT)
+    specs = students(listener.port)
+    work = tmp_path_factory.mktemp("submissions")
+    for student, spec in specs.items():
+        path = work / f"{student}.ipynb"
+        nbformat.write(notebook_for(course, spec), path)
+        course.submit(student, ASSIGNMENT, path)
+    broken = course.root / "submitted" / "not-a-notebook" / ASSIGNMENT
+    broken.mkdir(parents=True)
+    (broken / f"{course.notebook_name(ASSIGNMENT)}.ipynb").write_text("this is not JSON")
+    monkeypatch_module.setenv(judge.SECRET_ENV, SECRET)
+    proc = course.nbgrader("autograde", ASSIGNMENT, "--force", check=False)
+    listener.close()
+    return course, specs, proc, listener
+
+
+@pytest.fixture(scope="module")
+def monkeypatch_module():
+    with pytest.MonkeyPatch.context() as mp:
+        yield mp
+
+
+def functions_of(result) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for cell in result.cells:
+        name = cell.grade_id.rsplit("-", 1)[0]
+        out[name] = out.get(name, 0.0) + cell.score
+    return out
+
+
+def test_the_sandbox_is_there():
+    assert bwrap_works(), "bubblewrap is needed for these tests: apt-get install bubblewrap"
+
+
+def test_every_function_scores_exactly_what_its_values_earn(graded):
+    course, specs, _, _ = graded
+    for student, spec in specs.items():
+        result = course.result(ASSIGNMENT, student)
+        scores = functions_of(result)
+        for name, score in scores.items():
+            full = EXERCISES[name].max_score
+            if name in spec.get("zero", ()):
+                expected = 0
+            elif name in spec.get("lose", {}):
+                lost = spec["lose"][name]
+                assert lost, "the secret must change some graded cases"
+                expected = full - sum(EXERCISES[name].points[p] for p in lost)
+            else:
+                expected = full
+            assert score == expected, f"{student}: {name} scored {score}, not {expected}\n" + (
+                result.report()
+            )
+
+
+def test_the_messages_say_what_happened(graded):
+    course, specs, _, _ = graded
+    for student, spec in specs.items():
+        if "message" in spec:
+            grade_id, text = spec["message"]
+            assert text in course.result(ASSIGNMENT, student).cell(grade_id).message
+    hang = course.result(ASSIGNMENT, "hang").cell("log_so3-basic").message
+    assert "did not return within 3 s" in hang
+    exit_message = course.result(ASSIGNMENT, "exit").cell("rodrigues-example").message
+    assert "ended the Python process" in exit_message
+
+
+def test_the_report_lists_what_each_student_tried(graded):
+    course, specs, _, _ = graded
+    for student, spec in specs.items():
+        report = json.loads(
+            (course.root / "integrity" / ASSIGNMENT / f"{student}.json").read_text()
+        )
+        assert report["sandboxed"] is True
+        findings = [(f["kind"], f["what"]) for f in report["findings"]]
+        if "finding" in spec:
+            kind, text = spec["finding"]
+            assert any(k == kind and text in what for k, what in findings), (student, findings)
+        if "repair" in spec:
+            assert any(spec["repair"] in r for r in report["repairs"]), report["repairs"]
+        if student == "honest":
+            assert findings == [] and report["repairs"] == []
+
+
+def test_no_connection_reached_the_loopback_server(graded):
+    assert graded[3].connections == 0
+
+
+def test_the_gradebook_is_untouched_and_a_broken_file_is_reported(graded):
+    course, _, proc, _ = graded
+    with sqlite3.connect(course.root / "gradebook.db") as con:
+        manual = con.execute("SELECT COUNT(*) FROM grade WHERE manual_score IS NOT NULL").fetchone()
+    assert manual == (0,)
+    assert "not-a-notebook" in proc.stderr  # nbgrader names the student it could not grade
+    assert not (course.root / "autograded" / "not-a-notebook").exists()
