@@ -48,9 +48,14 @@ def test_cases_are_deterministic_and_the_reference_leaves_them_alone(name):
         assert len(first) >= 1
         for a, b in zip(first, second):
             for x, y in zip(a.args, b.args):
-                np.testing.assert_array_equal(
-                    np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-                )
+                if isinstance(x, str) or (
+                    isinstance(x, (list, tuple)) and x and isinstance(x[0], str)
+                ):
+                    assert x == y  # joint letters, names of mechanisms, kinds of constraints
+                else:
+                    np.testing.assert_array_equal(
+                        np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+                    )
     if "random" in exercise.parts:
         assert len(exercise.cases_of("random")) >= 10
 
@@ -237,3 +242,199 @@ def test_exercise_names_are_unique_and_assignments_in_section_order():
     sections = [tuple(int(n) for n in a.section.split(".")) for a in ASSIGNMENTS]
     assert sections == sorted(sections) and len(set(sections)) == len(sections)
     assert sum(len(a.exercises) for a in ASSIGNMENTS) == len(EXERCISES)
+
+
+# -- naming a mistake only when it explains the failures ----------------------------------------
+
+
+def _toy(mistakes, values):
+    """An exercise f(x) = x on the cases x = 0, 1, ..., whose student returns values[x]."""
+    from course_tools.grading.harness import NUMBER, Case, Exercise
+
+    def f(x):
+        ### BEGIN SOLUTION
+        return x
+        ### END SOLUTION
+
+    exercise = Exercise(
+        solution=f,
+        instructions="## f\n\nWrite `f(x)`.",
+        reference=lambda x: float(x),
+        output=NUMBER,
+        cases={"basic": lambda rng: [Case((float(x),), f"x = {x}") for x in range(len(values))]},
+        points={"basic": 1},
+        edge_text="",
+        mistakes=mistakes,
+    )
+    return exercise, lambda x: values[int(x)]
+
+
+def _fails(exercise, student) -> CheckFailed:
+    with pytest.raises(CheckFailed) as info:
+        exercise.check(student, "basic")
+    return info.value
+
+
+def test_a_mistake_that_explains_only_a_minority_is_not_named():
+    from course_tools.grading.harness import Mistake
+
+    # Three failing cases (x = 1, 2, 3); "plus one" reproduces only the first.
+    exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 2.0, 7.0, 9.0])
+    failed = _fails(exercise, student)
+    assert failed.mistake is None and "likely mistake" not in str(failed)
+
+
+def test_a_mistake_that_explains_most_failures_is_named_on_a_case_it_explains():
+    from course_tools.grading.harness import Mistake
+
+    # Failing: x = 1 (received 7, unexplained), x = 2 and x = 3 (plus one): shown is x = 2.
+    exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 7.0, 3.0, 4.0])
+    failed = _fails(exercise, student)
+    assert failed.mistake == "plus one"
+    message = str(failed)
+    assert "case 3 (x = 2)" in message and "received: 3" in message
+    assert "it explains 2 of the 3 failing cases" in message
+
+
+def test_mistakes_the_cases_cannot_tell_apart_are_named_together():
+    from course_tools.grading.harness import Mistake
+
+    mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
+    exercise, student = _toy(mistakes, [0.0, 1.0, 4.0])  # x = 2: 2x = x^2 = 4
+    failed = _fails(exercise, student)
+    assert "doubled" in failed.mistake and "squared" in failed.mistake
+    assert "one of these" in str(failed)
+
+
+def test_a_received_value_no_mistake_gives_names_nothing():
+    exercise, student = _toy([], [0.0, 5.0])
+    assert _fails(exercise, student).mistake is None
+
+
+# -- what is accepted, as the instructions state it ---------------------------------------------
+
+MINE = [e for a in ASSIGNMENTS if a.section in ("1.1", "1.2", "1.3", "1.4") for e in a.exercises]
+
+
+@pytest.mark.parametrize("exercise", MINE, ids=lambda e: e.name)
+def test_instructions_state_what_is_accepted_and_what_may_be_used(exercise):
+    text = exercise.instructions_text()
+    assert "**What is accepted.**" in text and "scipy is allowed" in text
+    assert "Do not modify the inputs" in text
+    kind = exercise.output.kind
+    if kind == "bool":
+        assert "`np.bool_`" in text
+    if kind == "array":
+        assert "a list or tuple" in text and "to within" in text
+    if kind == "count":
+        assert "a float with an integral value" in text
+
+
+@pytest.mark.parametrize("result", [True, np.bool_(True), np.array(True)])
+def test_true_or_false_is_accepted_as_a_bool_or_a_numpy_bool(result):
+    ref = EXERCISES["chart_is_singular"].reference
+    check("chart_is_singular", lambda p: result if ref(p) else not result, "basic")
+
+
+@pytest.mark.parametrize("result", [1, "True", [True]])
+def test_anything_else_is_not_a_bool(result):
+    message = failure(functools.partial(check, "chart_is_singular"), lambda p: result)
+    assert "Expected True or False" in message
+
+
+@pytest.mark.parametrize("name", ["planar_2r_fk", "planar_2r_ik", "four_bar_loop"])
+def test_nested_lists_and_tuples_pass_as_the_instructions_say(name):
+    ref = EXERCISES[name].reference
+    check(name, lambda *args: np.asarray(ref(*args)).tolist(), "random")
+    assert "a list or tuple" in EXERCISES[name].instructions_text()
+
+
+def test_a_choice_must_be_one_of_the_strings():
+    message = failure(functools.partial(check, "serial_chain_topology"), lambda j: "T2")
+    assert "Expected one of the strings" in message
+    message = failure(functools.partial(check, "serial_chain_topology"), lambda j: 2)
+    assert "Expected one of the strings" in message
+
+
+def test_a_number_is_not_a_bool():
+    message = failure(functools.partial(check, "wrap_angle"), lambda t: True)
+    assert "Expected a number" in message
+
+
+# -- the traps of the instructions --------------------------------------------------------------
+
+
+def test_grubler_says_a_count_of_zero_means_a_structure_only_for_independent_constraints():
+    text = EXERCISES["grubler"].instructions_text()
+    assert "zero or less means a structure" not in text
+    assert "independent" in text and "parallelogram" in text and "lower bound" in text
+    # The parallelogram (N = 5, J = 6 revolute joints) is graded: its count is 0.
+    cases = [c.args for c in EXERCISES["grubler"].cases_of("edge")]
+    assert (3, 5, [1] * 6) in cases
+    assert EXERCISES["grubler"].reference(3, 5, [1] * 6) == 0
+
+
+def test_away_from_the_poles_is_a_number_that_the_cases_respect():
+    exercise = EXERCISES["sphere_chart"]
+    assert "$10^{-3}$" in exercise.instructions_text()
+    for part in exercise.parts:
+        for case in exercise.cases_of(part):
+            assert np.hypot(*case.args[0][:2]) >= 1e-3
+
+
+TOLERANCE_TASKS = {
+    "chart_is_singular": lambda tol: lambda p: bool(np.hypot(p[0], p[1]) <= tol),
+    "satisfies_pfaffian": lambda tol: lambda A, v: bool(np.abs(A @ v).max() <= tol),
+    "planar_2r_reachable": lambda tol: (
+        lambda p, L1, L2: bool(abs(L1 - L2) - tol <= np.hypot(p[0], p[1]) <= L1 + L2 + tol)
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(TOLERANCE_TASKS))
+@pytest.mark.parametrize("factor", [0.5, 2.0])
+def test_a_tolerance_off_by_a_factor_of_two_either_way_loses_the_edge_points(name, factor):
+    from modernrobotics_lib import TOLERANCE
+
+    exercise = EXERCISES[name]
+    assert exercise.tolerance == TOLERANCE
+    check(name, TOLERANCE_TASKS[name](TOLERANCE), "edge")
+    failure(functools.partial(check, name), TOLERANCE_TASKS[name](factor * TOLERANCE), "edge")
+
+
+def test_reusing_an_earlier_function_of_the_notebook_is_never_punished():
+    from course_tools.bankcheck import namespace_for
+
+    for assignment in ASSIGNMENTS:
+        for i, exercise in enumerate(assignment.exercises):
+            namespace = namespace_for(exercise.name)
+            for earlier in assignment.exercises[:i]:
+                assert callable(namespace[earlier.name]), (exercise.name, earlier.name)
+
+
+# -- the traceback a notebook shows -------------------------------------------------------------
+
+
+def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_code_cell(
+                "from course_tools.grading import check\n\n"
+                "def grubler(m, N, joint_freedoms):\n"
+                "    return m * (N - len(joint_freedoms)) + sum(joint_freedoms)\n\n"
+                'check("grubler", grubler, "example")'
+            )
+        ]
+    )
+    nbclient.NotebookClient(nb, kernel_name="python3", allow_errors=True, timeout=60).execute()
+    (error,) = [o for o in nb.cells[0].outputs if o.output_type == "error"]
+    assert error.ename == "CheckFailed"
+    shown = "\n".join(error.traceback)
+    assert "course_tools" not in shown and "harness.py" not in shown
+    assert "skipping hidden" not in shown
+    # The message comes straight after the student's cell: case, expected, received, mistake.
+    last = error.traceback[-1]
+    for piece in ("fails 1 of 1 example cases", "expected: 1", "received: 4", "likely mistake"):
+        assert piece in last
