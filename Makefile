@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab instructor test bench bench-grading check course exercises format clean
+.PHONY: lab instructor test bench bench-grading check course exercises format clean site
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -41,6 +41,11 @@ check: $(STAMP)
 	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
 	@$(BIN)/python -m course_tools.selfcheck "$(NB)"; status=$$?; \
 	  if [ $$status -ne 1 ]; then exit $$status; fi
+
+# Everyone: build the course website into _build/site from the course notebooks (executed) and
+# the released exercises, offline (README, "The course website"); open _build/site/index.html.
+site: $(STAMP)
+	$(BIN)/python site/build.py
 
 # Authors: rebuild course/*.ipynb from their text sources course/*.md.
 course: $(STAMP)
