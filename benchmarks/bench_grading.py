@@ -1,8 +1,18 @@
-"""How long nbgrader takes to autograde the course's notebooks, on this machine.
+"""How well the checks catch and name the banks' mistakes, and how long nbgrader takes to
+autograde the course's notebooks, on this machine.
 
-    .venv/bin/python benchmarks/bench_grading.py [--repeat N]
+    .venv/bin/python benchmarks/bench_grading.py [--repeat N] [--checks-only]
 
-Prints, in a scratch copy of the course (nothing in the repository is written):
+Prints first, computed straight with the checks (no nbgrader, a few seconds):
+
+* per task: the bank's size (wrong + correct entries), how many wrong entries the checks catch
+  (less than full marks), how many get the right mistake named (the entry's keyword in every
+  named mistake and in some failure), how many get a wrong one named, and how many correct
+  entries score full; then the totals against the targets (every entry caught, >= 80% of the
+  wrong entries named right, none named wrongly).
+
+Then, unless ``--checks-only``, in a scratch copy of the course (nothing in the repository is
+written):
 
 * one notebook: the wall time of `nbgrader autograde <assignment> --student <one>` for the
   solution notebook of each assignment, one call each (process start-up, kernel start-up, the
@@ -20,7 +30,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from course_tools.bankcheck import grade, naming
 from course_tools.banks import entries, submission
+from course_tools.exercises import ASSIGNMENTS
 from course_tools.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -32,6 +44,54 @@ def timed(fn, *args) -> float:
     return time.perf_counter() - start
 
 
+def bank_table(bank_entries) -> bool:
+    """Print the catch-and-name table; return whether the targets are met."""
+    print(
+        "| section | task | bank (wrong + correct) | caught | named right | named wrongly | "
+        "correct score full |\n|---|---|---|---|---|---|---|"
+    )
+    totals = dict(wrong=0, correct=0, caught=0, named=0, misnamed=0, full=0)
+    for assignment in ASSIGNMENTS:
+        for exercise in assignment.exercises:
+            mine = [e for e in bank_entries if e.function == exercise.name]
+            wrong = [e for e in mine if not e.correct]
+            right = [e for e in mine if e.correct]
+            caught = named = misnamed = full = 0
+            for entry in wrong:
+                graded = grade(entry)
+                caught += graded.score < exercise.max_score
+                verdict = naming(entry, graded)
+                named += verdict == "named"
+                misnamed += verdict == "misnamed"
+            for entry in right:
+                full += grade(entry).score == exercise.max_score
+            print(
+                f"| {assignment.section} | `{exercise.name}` | {len(wrong)} + {len(right)} | "
+                f"{caught}/{len(wrong)} | {named}/{len(wrong)} | {misnamed} | "
+                f"{full}/{len(right)} |"
+            )
+            for key, n in zip(totals, (len(wrong), len(right), caught, named, misnamed, full)):
+                totals[key] += n
+    t = totals
+    share = t["named"] / t["wrong"] if t["wrong"] else 1.0
+    print(
+        f"| all | {sum(len(a.exercises) for a in ASSIGNMENTS)} tasks | {t['wrong']} + "
+        f"{t['correct']} | {t['caught']}/{t['wrong']} | {t['named']}/{t['wrong']} "
+        f"({share:.0%}) | {t['misnamed']} | {t['full']}/{t['correct']} |"
+    )
+    met = (
+        t["caught"] == t["wrong"]
+        and t["full"] == t["correct"]
+        and share >= 0.8
+        and t["misnamed"] == 0
+    )
+    print(
+        f"\ntargets (every entry caught, correct ones full, >= 80% named right, none named "
+        f"wrongly): {'met' if met else 'NOT met'}\n"
+    )
+    return met
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -40,30 +100,49 @@ def main(argv: list[str] | None = None) -> int:
         default=1,
         help="grade each solution notebook this many times (default 1)",
     )
+    parser.add_argument(
+        "--checks-only",
+        action="store_true",
+        help="print only the catch-and-name table (no nbgrader run)",
+    )
     args = parser.parse_args(argv)
+    bank_entries = entries(ROOT / "tests" / "banks")
+    started = time.perf_counter()
+    bank_table(bank_entries)
+    print(f"(computed straight with the checks in {time.perf_counter() - started:.1f} s)\n")
+    if args.checks_only:
+        return 0
     assignments = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
         single = ScratchCourse(ROOT, Path(tmp) / "single")
         generate = timed(single.generate, "*")
         print(f"generate_assignment, all {len(assignments)} assignments: {generate:.1f} s\n")
-        print("| assignment | autograde one notebook (s) |\n|---|---|")
-        times = []
+        print(
+            "| assignment | graded tasks | autograde one notebook (s) | per graded task (s) |"
+            "\n|---|---|---|---|"
+        )
+        times, per_task = [], []
+        tasks = {a.name: len(a.exercises) for a in ASSIGNMENTS}
         for a in assignments:
             name = single.notebook_name(a)
             single.submit("solo", a, single.root / "solutions" / a / f"{name}.ipynb")
             runs = [timed(single.autograde, a, "solo") for _ in range(args.repeat)]
             times.extend(runs)
-            print(f"| {a} | {' / '.join(f'{t:.2f}' for t in runs)} |")
+            per_task.extend(t / tasks[a] for t in runs)
+            print(
+                f"| {a} | {tasks[a]} | {' / '.join(f'{t:.2f}' for t in runs)} | "
+                f"{' / '.join(f'{t / tasks[a]:.2f}' for t in runs)} |"
+            )
         print(
             f"\nmedian per notebook, one autograde call each: {statistics.median(times):.2f} s "
-            f"(max {max(times):.2f} s, {len(times)} calls)\n"
+            f"(max {max(times):.2f} s, {len(times)} calls); median per graded task: "
+            f"{statistics.median(per_task):.2f} s\n"
         )
 
         bank = ScratchCourse(ROOT, Path(tmp) / "bank")
         bank.generate("*")
         work = Path(tmp) / "work"
         work.mkdir()
-        bank_entries = entries(ROOT / "tests" / "banks")
         for entry in bank_entries:
             bank.submit(entry.student, entry.assignment, submission(bank, entry, work))
         for a in assignments:
