@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from course_tools.exercises import ASSIGNMENT_OF, ASSIGNMENTS, EXERCISES
+from course_tools.bankcheck import namespace_for
+from course_tools.exercises import ASSIGNMENTS, EXERCISES
 from course_tools.grading.harness import PARTS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -47,13 +48,13 @@ def global_names(code: types.CodeType) -> set[str]:
 @pytest.mark.parametrize("name", sorted(EXERCISES))
 def test_the_solution_needs_only_what_its_notebook_defines(name):
     exercise = EXERCISES[name]
-    namespace: dict = {}
-    exec(ASSIGNMENT_OF[name].setup, namespace)
+    # The setup cell and the solutions of the tasks before it: a later task may reuse them.
+    namespace = namespace_for(name)
     missing = global_names(exercise.solution.__code__) - set(namespace) - set(dir(builtins))
     assert not missing, f"{name}'s solution uses {missing}, which its notebook does not define"
     # The source pasted into the notebook defines the function the check calls.
     exec(exercise.solution_source(), namespace)
-    exercise.check(namespace[name], "example")
+    exercise.check(namespace[name], exercise.parts[0])
 
 
 @pytest.mark.parametrize("name", sorted(EXERCISES))
