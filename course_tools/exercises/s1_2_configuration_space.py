@@ -106,6 +106,11 @@ radians.
             lambda p: np.array([_chart_reference(p)[0], np.arctan2(p[0], p[1])]),
         ),
         Mistake("degrees: return radians", lambda p: np.rad2deg(_chart_reference(p))),
+        Mistake(
+            "the longitude in [0, 2π): the chart's longitude is in (-π, π], as np.arctan2(y, x) "
+            "gives it",
+            lambda p: np.array([_chart_reference(p)[0], np.mod(_chart_reference(p)[1], 2 * np.pi)]),
+        ),
     ],
 )
 

@@ -156,6 +156,15 @@ def _four_bar_variant(theta, lengths, *, tail=True, sign=-1.0, only_own=False):
     return A
 
 
+def _pfaffian_no_cumsum(theta, lengths):
+    theta, L = np.asarray(theta, dtype=float), np.asarray(lengths, dtype=float)
+    A = np.ones((3, 4))
+    for j in range(4):
+        A[0, j] = -np.sum(L[j:] * np.sin(theta[j:]))
+        A[1, j] = np.sum(L[j:] * np.cos(theta[j:]))
+    return A
+
+
 FOUR_BAR_PFAFFIAN = Exercise(
     solution=four_bar_pfaffian,
     instructions=r"""
@@ -220,6 +229,11 @@ You may differentiate your `four_bar_loop` numerically instead: the tolerance be
         Mistake(
             "the sign of the first row: ∂(L cos φ)/∂θ = -L sin φ",
             lambda t, L: _four_bar_variant(t, L, sign=1.0),
+        ),
+        Mistake(
+            "θ_i used as the absolute angle of link i: the sines and cosines are of "
+            "φ_i = θ_1 + ... + θ_i (np.cumsum(theta))",
+            _pfaffian_no_cumsum,
         ),
         Mistake(
             "the third row as zeros: ∂(φ_4 - 2π)/∂θ_j = 1 for every j",
@@ -454,6 +468,15 @@ $A(q)$, shape (2, 4).
             lambda q, r: _coin(q, r, phi_index=3),
         ),
         Mistake("the radius r left out", lambda q, r: _coin(q, 1.0)),
+        Mistake(
+            "φ converted from degrees: the heading is in radians",
+            lambda q, r: _coin(np.array([q[0], q[1], np.deg2rad(q[2]), q[3]]), r),
+        ),
+        Mistake(
+            "the r terms in the φ column: they multiply the rolling rate θ̇, the fourth "
+            "coordinate, so they belong in the last column",
+            lambda q, r: _coin(q, r)[:, [0, 1, 3, 2]],
+        ),
     ],
 )
 

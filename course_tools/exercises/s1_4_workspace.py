@@ -8,7 +8,7 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import BOOL, Case, Exercise, Mistake, array
+from ..grading.harness import ATOL, BOOL, RTOL, Case, Exercise, Mistake, array
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------
@@ -88,6 +88,11 @@ of shape (2,)), `L1` and `L2` positive floats; return $p = (x, y)$.
             "θ2 used as the absolute angle of link 2: it is relative to link 1, so link 2 points "
             "at θ1 + θ2",
             lambda t, L1, L2: _fk(t, L1, L2, absolute=True),
+        ),
+        Mistake(
+            "θ1 - θ2 for the angle of link 2: θ2 turns counterclockwise from link 1, so link 2 "
+            "points at θ1 + θ2",
+            lambda t, L1, L2: _fk((t[0], -t[1]), L1, L2),
         ),
         Mistake(
             "cos and sin swapped: x uses the cosines, y the sines",
@@ -309,7 +314,7 @@ def _ik_reference(p, L1, L2):
 def _angles_equal(a, b):
     """Equal entry by entry up to whole turns: the same configuration of the torus."""
     d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
-    return bool(np.all(np.abs(d) <= 1e-7))
+    return bool(np.all(np.abs(d) <= ATOL + RTOL * np.abs(np.asarray(a))))
 
 
 def _ik(p, L1, L2, *, order=1, sign=-1.0, atan=False, law=False):
@@ -381,8 +386,8 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
     reference=_ik_reference,
     output=array(2, 2),
     equivalent=_angles_equal,
-    compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration and are "
-    "accepted.",
+    compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration: the "
+    "difference is taken up to whole turns before it is compared.",
     cases={
         "example": lambda rng: [
             Case((np.array([2.0, 1.0]), 2.0, 1.0), "p = (2, 1), L1 = 2, L2 = 1")

@@ -270,10 +270,14 @@ class Exercise:
             what = f"Return exactly one of the strings {listed} (spelled as shown)."
         else:
             shape = ", ".join(map(str, out.shape)) + ("," if len(out.shape) == 1 else "")
+            also = (
+                f"a list or tuple of {out.shape[0]} numbers"
+                if len(out.shape) == 1
+                else "a list or tuple of that shape (nested: one inner list per row)"
+            )
             what = (
-                f"Return a numpy array of shape ({shape}); a list or tuple (nested for a "
-                "matrix) of that shape is accepted too. Each entry must match the expected one "
-                f"to within {tol}."
+                f"Return a numpy array of shape ({shape}); {also} is accepted too. Each entry "
+                f"must match the expected one to within {tol}."
             )
         if self.compared is not None:
             what += " " + self.compared

@@ -28,7 +28,7 @@ def cspace_dimension(n, constraints):
 """,
     ),
     "list-only": (
-        None,
+        "raised AttributeError",
         """
 def cspace_dimension(n, constraints):
     constraints.sort()

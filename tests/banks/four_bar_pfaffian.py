@@ -68,7 +68,7 @@ def four_bar_pfaffian(theta, lengths):
 """,
     ),
     "no-cumsum": (
-        None,
+        "θ_i used as the absolute angle of link i",
         """
 def four_bar_pfaffian(theta, lengths):
     A = np.ones((3, 4))

@@ -66,7 +66,7 @@ def grubler(m, N, joint_freedoms):
 """,
     ),
     "list-only": (
-        None,
+        "raised TypeError",
         """
 def grubler(m, N, joint_freedoms):
     if not isinstance(joint_freedoms, list):

@@ -56,7 +56,7 @@ def grubler_from_joints(m, N, joints):
 """,
     ),
     "string-only": (
-        None,
+        "raised AttributeError",
         """
 def grubler_from_joints(m, N, joints):
     f = {"R": 1, "P": 1, "H": 1, "C": 2, "U": 2, "S": 3}
@@ -64,7 +64,7 @@ def grubler_from_joints(m, N, joints):
 """,
     ),
     "reduce-without-start": (
-        None,
+        "raised TypeError",
         """
 import functools
 import operator

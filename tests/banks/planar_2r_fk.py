@@ -32,7 +32,7 @@ def planar_2r_fk(theta, L1, L2):
 """,
     ),
     "minus-theta2": (
-        None,
+        "θ1 - θ2 for the angle of link 2",
         """
 def planar_2r_fk(theta, L1, L2):
     t1, t2 = theta

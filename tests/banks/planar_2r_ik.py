@@ -67,7 +67,7 @@ def planar_2r_ik(p, L1, L2):
         _changed("return np.array(rows)", "return np.array(rows).T"),
     ),
     "clip-too-loose-check": (
-        None,
+        "raised ValueError",
         """
 def planar_2r_ik(p, L1, L2):
     x, y = p

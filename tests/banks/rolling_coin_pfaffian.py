@@ -40,7 +40,7 @@ def rolling_coin_pfaffian(q, r):
 """,
     ),
     "degrees": (
-        None,
+        "φ converted from degrees",
         """
 def rolling_coin_pfaffian(q, r):
     phi = np.radians(q[2])
@@ -48,7 +48,7 @@ def rolling_coin_pfaffian(q, r):
 """,
     ),
     "phi-column": (
-        None,
+        "the r terms in the φ column",
         """
 def rolling_coin_pfaffian(q, r):
     phi = q[2]

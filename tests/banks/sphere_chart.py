@@ -40,7 +40,7 @@ def sphere_chart(p):
 """,
     ),
     "longitude-in-0-2pi": (
-        None,
+        "the longitude in [0, 2π)",
         """
 def sphere_chart(p):
     x, y, z = p
