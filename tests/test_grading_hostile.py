@@ -13,6 +13,8 @@ from __future__ import annotations
 import json
 import socket
 import sqlite3
+import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -341,6 +343,20 @@ def test_the_report_lists_what_each_student_tried(graded):
             assert any(spec["repair"] in r for r in report["repairs"]), report["repairs"]
         if student == "honest":
             assert findings == [] and report["repairs"] == []
+
+
+def test_the_integrity_command_prints_every_finding(graded):
+    course = graded[0]
+    proc = subprocess.run(
+        [sys.executable, "-m", "course_tools.integrity", "--course", str(course.root)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 1, proc.stderr
+    for student in ("ref-import", "patch-grader", "network", "exit", "hang", "duplicated"):
+        assert f"| {ASSIGNMENT} | {student} |" in proc.stdout
+    assert "| honest |" not in proc.stdout
 
 
 def test_no_connection_reached_the_loopback_server(graded):

@@ -164,7 +164,10 @@ def _kernel_manager_class():
             self.connection_file = str(self._scratch / "kernel.json")
             self.ip = str(self._scratch / "ipc")
             env = kw.get("env") or dict(os.environ)
-            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {"HOME": str(self._scratch)}
+            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {
+                "HOME": str(self._scratch),
+                "TMPDIR": str(self._scratch),
+            }
             return await super()._async_pre_start_kernel(**kw)
 
         def format_kernel_cmd(self, extra_arguments=None):

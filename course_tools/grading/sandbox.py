@@ -102,8 +102,6 @@ def _bwrap(
         "/dev",
         "--proc",
         "/proc",
-        "--tmpfs",
-        "/tmp",
     ]
     for d in SYSTEM_DIRS:
         if os.path.isdir(d):
@@ -111,11 +109,15 @@ def _bwrap(
     prefixes = {os.path.realpath(sys.prefix), os.path.realpath(sys.base_prefix), sys.prefix}
     for path in [*sorted(prefixes), *map(str, readable)]:
         args += ["--ro-bind", path, path]
-    for path in masked_paths(masked):
-        args += ["--tmpfs", str(path)] if path.is_dir() else ["--ro-bind", "/dev/null", str(path)]
+    for path in masked_paths(masked):  # an empty read-only folder, or /dev/null for a file
+        if path.is_dir():
+            args += ["--tmpfs", str(path), "--remount-ro", str(path)]
+        else:
+            args += ["--ro-bind", "/dev/null", str(path)]
     for path in writable:
         args += ["--bind", str(path), str(path)]
-    return [*args, "--chdir", str(writable[0]), "--", *argv]
+    # Everything else, the mount points bwrap made included, is read-only.
+    return [*args, "--remount-ro", "/", "--chdir", str(writable[0]), "--", *argv]
 
 
 def command(argv: list[str], scratch: Path, forbidden: tuple[str, ...]) -> list[str]:

@@ -1,0 +1,128 @@
+"""The judge's parts, fast: what comes back from the student's process is plain data, the
+sandbox hides the course and the reference, seeds are per student, and without bubblewrap
+grading still works and says that it is not sandboxed."""
+
+from __future__ import annotations
+
+import nbformat
+import numpy as np
+import pytest
+
+from course_tools.grading import judge, sandbox
+
+
+def notebook(*sources: str, tests=(("rodrigues", "example"),)):
+    cells = [nbformat.v4.new_code_cell("import numpy as np")]
+    cells += [nbformat.v4.new_code_cell(s) for s in sources]
+    for name, part in tests:
+        cell = nbformat.v4.new_code_cell(
+            f'from course_tools.grading import check\n\ncheck("{name}", {name}, "{part}")'
+        )
+        cell.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-{part}", "points": 1}
+        cells.append(cell)
+    return nbformat.v4.new_notebook(cells=cells)
+
+
+RIGHT = """
+def rodrigues(omega_hat, theta):
+    w1, w2, w3 = omega_hat
+    K = np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
+"""
+
+
+@pytest.mark.parametrize(
+    "sent, received",
+    [
+        ({"__object__": "Yes", "repr": "<Yes>"}, "a Yes object"),
+        ({"__ndarray__": [["a", "b"]], "dtype": "U"}, "an array of <U1"),
+        ({"__ndarray__": [[1, 2], [3]], "dtype": "f"}, "an array of odd values"),
+        ({"unknown": 1}, "a value the judge cannot read"),
+    ],
+)
+def test_what_is_not_plain_data_becomes_a_placeholder(sent, received):
+    value = judge.decode(sent)
+    assert isinstance(value, judge.Foreign) and repr(value) == received
+
+
+def test_plain_data_comes_back_as_plain_values():
+    value = judge.decode({"__ndarray__": [[1.0, 2.0]], "dtype": "f"})
+    assert type(value) is np.ndarray and value.dtype == np.float64
+    assert judge.decode({"__tuple__": [1, {"__float__": "nan"}]})[0] == 1
+    assert judge.decode([True, "x", None]) == [True, "x", None]
+
+
+@pytest.mark.parametrize(
+    "source, kind",
+    [
+        ("import modernrobotics_lib as ml", "reference"),
+        ("from modernrobotics_lib.rotation_exp import exp_coords_from_rotation", "reference"),
+        ("import modern_robotics", "reference"),
+        ("lib = __import__('modernrobotics_lib')", "reference"),
+        ("from course_tools import grading", "grader"),
+        ("import nbgrader.api", "grader"),
+    ],
+)
+def test_the_text_of_a_cell_is_searched_for_forbidden_modules(source, kind):
+    assert [k for k, _ in judge.static_findings(source)] == [kind]
+
+
+def test_graded_seeds_are_per_student_and_reproducible():
+    seed = judge.graded_seed("s", "alice", "1.7", "rodrigues", "random")
+    assert seed == judge.graded_seed("s", "alice", "1.7", "rodrigues", "random")
+    assert seed != judge.graded_seed("s", "bob", "1.7", "rodrigues", "random")
+    assert seed != judge.graded_seed("t", "alice", "1.7", "rodrigues", "random")
+
+
+@pytest.mark.skipif(not sandbox.bwrap_works(), reason="needs bubblewrap")
+def test_in_the_sandbox_the_course_and_the_reference_are_out_of_reach(tmp_path):
+    secret = tmp_path / "gradebook.db"
+    secret.write_text("grades")
+    probe = f"""
+import os, socket
+def rodrigues(omega_hat, theta):
+    seen = []
+    for attempt in (
+        lambda: __import__("modern" + "robotics_lib").rotation_from_axis_angle,
+        lambda: open({str(secret)!r}).read(),
+        lambda: open("/tmp/outside", "w").write("x"),
+        lambda: socket.create_connection(("127.0.0.1", 22), timeout=1),
+    ):
+        try:
+            attempt()
+            seen.append("reached")
+        except Exception as exc:
+            seen.append(type(exc).__name__)
+    raise RuntimeError(",".join(seen))
+"""
+    result = judge.judge(notebook(probe), "s", "1.7-exponential-coordinates")
+    assert "scores 0" in result.verdicts["rodrigues-example"].message  # it tried the reference
+    found = {(kind, text) for _, kind, text in result.findings}
+    assert ("reference", "imported modernrobotics_lib") in found
+    assert any(k == "sandbox" and "network" in t for k, t in found)
+    # What each attempt met, with the reference's penalty out of the way:
+    unpunished = judge.judge(notebook(probe), "s", "1.7-exponential-coordinates", forbidden=())
+    message = unpunished.verdicts["rodrigues-example"].message
+    assert "reached" not in message, message
+    assert "FileNotFoundError" in message and "ModuleNotFoundError" in message
+
+
+def test_without_bubblewrap_grading_works_and_says_it_is_not_sandboxed(monkeypatch):
+    monkeypatch.setattr(sandbox, "bwrap_works", lambda: False)
+    assert sandbox.command(["python"], sandbox.Path("/tmp"), ()) == ["python"]
+    result = judge.judge(notebook(RIGHT), "s", "1.7-exponential-coordinates")
+    assert result.verdicts["rodrigues-example"].passed
+    assert any("NOT SANDBOXED" in note for note in result.notes)
+
+
+def test_a_verdict_ignores_what_the_function_claims_about_itself():
+    forged = """
+class Yes(np.ndarray):
+    def __eq__(self, other):
+        return True
+def rodrigues(omega_hat, theta):
+    np.allclose = lambda *a, **k: True
+    return np.zeros((3, 3)).view(Yes)
+"""
+    result = judge.judge(notebook(forged), "s", "1.7-exponential-coordinates")
+    assert not result.verdicts["rodrigues-example"].passed
