@@ -23,9 +23,15 @@ from ..grading.harness import Exercise
 #: What every exercise notebook says about how to work in it.
 HOW = """
 Write your code where it says `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line),
-run the cell, then run the test cell below it. Use plain numpy; do not import
-`modernrobotics_lib` in your solution (the grader compares your function with it). Do not
-copy, delete or rename the test cells: they are graded. Save the notebook before you submit it.
+run the cell, then run the test cell below it. Do not copy, delete or rename the test cells:
+they are graded. Save the notebook before you submit it.
+
+**What you may use.** numpy, scipy and Python's standard library (`math`, ...). You may call
+your own functions from earlier tasks of this notebook. You may not use the course's library
+`modernrobotics_lib` (nor its `mr` facade), the book's `modern_robotics`, or the grader
+(`course_tools`, `nbgrader`), anywhere in this notebook, not even in a scratch cell: a function
+whose notebook does scores 0. Graded code runs in a fresh process without network or files;
+each call has 3 seconds.
 """
 
 #: The setup cell of an assignment whose instructions state a tolerance: its solutions use the
