@@ -1,5 +1,6 @@
-"""1.9 Twists, screws and wrenches: the exponential of a screw, a wrench in another frame, the
-adjoint and the screw axis of a geometry."""
+"""1.9 Twists, screws and wrenches: the body twist from T and its derivative, the adjoint, a
+twist and a wrench in another frame, the wrench at a sensor, the screw axis of a geometry, the
+exponential of a screw and the logarithm of a transform."""
 
 from __future__ import annotations
 
@@ -16,8 +17,9 @@ from ..grading.cases import (
     skew_matrix,
     transform,
     unit,
+    vee,
 )
-from ..grading.harness import Case, Exercise, Mistake, array
+from ..grading.harness import ATOL, RTOL, Case, Exercise, Mistake, array
 from . import Assignment
 
 
@@ -28,134 +30,396 @@ def _flip_p(T) -> np.ndarray:
     return T
 
 
-# -- the exponential of a screw -----------------------------------------------------------------
+def _swap_halves(x) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    return np.concatenate([x[3:], x[:3]])
 
 
-def se3_exp(S, theta):
-    """The transformation matrix e^{[S] theta} of a unit screw axis S = (omega, v)."""
+def _twist_matrix(V) -> np.ndarray:
+    """[V] = [[[ω], v], [0, 0]] for V = (ω, v)."""
+    V = np.asarray(V, dtype=float)
+    M = np.zeros((4, 4))
+    M[:3, :3] = skew_matrix(V[:3])
+    M[:3, 3] = V[3:]
+    return M
+
+
+#: The car of the book's Example 3.23: its configuration and its spatial twist.
+CAR_T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]])
+CAR_V_S = np.array([0, 0, 2.0, -2, -4, 0])
+
+# -- the body twist from T and T_dot ------------------------------------------------------------
+
+
+def body_twist(T_sb, T_sb_dot):
+    """V_b = (omega_b, v_b), from [V_b] = T_sb^-1 T_sb_dot."""
     ### BEGIN SOLUTION
-    S = np.asarray(S, dtype=float)
-    w, v = S[:3], S[3:]
-    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-    R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
-    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * (K @ K)
-    T = np.eye(4)
-    T[:3, :3] = R
-    T[:3, 3] = G @ v
-    return T
+    T = np.asarray(T_sb, dtype=float)
+    T_dot = np.asarray(T_sb_dot, dtype=float)
+    R, R_dot, p_dot = T[:3, :3], T_dot[:3, :3], T_dot[:3, 3]
+    W = R.T @ R_dot  # [omega_b]
+    return np.concatenate([[W[2, 1], W[0, 2], W[1, 0]], R.T @ p_dot])
     ### END SOLUTION
 
 
-def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.0):
-    S = np.asarray(S, dtype=float)
-    w, v = (S[3:], S[:3]) if swap else (S[:3], S[3:])
-    K = skew_matrix(w)
-    if G:
-        Gm = (
-            np.eye(3) * (theta if theta_in_G else 1.0)
-            + c * (1 - np.cos(theta)) * K
-            + (theta - np.sin(theta)) * K @ K
-        )
-    else:
-        Gm = np.eye(3) * theta
-    return transform(rotation(w, d * theta), Gm @ v)
-
-
-def _se3_exp_random(rng):
+def _twist_random(rng):
     cases = []
-    for w, t in zip(random_axes(rng, 9), rng.uniform(-2 * np.pi, 2 * np.pi, size=9)):
-        cases.append(
-            Case((np.concatenate([w, rng.uniform(-2, 2, size=3)]), float(t)), "random screw")
-        )
-    for v, t in zip(random_axes(rng, 3), rng.uniform(-3, 3, size=3)):
-        cases.append(Case((np.concatenate([np.zeros(3), v]), float(t)), "random pure translation"))
+    for T in random_transforms(rng, 12):
+        V_b = rng.uniform(-2, 2, size=6)
+        cases.append(Case((T, T @ _twist_matrix(V_b)), "random configuration and twist"))
     return cases
 
 
-def _se3_exp_edge(rng):
-    S = np.concatenate([unit([1, -2, 2]), [1.0, 0.5, -1.5]])
+def _twist_basic(rng):
+    T = transform(rotation([0, 0, 1.0], np.pi / 2), [1.0, 2, 0])
     return [
-        Case((S, 0.0), "θ = 0: the identity"),
-        Case((S, 1e-9), "tiny θ"),
-        Case((S, np.pi), "θ = π"),
-        Case((S, 2 * np.pi), "θ = 2π: a full turn leaves the pitch's translation"),
-        Case(
-            (np.concatenate([np.zeros(3), unit([2, 3, 6])]), -1.5),
-            "pure translation (ω = 0) backwards",
-        ),
-        Case((np.concatenate([np.zeros(3), unit([0, 1, 0])]), 0.0), "pure translation, θ = 0"),
-        Case((np.array([0, 0, 1.0, 2, 0, 0]), -np.pi / 3), "rotation, negative θ"),
+        Case((CAR_T_SB, _twist_matrix(CAR_V_S) @ CAR_T_SB), "the car, book example 3.23"),
+        Case((T, T @ _twist_matrix([0, 0, 1.0, 0, 0, 0])), "spinning about its own z axis"),
+        Case((T, T @ _twist_matrix([0, 0, 0, 1.0, 0, 0])), "moving along its own x axis"),
     ]
 
 
-SE3_EXP = Exercise(
-    solution=se3_exp,
+def _twist_edge(rng):
+    T = random_transforms(rng, 1)[0]
+    half = transform(rotation(unit([1, -1, 0]), np.pi), [0, 3.0, -1])
+    return [
+        Case((T, np.zeros((4, 4))), "at rest: Ṫ = 0"),
+        Case((np.eye(4), _twist_matrix([0.3, -0.2, 0.1, 1, 2, 3])), "T = I: V_b = V_s"),
+        Case((half, half @ _twist_matrix([1.0, 0, 0.5, -1, 2, 0])), "a half turn"),
+        Case((T, _twist_matrix([0, 0, 0, 1.0, -1, 2]) @ T), "a pure translation in {s}"),
+    ]
+
+
+def _twist_parts(T, T_dot):
+    T, T_dot = np.asarray(T, dtype=float), np.asarray(T_dot, dtype=float)
+    return T[:3, :3], T[:3, 3], T_dot[:3, :3], T_dot[:3, 3]
+
+
+def _body_twist_written_out(T, T_dot) -> np.ndarray:
+    R, p, R_dot, p_dot = _twist_parts(T, T_dot)
+    return np.concatenate([vee(R.T @ R_dot), R.T @ p_dot])
+
+
+def _spatial_twist_written_out(T, T_dot) -> np.ndarray:
+    R, p, R_dot, p_dot = _twist_parts(T, T_dot)
+    W = R_dot @ R.T
+    return np.concatenate([vee(W), p_dot - W @ p])
+
+
+BODY_TWIST = Exercise(
+    solution=body_twist,
     instructions=r"""
-## Exercise: the exponential of a screw
+## Exercise: the body twist from $T$ and $\dot T$
 
-A screw axis is ordered $\mathcal S = (\omega, v)$: angular part first (`S[:3]`), linear part
-second (`S[3:]`). Either $\|\omega\| = 1$, or $\omega = 0$ and $\|v\| = 1$ (a pure translation).
-Moving along it by $\theta$ (an angle in radians; a distance when $\omega = 0$) gives
+A body moves with the configuration $T_{sb}(t) = \begin{bmatrix} R & p \\ 0 & 1\end{bmatrix}$.
+As $R^{-1}\dot R = [\omega_b]$ for rotations, for transforms
 
-$$e^{[\mathcal S]\theta} = \begin{bmatrix} e^{[\omega]\theta} & G(\theta)\,v \\ 0 & 1
-\end{bmatrix}, \qquad
-G(\theta) = I\theta + (1 - \cos\theta)[\omega] + (\theta - \sin\theta)[\omega]^2,$$
+$$T_{sb}^{-1}\dot T_{sb} = [\mathcal V_b] = \begin{bmatrix} [\omega_b] & v_b \\ 0 & 0
+\end{bmatrix}, \qquad \mathcal V_b = \begin{bmatrix} \omega_b \\ v_b \end{bmatrix}:$$
 
-with $e^{[\omega]\theta}$ from Rodrigues' formula. For $\omega = 0$ this reduces to
-$\begin{bmatrix} I & v\theta \\ 0 & 1 \end{bmatrix}$.
+$\omega_b$ is the angular velocity written in {b}, $v_b$ the linear velocity of the origin of
+{b} written in {b}. Work out the blocks of $T^{-1}\dot T$ (with
+$T^{-1} = \begin{bmatrix} R^{\mathsf T} & -R^{\mathsf T}p \\ 0 & 1 \end{bmatrix}$ and
+$\dot T = \begin{bmatrix} \dot R & \dot p \\ 0 & 0 \end{bmatrix}$) before you code them. (The
+spatial twist $\mathcal V_s$, from $\dot T T^{-1}$, is another vector: it is not asked here.)
 
-Write `se3_exp(S, theta)`: `S` is a numpy array of shape (6,), `theta` a float; return the 4×4
-transformation matrix as a numpy array.
+Write `body_twist(T_sb, T_sb_dot)`: `T_sb` is a 4×4 transform and `T_sb_dot` its time
+derivative (a 4×4 numpy array whose last row is 0); return $\mathcal V_b$ ordered
+$(\omega_b, v_b)$, shape (6,).
+
+{{accepted}}
 """,
-    reference=ml.transform_from_screw_axis,
-    output=array(4, 4, group="SE3"),
+    reference=ml.body_twist,
+    output=array(6),
     cases={
         "example": lambda rng: [
             Case(
-                (np.array([0, 0, 1.0, 0, -3, 2]), np.pi / 2),
-                "screw through q = (3, 0, 0) along z, pitch 2, a quarter turn",
+                (CAR_T_SB, _twist_matrix([0, 0, 2.0, -2, -4, 0]) @ CAR_T_SB),
+                "the car of book example 3.23: V_s = (0, 0, 2, -2, -4, 0)",
+            )
+        ],
+        "basic": _twist_basic,
+        "random": _twist_random,
+        "edge": _twist_edge,
+    },
+    edge_text="a body at rest, T = I, a half turn, a pure translation",
+    mistakes=[
+        Mistake(
+            "the spatial twist V_s (from Ṫ T^-1) instead of the body twist V_b (from T^-1 Ṫ)",
+            lambda T, Td: _spatial_twist_written_out(T, Td),
+        ),
+        Mistake(
+            "(v, ω) order: a twist is V = (ω, v), angular part first",
+            lambda T, Td: _swap_halves(_body_twist_written_out(T, Td)),
+        ),
+        Mistake(
+            "v_b taken as ṗ: that is the velocity of the origin written in {s}; v_b = R^T ṗ",
+            lambda T, Td: np.concatenate(
+                [_body_twist_written_out(T, Td)[:3], _twist_parts(T, Td)[3]]
+            ),
+        ),
+        Mistake(
+            "the sign of ω_b is flipped (the entries of [ω_b] read with the wrong sign, or "
+            "Ṙ^T R = -[ω_b])",
+            lambda T, Td: _body_twist_written_out(T, Td) * np.array([-1.0, -1, -1, 1, 1, 1]),
+        ),
+        Mistake(
+            "T Ṫ without the inverse: [V_b] = T^-1 Ṫ",
+            lambda T, Td: np.concatenate(
+                [
+                    vee(_twist_parts(T, Td)[0] @ _twist_parts(T, Td)[2]),
+                    _twist_parts(T, Td)[0] @ _twist_parts(T, Td)[3],
+                ]
+            ),
+        ),
+        Mistake(
+            "ω_b with the spatial v_s: both halves come from the same matrix, T^-1 Ṫ",
+            lambda T, Td: np.concatenate(
+                [_body_twist_written_out(T, Td)[:3], _spatial_twist_written_out(T, Td)[3:]]
+            ),
+        ),
+    ],
+)
+
+# -- the adjoint of a transform -----------------------------------------------------------------
+
+
+def adjoint(T):
+    """The 6x6 adjoint [Ad_T] = [[R, 0], [[p] R, R]]."""
+    ### BEGIN SOLUTION
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    p_skew = np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3] = R
+    Ad[3:, :3] = p_skew @ R
+    Ad[3:, 3:] = R
+    return Ad
+    ### END SOLUTION
+
+
+def _adjoint_random(rng):
+    return [Case((T,), "random transform") for T in random_transforms(rng, 10)]
+
+
+def _adjoint_variant(T, block="pR", where="lower"):
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3] = R
+    Ad[3:, 3:] = R
+    B = skew_matrix(p) @ R if block == "pR" else R @ skew_matrix(p)
+    if where == "lower":
+        Ad[3:, :3] = B
+    else:
+        Ad[:3, 3:] = B
+    return Ad
+
+
+def _adjoint_rotation_transposed(T) -> np.ndarray:
+    Ad = adjoint_matrix(T)
+    R = np.asarray(T, dtype=float)[:3, :3]
+    Ad[:3, :3] = Ad[3:, 3:] = R.T
+    return Ad
+
+
+def _adjoint_p_only(T) -> np.ndarray:
+    Ad = adjoint_matrix(T)
+    Ad[3:, :3] = skew_matrix(np.asarray(T, dtype=float)[:3, 3])
+    return Ad
+
+
+ADJOINT = Exercise(
+    solution=adjoint,
+    instructions=r"""
+## Exercise: the adjoint of a transform
+
+For $T = \begin{bmatrix} R & p \\ 0 & 1 \end{bmatrix}$ the 6×6 adjoint changes the frame of a
+twist ordered $(\omega, v)$:
+
+$$[\text{Ad}_T] = \begin{bmatrix} R & 0 \\ [p]R & R \end{bmatrix}, \qquad
+\mathcal V_a = [\text{Ad}_{T_{ab}}]\,\mathcal V_b .$$
+
+Write `adjoint(T)`: `T` is a 4×4 numpy array in SE(3); return $[\text{Ad}_T]$. The upper-right
+block is zero: the angular part of a twist does not depend on where the origin is.
+
+{{accepted}}
+""",
+    reference=ml.adjoint,
+    output=array(6, 6),
+    cases={
+        "example": lambda rng: [
+            Case(
+                (np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
+                "90° about x, p = (0, 0, 3)",
             )
         ],
         "basic": lambda rng: [
-            Case((np.array([0, 0, 1.0, 0, 0, 0]), np.pi / 2), "pure rotation about z"),
-            Case((np.array([0, 0, 0, 1.0, 0, 0]), 2.0), "pure translation along x"),
-            Case((np.array([1.0, 0, 0, 0, 2, 0]), 1.0), "rotation about an axis off the origin"),
-            Case((np.concatenate([unit([1, 1, 1]), [0.5, -1, 2]]), 0.7), "a general screw"),
+            Case(
+                (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
+                "the car's T_sb, book example",
+            ),
+            Case((transform(np.eye(3), [1.0, 2, 3]),), "a pure translation"),
+            Case((transform(rotation([0, 0, 1.0], 0.7), [0, 0, 0]),), "a pure rotation"),
         ],
-        "random": _se3_exp_random,
-        "edge": _se3_exp_edge,
+        "random": _adjoint_random,
+        "edge": lambda rng: [
+            Case((np.eye(4),), "the identity"),
+            Case((transform(rotation(unit([1, -1, 0]), np.pi), [0, -2.0, 5]),), "a half turn"),
+            Case((transform(np.eye(3), [0, 0, 1e3]),), "a far origin, no rotation"),
+        ],
     },
-    edge_text="θ = 0, tiny θ, θ = π and 2π, pure translations (ω = 0), negative θ",
+    edge_text="the identity, a half turn, a far origin",
     mistakes=[
         Mistake(
-            "the translation taken as v, without θ (for ω = 0 it is v θ)",
-            lambda S, t: transform(rotation(np.asarray(S)[:3], t), np.asarray(S)[3:]),
+            "R[p] instead of [p]R in the lower-left block",
+            lambda T: _adjoint_variant(T, block="Rp"),
         ),
         Mistake(
-            "the θ missing from the G(θ) term: G(θ) = I θ + (1 - cos θ)[ω] "
-            "+ (θ - sin θ)[ω]^2, not I + ...",
-            lambda S, t: _se3_exp_terms(S, t, theta_in_G=False),
+            "[p]R in the upper-right block: [Ad_T] = [[R, 0], [[p]R, R]] for twists ordered (ω, v)",
+            lambda T: _adjoint_variant(T, where="upper"),
         ),
         Mistake(
-            "(v, ω) swapped: a screw axis is ordered S = (ω, v), ω = S[:3], v = S[3:]",
-            lambda S, t: _se3_exp_terms(S, t, swap=True),
+            "the sign of the [p]R block is flipped (check the signs of [p])",
+            lambda T: adjoint_matrix(_flip_p(T)),
         ),
         Mistake(
-            "the sign of the (1 - cos θ)[ω] term of G(θ) is flipped",
-            lambda S, t: _se3_exp_terms(S, t, c=-1.0),
+            "[p] without R in the lower-left block: it is [p]R",
+            lambda T: _adjoint_p_only(T),
         ),
         Mistake(
-            "the translation taken as v θ: it is G(θ) v, with "
-            "G(θ) = I θ + (1 - cos θ)[ω] + (θ - sin θ)[ω]^2",
-            lambda S, t: _se3_exp_terms(S, t, G=False),
+            "R^T in the diagonal blocks: [Ad_T] = [[R, 0], [[p]R, R]] with T's own R",
+            lambda T: _adjoint_rotation_transposed(T),
         ),
         Mistake(
-            "the sign of sin θ in the rotation e^{[ω]θ} is flipped",
-            lambda S, t: transform(rotation(np.asarray(S)[:3], -t), _se3_exp_terms(S, t)[:3, 3]),
+            "[Ad] of the inverse transform (R^T and -R^T p used): [Ad_T] is built from T's own "
+            "R and p",
+            lambda T: adjoint_matrix(inverse_transform(T)),
+        ),
+    ],
+)
+
+# -- a twist in another frame -------------------------------------------------------------------
+
+
+def change_twist_frame(T_ab, V_b):
+    """The twist V_a = [Ad_T_ab] V_b, twists ordered (omega, v)."""
+    ### BEGIN SOLUTION
+    T_ab = np.asarray(T_ab, dtype=float)
+    V_b = np.asarray(V_b, dtype=float)
+    R, p = T_ab[:3, :3], T_ab[:3, 3]
+    omega_a = R @ V_b[:3]
+    v_a = np.cross(p, omega_a) + R @ V_b[3:]
+    return np.concatenate([omega_a, v_a])
+    ### END SOLUTION
+
+
+def _twist_frame_random(rng):
+    return [
+        Case((T, rng.uniform(-3, 3, size=6)), "random transform and twist")
+        for T in random_transforms(rng, 12)
+    ]
+
+
+def _twist_frame_edge(rng):
+    T = random_transforms(rng, 1)[0]
+    return [
+        Case((np.eye(4), np.array([1.0, -2, 3, -4, 5, -6])), "T = I"),
+        Case((T, np.zeros(6)), "a body at rest"),
+        Case((T, np.array([0, 0, 0, 1.0, 2, -1])), "a pure translation: ω = 0"),
+        Case((T, np.array([0.5, -1, 2, 0, 0, 0])), "a pure rotation about the origin of {b}"),
+        Case(
+            (
+                transform(rotation(unit([1, 1, 0]), np.pi), [0, 0, 4.0]),
+                np.array([0, 1.0, 0, 2, 0, 1]),
+            ),
+            "a half turn",
+        ),
+    ]
+
+
+CHANGE_TWIST_FRAME = Exercise(
+    solution=change_twist_frame,
+    instructions=r"""
+## Exercise: a twist in another frame
+
+The same motion has a twist in every frame. Knowing it in {b} and the configuration $T_{ab}$ of
+{b} in {a}, the subscripts cancel:
+
+$$\mathcal V_a = [\text{Ad}_{T_{ab}}]\,\mathcal V_b, \qquad
+\omega_a = R\,\omega_b, \quad v_a = [p]R\,\omega_b + R\,v_b = p \times \omega_a + R\,v_b .$$
+
+(The book's car: $\mathcal V_s = [\text{Ad}_{T_{sb}}]\mathcal V_b$.)
+
+Write `change_twist_frame(T_ab, V_b)`: `T_ab` is a 4×4 transform and `V_b` a twist in {b}
+ordered $(\omega, v)$, shape (6,) (numpy arrays); return $\mathcal V_a$, shape (6,). You may
+call your `adjoint`.
+
+{{accepted}}
+""",
+    reference=ml.change_twist_frame,
+    output=array(6),
+    cases={
+        "example": lambda rng: [
+            Case(
+                (CAR_T_SB, np.array([0, 0, -2.0, 2.8, 4, 0])),
+                "the car: V_b to V_s, book example 3.23",
+            )
+        ],
+        "basic": lambda rng: [
+            Case(
+                (transform(np.eye(3), [1.0, 0, 0]), np.array([0, 0, 1.0, 0, 0, 0])),
+                "spinning about z at x = 1",
+            ),
+            Case(
+                (
+                    transform(rotation([0, 0, 1.0], np.pi / 2), [0, 0, 0]),
+                    np.array([1.0, 0, 0, 0, 1, 0]),
+                ),
+                "a quarter turn, no translation",
+            ),
+            Case(
+                (
+                    transform(rotation(unit([1, 2, 2]), 1.0), [1.0, -1, 2]),
+                    np.array([0.2, -0.1, 0.3, 1, 2, -3.0]),
+                ),
+                "general",
+            ),
+        ],
+        "random": _twist_frame_random,
+        "edge": _twist_frame_edge,
+    },
+    edge_text="T = I, a body at rest, pure translations and rotations, a half turn",
+    mistakes=[
+        Mistake(
+            "[Ad_T_ab]^T instead of [Ad_T_ab]: twists change frame with [Ad], wrenches with "
+            "its transpose",
+            lambda T, V: adjoint_matrix(T).T @ np.asarray(V, dtype=float),
         ),
         Mistake(
-            "θ converted from degrees: θ is already in radians",
-            lambda S, t: _se3_exp_terms(S, np.deg2rad(t)),
+            "[Ad] of the inverse transform T_ba: V_a = [Ad_T_ab] V_b (the subscripts cancel)",
+            lambda T, V: adjoint_matrix(inverse_transform(T)) @ np.asarray(V, dtype=float),
+        ),
+        Mistake(
+            "the twist read as (v, ω): a twist is ordered V = (ω, v), angular part first",
+            lambda T, V: _swap_halves(adjoint_matrix(T) @ _swap_halves(V)),
+        ),
+        Mistake(
+            "the p × ω_a term left out: v_a = p × ω_a + R v_b",
+            lambda T, V: np.concatenate(
+                [
+                    np.asarray(T)[:3, :3] @ np.asarray(V)[:3],
+                    np.asarray(T)[:3, :3] @ np.asarray(V)[3:],
+                ]
+            ),
+        ),
+        Mistake(
+            "the sign of the [p]R block flipped (ω_a × p instead of p × ω_a)",
+            lambda T, V: adjoint_matrix(_flip_p(T)) @ np.asarray(V, dtype=float),
+        ),
+        Mistake(
+            "R[p] instead of [p]R in the lower-left block of [Ad_T_ab]",
+            lambda T, V: _adjoint_variant(T, block="Rp") @ np.asarray(V, dtype=float),
         ),
     ],
 )
@@ -228,11 +492,6 @@ def _wrench_edge(rng):
     ]
 
 
-def _swap_halves(x) -> np.ndarray:
-    x = np.asarray(x, dtype=float)
-    return np.concatenate([x[3:], x[:3]])
-
-
 def _adjoint_wrong_block(T) -> np.ndarray:
     Ad = adjoint_matrix(T)
     T = np.asarray(T, dtype=float)
@@ -256,6 +515,9 @@ $$\mathcal F_b = [\text{Ad}_{T_{ab}}]^{\mathsf T}\,\mathcal F_a, \qquad
 
 Write `change_wrench_frame(T_ab, F_a)`: `T_ab` (a 4×4 numpy array) is the configuration of
 frame {b} in frame {a}, `F_a` (shape (6,)) a wrench in {a}; return $\mathcal F_b$, shape (6,).
+You may call your `adjoint`.
+
+{{accepted}}
 """,
     reference=ml.change_wrench_frame,
     output=array(6),
@@ -290,93 +552,160 @@ frame {b} in frame {a}, `F_a` (shape (6,)) a wrench in {a}; return $\mathcal F_b
             "the sign of the [p]R block of [Ad_T] is flipped",
             lambda T, F: adjoint_matrix(_flip_p(T)).T @ np.asarray(F, dtype=float),
         ),
+        Mistake(
+            "the moment of the force about the new origin left out: m_b = R^T (m_a - p × f_a), "
+            "not R^T m_a",
+            lambda T, F: np.concatenate(
+                [
+                    np.asarray(T)[:3, :3].T @ np.asarray(F)[:3],
+                    np.asarray(T)[:3, :3].T @ np.asarray(F)[3:],
+                ]
+            ),
+        ),
     ],
 )
 
-# -- the adjoint of a transform -----------------------------------------------------------------
+# -- the wrench at a sensor ---------------------------------------------------------------------
 
 
-def adjoint(T):
-    """The 6x6 adjoint [Ad_T] = [[R, 0], [[p] R, R]]."""
+def sensor_wrench(T_hf, F_h, T_af, F_a):
+    """The wrench F_f measured at the sensor: [Ad_T_hf]^T F_h + [Ad_T_af]^T F_a."""
+
     ### BEGIN SOLUTION
-    T = np.asarray(T, dtype=float)
-    R, p = T[:3, :3], T[:3, 3]
-    p_skew = np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
-    Ad = np.zeros((6, 6))
-    Ad[:3, :3] = R
-    Ad[3:, :3] = p_skew @ R
-    Ad[3:, 3:] = R
-    return Ad
+    def to_f(T, F):
+        T, F = np.asarray(T, dtype=float), np.asarray(F, dtype=float)
+        R, p = T[:3, :3], T[:3, 3]
+        m, f = F[:3], F[3:]
+        # [Ad_T]^T F = (R^T (m - p x f), R^T f)
+        return np.concatenate([R.T @ (m - np.cross(p, f)), R.T @ f])
+
+    return to_f(T_hf, F_h) + to_f(T_af, F_a)
     ### END SOLUTION
 
 
-def _adjoint_random(rng):
-    return [Case((T,), "random transform") for T in random_transforms(rng, 10)]
+def _sensor_reference(T_hf, F_h, T_af, F_a):
+    return ml.change_wrench_frame(T_hf, F_h) + ml.change_wrench_frame(T_af, F_a)
 
 
-def _adjoint_variant(T, block="pR", where="lower"):
-    T = np.asarray(T, dtype=float)
-    R, p = T[:3, :3], T[:3, 3]
-    Ad = np.zeros((6, 6))
-    Ad[:3, :3] = R
-    Ad[3:, 3:] = R
-    B = skew_matrix(p) @ R if block == "pR" else R @ skew_matrix(p)
-    if where == "lower":
-        Ad[3:, :3] = B
-    else:
-        Ad[:3, 3:] = B
-    return Ad
+_T_HF = transform(np.eye(3), [-0.1, 0, 0])
+_T_AF = transform(np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]]), [-0.25, 0, 0])
 
 
-ADJOINT = Exercise(
-    solution=adjoint,
+def _sensor_random(rng):
+    Ts = random_transforms(rng, 24)
+    return [
+        Case(
+            (Ts[i], rng.uniform(-5, 5, size=6), Ts[i + 12], rng.uniform(-5, 5, size=6)),
+            "random frames and wrenches",
+        )
+        for i in range(12)
+    ]
+
+
+def _sensor_edge(rng):
+    T = random_transforms(rng, 1)[0]
+    F = np.array([0.5, -1, 0, 0, 0, -3.0])
+    return [
+        Case((np.eye(4), F, np.eye(4), -F), "equal and opposite wrenches at the sensor: zero"),
+        Case((T, np.zeros(6), T, F), "no weight of the hand"),
+        Case((T, F, inverse_transform(T), F), "two frames mirrored about the sensor"),
+        Case((_T_HF, np.zeros(6), _T_AF, np.array([0, 0, 0, 0, 0, 1.0])), "the apple alone"),
+    ]
+
+
+SENSOR_WRENCH = Exercise(
+    solution=sensor_wrench,
     instructions=r"""
-## Exercise: the adjoint of a transform
+## Exercise: the wrench at the wrist sensor
 
-For $T = \begin{bmatrix} R & p \\ 0 & 1 \end{bmatrix}$ the 6×6 adjoint changes the frame of a
-twist ordered $(\omega, v)$:
+The book's Example 3.28: a robot hand holds an apple; a six-axis force-torque sensor at the
+wrist, frame {f}, measures the wrench $\mathcal F_f$ the hand and the apple exert on it. The
+hand's weight acts at the hand's centre of mass, frame {h}, as the wrench $\mathcal F_h$ written
+in {h}; the apple's weight acts at its centre, frame {a}, as $\mathcal F_a$ written in {a}.
+Wrenches add only when they are written in the same frame, with the same reference point:
+move each to {f} first (the previous task), then add:
 
-$$[\text{Ad}_T] = \begin{bmatrix} R & 0 \\ [p]R & R \end{bmatrix}, \qquad
-\mathcal V_a = [\text{Ad}_{T_{ab}}]\,\mathcal V_b .$$
+$$\mathcal F_f = [\text{Ad}_{T_{hf}}]^{\mathsf T}\mathcal F_h + [\text{Ad}_{T_{af}}]^{\mathsf T}\mathcal F_a .$$
 
-Write `adjoint(T)`: `T` is a 4×4 numpy array in SE(3); return $[\text{Ad}_T]$, shape (6, 6).
+With the book's numbers (hand 0.5 kg at 0.1 m from the sensor, apple 0.1 kg at 0.25 m,
+$g = 10$ m/s²; $\mathcal F_h = (0, 0, 0, 0, -5, 0)$ and $\mathcal F_a = (0, 0, 0, 0, 0, 1)$,
+the apple's frame being turned), the sensor reads $\mathcal F_f = (0, 0, -0.75, 0, -6, 0)$.
+
+Write `sensor_wrench(T_hf, F_h, T_af, F_a)`: `T_hf` and `T_af` are the configurations of the
+sensor frame {f} in {h} and in {a} (4×4), `F_h` and `F_a` wrenches ordered $(m, f)$, shape (6,)
+(numpy arrays); return $\mathcal F_f$, shape (6,). You may call your `change_wrench_frame`.
+
+{{accepted}}
 """,
-    reference=ml.adjoint,
-    output=array(6, 6),
+    reference=_sensor_reference,
+    output=array(6),
     cases={
         "example": lambda rng: [
             Case(
-                (np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
-                "90° about x, p = (0, 0, 3)",
+                (_T_HF, np.array([0, 0, 0, 0, -5.0, 0]), _T_AF, np.array([0, 0, 0, 0, 0, 1.0])),
+                "the hand and the apple, book example 3.28",
             )
         ],
         "basic": lambda rng: [
             Case(
-                (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
-                "the car's T_sb, book example",
+                (_T_HF, np.array([0, 0, 0, 0, -5.0, 0]), np.eye(4), np.zeros(6)), "the hand alone"
             ),
-            Case((transform(np.eye(3), [1.0, 2, 3]),), "a pure translation"),
-            Case((transform(rotation([0, 0, 1.0], 0.7), [0, 0, 0]),), "a pure rotation"),
+            Case(
+                (
+                    transform(np.eye(3), [-0.2, 0, 0]),
+                    np.array([0, 0, 0, 0, 0, -2.0]),
+                    transform(np.eye(3), [0, -0.3, 0]),
+                    np.array([0, 0, 0, 0, 0, -1.0]),
+                ),
+                "two weights along -z",
+            ),
+            Case(
+                (
+                    transform(rotation([0, 0, 1.0], np.pi / 2), [0.1, 0, 0]),
+                    np.array([0.1, 0, 0, 0, 1.0, 0]),
+                    transform(rotation([1.0, 0, 0], np.pi / 2), [0, 0, 0.2]),
+                    np.array([0, 0, 0.2, 1.0, 0, 0]),
+                ),
+                "turned frames, moments and forces",
+            ),
         ],
-        "random": _adjoint_random,
-        "edge": lambda rng: [
-            Case((np.eye(4),), "the identity"),
-            Case((transform(rotation(unit([1, -1, 0]), np.pi), [0, -2.0, 5]),), "a half turn"),
-        ],
+        "random": _sensor_random,
+        "edge": _sensor_edge,
     },
-    edge_text="the identity and a half turn",
+    edge_text="wrenches that cancel, a zero wrench, mirrored frames, the apple alone",
     mistakes=[
         Mistake(
-            "R[p] instead of [p]R in the lower-left block",
-            lambda T: _adjoint_variant(T, block="Rp"),
+            "[Ad] instead of its transpose: wrenches change frame with [Ad_T]^T",
+            lambda A, F, B, G: (
+                adjoint_matrix(A) @ np.asarray(F, dtype=float)
+                + adjoint_matrix(B) @ np.asarray(G, dtype=float)
+            ),
         ),
         Mistake(
-            "[p]R in the upper-right block: [Ad_T] = [[R, 0], [[p]R, R]] for twists ordered (ω, v)",
-            lambda T: _adjoint_variant(T, where="upper"),
+            "the inverse transforms T_fh, T_fa used: F_f = [Ad_T_hf]^T F_h + [Ad_T_af]^T F_a",
+            lambda A, F, B, G: (
+                adjoint_matrix(inverse_transform(A)).T @ np.asarray(F, dtype=float)
+                + adjoint_matrix(inverse_transform(B)).T @ np.asarray(G, dtype=float)
+            ),
         ),
         Mistake(
-            "the sign of the [p]R block is flipped (check the signs of [p])",
-            lambda T: adjoint_matrix(_flip_p(T)),
+            "the wrenches added as they are: F_h and F_a are written in different frames; "
+            "move each to {f} before adding",
+            lambda A, F, B, G: np.asarray(F, dtype=float) + np.asarray(G, dtype=float),
+        ),
+        Mistake(
+            "only the apple's wrench: the sensor also carries the hand's weight",
+            lambda A, F, B, G: adjoint_matrix(B).T @ np.asarray(G, dtype=float),
+        ),
+        Mistake(
+            "only the hand's wrench: the sensor also carries the apple's weight",
+            lambda A, F, B, G: adjoint_matrix(A).T @ np.asarray(F, dtype=float),
+        ),
+        Mistake(
+            "a wrench read as (f, m): wrenches are ordered F = (m, f), moment first",
+            lambda A, F, B, G: _swap_halves(
+                adjoint_matrix(A).T @ _swap_halves(F) + adjoint_matrix(B).T @ _swap_halves(G)
+            ),
         ),
     ],
 )
@@ -408,6 +737,8 @@ def _screw_edge(rng):
         Case((np.array([0, 0, 0.0]), np.array([0, -1.0, 0]), np.inf), "h = inf at the origin"),
         Case((unit([1, 1, 1]) * 4, unit([1, 1, 1]), 1.0), "q on the axis through the origin"),
         Case((np.array([5.0, -5, 0]), np.array([0, 0, 1.0]), -3.0), "a negative pitch"),
+        Case((np.array([1.0, -2, 0.5]), unit([-1, 2, 2]), 0.0), "pitch 0: a revolute joint"),
+        Case((np.array([2.0, 0, 0]), np.array([0, 0, -1.0]), 1e3), "a very large finite pitch"),
     ]
 
 
@@ -434,9 +765,15 @@ $$\mathcal S = \begin{bmatrix} \omega \\ v \end{bmatrix}
 \mathcal S = \begin{bmatrix} 0 \\ \hat s \end{bmatrix} \quad (h = \infty:
 \text{a pure translation along } \hat s).$$
 
-Write `screw_axis(q, s_hat, h)`: `q` and `s_hat` are numpy arrays of shape (3,), `h` a float,
-possibly `np.inf`; return $\mathcal S$, shape (6,). (`np.cross(a, b)` is $a \times b$;
-`np.isinf(h)` tests for an infinite pitch.)
+Write `screw_axis(q, s_hat, h)`: `q` and `s_hat` are numpy arrays of shape (3,) (`s_hat` of
+norm 1), `h` a float: any finite pitch (0 for a revolute joint, negative for a left-handed
+screw), or `np.inf` for a pure translation, where `q` is ignored. The only infinite pitch the
+checks pass is `np.inf` (+∞); −∞ is not a pitch of this course and is never passed (an infinite
+pitch has no sign: a translation along $-\hat s$ has the direction $-\hat s$). Return
+$\mathcal S$, shape (6,). (`np.cross(a, b)` is $a \times b$; `np.isinf(h)` or `h == np.inf`
+tests for an infinite pitch.)
+
+{{accepted}}
 """,
     reference=ml.screw_axis,
     output=array(6),
@@ -461,7 +798,8 @@ possibly `np.inf`; return $\mathcal S$, shape (6,). (`np.cross(a, b)` is $a \tim
         "random": _screw_random,
         "edge": _screw_edge,
     },
-    edge_text="infinite pitch (pure translations), q on the axis, negative pitch",
+    edge_text="infinite pitch (pure translations), q on the axis, negative, zero and very "
+    "large finite pitches",
     mistakes=[
         Mistake(
             "the sign of ŝ × q: v = -ŝ × q + h ŝ (= q × ŝ + h ŝ)",
@@ -475,8 +813,350 @@ possibly `np.inf`; return $\mathcal S$, shape (6,). (`np.cross(a, b)` is $a \tim
             "(v, ω) order: a screw axis is S = (ω, v), angular part first",
             lambda q, s, h: _screw_variant(q, s, h, swap=True),
         ),
+        Mistake(
+            "the pitch term subtracted: v = -ŝ × q + h ŝ",
+            lambda q, s, h: _screw_variant(q, s, -h),
+        ),
     ],
 )
+
+# -- the exponential of a screw -----------------------------------------------------------------
+
+
+def se3_exp(S, theta):
+    """The transformation matrix e^{[S] theta} of a unit screw axis S = (omega, v)."""
+    ### BEGIN SOLUTION
+    S = np.asarray(S, dtype=float)
+    w, v = S[:3], S[3:]
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * (K @ K)
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = G @ v
+    return T
+    ### END SOLUTION
+
+
+def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.0):
+    S = np.asarray(S, dtype=float)
+    w, v = (S[3:], S[:3]) if swap else (S[:3], S[3:])
+    K = skew_matrix(w)
+    if G:
+        Gm = (
+            np.eye(3) * (theta if theta_in_G else 1.0)
+            + c * (1 - np.cos(theta)) * K
+            + (theta - np.sin(theta)) * K @ K
+        )
+    else:
+        Gm = np.eye(3) * theta
+    return transform(rotation(w, d * theta), Gm @ v)
+
+
+def _se3_exp_random(rng):
+    cases = []
+    for w, t in zip(random_axes(rng, 9), rng.uniform(-2 * np.pi, 2 * np.pi, size=9)):
+        cases.append(
+            Case((np.concatenate([w, rng.uniform(-2, 2, size=3)]), float(t)), "random screw")
+        )
+    for v, t in zip(random_axes(rng, 3), rng.uniform(-3, 3, size=3)):
+        cases.append(Case((np.concatenate([np.zeros(3), v]), float(t)), "random pure translation"))
+    return cases
+
+
+def _se3_exp_edge(rng):
+    S = np.concatenate([unit([1, -2, 2]), [1.0, 0.5, -1.5]])
+    return [
+        Case((S, 0.0), "θ = 0: the identity"),
+        Case((S, 1e-9), "tiny θ"),
+        Case((S, 5e-7), "θ = 5e-7: below a shortcut threshold of 1e-6, yet T - I is about 1e-6"),
+        Case((S, np.pi), "θ = π"),
+        Case((S, 2 * np.pi), "θ = 2π: a full turn leaves the pitch's translation"),
+        Case(
+            (np.concatenate([np.zeros(3), unit([2, 3, 6])]), -1.5),
+            "pure translation (ω = 0) backwards",
+        ),
+        Case((np.concatenate([np.zeros(3), unit([0, 1, 0])]), 0.0), "pure translation, θ = 0"),
+        Case((np.array([0, 0, 1.0, 2, 0, 0]), -np.pi / 3), "rotation, negative θ"),
+        Case((np.concatenate([unit([1, -2, -3]), [0.5, 1, -2.0]]), np.pi), "θ = π, mixed signs"),
+        Case((np.concatenate([unit([0, 1, -1]), [0, 0, 0]]), 12.0), "θ = 12, through the origin"),
+    ]
+
+
+SE3_EXP = Exercise(
+    solution=se3_exp,
+    instructions=r"""
+## Exercise: the exponential of a screw
+
+A screw axis is ordered $\mathcal S = (\omega, v)$: angular part first (`S[:3]`), linear part
+second (`S[3:]`). Either $\|\omega\| = 1$, or $\omega = 0$ and $\|v\| = 1$ (a pure translation).
+Moving along it by $\theta$ (an angle in radians; a distance when $\omega = 0$) gives
+
+$$e^{[\mathcal S]\theta} = \begin{bmatrix} e^{[\omega]\theta} & G(\theta)\,v \\ 0 & 1
+\end{bmatrix}, \qquad
+G(\theta) = I\theta + (1 - \cos\theta)[\omega] + (\theta - \sin\theta)[\omega]^2,$$
+
+with $e^{[\omega]\theta}$ from Rodrigues' formula. For $\omega = 0$ this reduces to
+$\begin{bmatrix} I & v\theta \\ 0 & 1 \end{bmatrix}$.
+
+Write `se3_exp(S, theta)`: `S` is a numpy array of shape (6,), `theta` a float of any sign and
+size; return the 4×4 transformation matrix. Tell the two kinds of screw axis apart by
+$\omega = 0$ exactly (`not S[:3].any()`); no other threshold is needed, and a shortcut
+$T = I$ for small θ is wrong by about θ. Rodrigues' formula is
+the one of 1.7: copy your own code into this notebook if you like.
+
+{{accepted}}
+""",
+    reference=ml.transform_from_screw_axis,
+    output=array(4, 4, group="SE3"),
+    cases={
+        "example": lambda rng: [
+            Case(
+                (np.array([0, 0, 1.0, 0, -3, 2]), np.pi / 2),
+                "screw through q = (3, 0, 0) along z, pitch 2, a quarter turn",
+            )
+        ],
+        "basic": lambda rng: [
+            Case((np.array([0, 0, 1.0, 0, 0, 0]), np.pi / 2), "pure rotation about z"),
+            Case((np.array([0, 0, 0, 1.0, 0, 0]), 2.0), "pure translation along x"),
+            Case((np.array([1.0, 0, 0, 0, 2, 0]), 1.0), "rotation about an axis off the origin"),
+            Case((np.concatenate([unit([1, 1, 1]), [0.5, -1, 2]]), 0.7), "a general screw"),
+        ],
+        "random": _se3_exp_random,
+        "edge": _se3_exp_edge,
+    },
+    edge_text="θ = 0, tiny θ (1e-9, 5e-7), θ = π and 2π, pure translations (ω = 0), negative "
+    "and large θ",
+    mistakes=[
+        Mistake(
+            "the translation taken as v, without θ (for ω = 0 it is v θ)",
+            lambda S, t: transform(rotation(np.asarray(S)[:3], t), np.asarray(S)[3:]),
+        ),
+        Mistake(
+            "the θ missing from the G(θ) term: G(θ) = I θ + (1 - cos θ)[ω] "
+            "+ (θ - sin θ)[ω]^2, not I + ...",
+            lambda S, t: _se3_exp_terms(S, t, theta_in_G=False),
+        ),
+        Mistake(
+            "(v, ω) swapped: a screw axis is ordered S = (ω, v), ω = S[:3], v = S[3:]",
+            lambda S, t: _se3_exp_terms(S, t, swap=True),
+        ),
+        Mistake(
+            "the sign of the (1 - cos θ)[ω] term of G(θ) is flipped",
+            lambda S, t: _se3_exp_terms(S, t, c=-1.0),
+        ),
+        Mistake(
+            "the translation taken as v θ: it is G(θ) v, with "
+            "G(θ) = I θ + (1 - cos θ)[ω] + (θ - sin θ)[ω]^2",
+            lambda S, t: _se3_exp_terms(S, t, G=False),
+        ),
+        Mistake(
+            "the sign of sin θ in the rotation e^{[ω]θ} is flipped",
+            lambda S, t: transform(rotation(np.asarray(S)[:3], -t), _se3_exp_terms(S, t)[:3, 3]),
+        ),
+        Mistake(
+            "θ converted from degrees: θ is already in radians",
+            lambda S, t: _se3_exp_terms(S, np.deg2rad(t)),
+        ),
+        Mistake(
+            "a shortcut T = I for small θ: the formulas are exact for every θ",
+            lambda S, t: np.eye(4) if abs(t) < 1e-2 else _se3_exp_terms(S, t),
+        ),
+        Mistake(
+            "(θ + sin θ) or (1 - sin θ) in place of (θ - sin θ) in front of [ω]^2 in G(θ)",
+            lambda S, t: transform(
+                rotation(np.asarray(S)[:3], t),
+                (
+                    np.eye(3) * t
+                    + (1 - np.cos(t)) * skew_matrix(np.asarray(S)[:3])
+                    + (t + np.sin(t))
+                    * skew_matrix(np.asarray(S)[:3])
+                    @ skew_matrix(np.asarray(S)[:3])
+                )
+                @ np.asarray(S, dtype=float)[3:],
+            ),
+        ),
+    ],
+)
+
+# -- the logarithm of a transform ---------------------------------------------------------------
+
+
+def log_se3(T):
+    """The exponential coordinates S theta = (omega_hat theta, v theta) of T, theta in [0, pi]."""
+    ### BEGIN SOLUTION
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    # the log of R, as in 1.7
+    c = np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)
+    theta = np.arccos(c)
+    w_sin = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    if c >= 0:
+        w = w_sin / np.sin(theta)
+    else:
+        B = ((R + R.T) / 2 - c * np.eye(3)) / (1 - c)
+        k = int(np.argmax(np.diag(B)))
+        w = B[:, k] / np.sqrt(B[k, k])
+        if w @ w_sin < 0:
+            w = -w
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 1 / (2 * np.tan(theta / 2))) * (K @ K)
+    return np.concatenate([w * theta, G_inv @ p * theta])
+    ### END SOLUTION
+
+
+def _log6_random(rng):
+    cases = []
+    for w, t in zip(random_axes(rng, 12), rng.uniform(0.05, np.pi - 0.05, size=12)):
+        cases.append(
+            Case(
+                (transform(rotation(w, float(t)), rng.uniform(-3, 3, size=3)),), "random transform"
+            )
+        )
+    return cases
+
+
+def _log6_edge(rng):
+    mixed = unit([1, -2, 2])
+    p = np.array([1.0, -0.5, 2])
+    return [
+        Case((np.eye(4),), "the identity"),
+        Case((transform(np.eye(3), [3.0, -1, 2]),), "a pure translation: θ = 0, (0, p)"),
+        Case((transform(rotation(mixed, 1e-7), p),), "tiny θ = 1e-7"),
+        Case(
+            (transform(rotation(mixed, 5e-7), p),), "θ = 5e-7: below a shortcut threshold of 1e-6"
+        ),
+        Case((transform(rotation(mixed, np.pi), p),), "θ = π about an axis whose signs mix (±)"),
+        Case((transform(np.diag([-1.0, 1, -1]), p),), "θ = π about y (±)"),
+        Case((transform(rotation(unit([-2, 1, 1]), np.pi - 1e-5), p),), "θ = π - 1e-5"),
+        Case(
+            (transform(rotation(unit([0, 0, 1.0]), 1.0), [2.0, 0, 0]),),
+            "a rotation about a far axis",
+        ),
+    ]
+
+
+def _log6_accept(case, expected, value) -> bool:
+    """S θ with θ in [0, π], or at θ = π its mirror: both are logarithms of the transform."""
+    if np.linalg.norm(value[:3]) > np.pi + ATOL:
+        return False
+    return bool(ml.exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))
+
+
+def _log6_written_out(T, *, half=-0.5, theta_on_v=True, g_inv=True, small=0.0):
+    """The solution's formulas, written out again (the mistakes vary them)."""
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    c = np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)
+    theta = float(np.arccos(c))
+    w_sin = vee(R - R.T) / 2
+    if theta <= small:
+        return np.concatenate([np.zeros(3), p])
+    if c >= 0:
+        w = w_sin / np.sin(theta)
+    else:
+        B = ((R + R.T) / 2 - c * np.eye(3)) / (1 - c)
+        k = int(np.argmax(np.diag(B)))
+        w = B[:, k] / np.sqrt(B[k, k])
+        w = -w if w @ w_sin < 0 else w
+    K = skew_matrix(w)
+    G_inv = np.eye(3) / theta
+    if g_inv:
+        G_inv = G_inv + half * K + (1 / theta - 1 / (2 * np.tan(theta / 2))) * K @ K
+    v = G_inv @ p
+    return np.concatenate([w * theta, v * theta if theta_on_v else v])
+
+
+LOG_SE3 = Exercise(
+    solution=log_se3,
+    instructions=r"""
+## Exercise: the logarithm of a transform
+
+The inverse of `se3_exp`: for $T = \begin{bmatrix} R & p \\ 0 & 1\end{bmatrix}$ find the
+exponential coordinates $\mathcal S\theta = (\hat\omega\theta, v\theta)$, with
+$\theta \in [0, \pi]$, such that $e^{[\mathcal S]\theta} = T$.
+
+1. $\hat\omega\theta = \log R$, exactly as in 1.7 (copy your own `log_so3` into this
+   notebook, with its steps: clip, `theta == 0`, the antisymmetric part for $c \ge 0$, the
+   symmetric part and the sign for $c < 0$).
+2. If $\theta = 0$ ($R = I$): a pure translation, $\mathcal S\theta = (0, p)$: $v\theta = p$.
+3. Otherwise $p = G(\theta)\,v$ with the $G$ of `se3_exp`, so $v = G^{-1}(\theta)\,p$ with
+   $$G^{-1}(\theta) = \frac1\theta I - \frac12[\hat\omega]
+     + \Big(\frac1\theta - \frac12\cot\frac\theta2\Big)[\hat\omega]^2 ,$$
+   and the result is $(\hat\omega\theta, v\theta)$: both halves multiplied by θ. (No
+   other threshold: for every θ > 0 this is accurate, and a shortcut $(0, p)$ for small θ is
+   wrong by about θ‖p‖.)
+
+Write `log_se3(T)`: `T` is a 4×4 transform (a numpy array); return $\mathcal S\theta$, shape
+(6,), ordered $(\omega, v)$.
+
+{{accepted}}
+""",
+    reference=ml.exp_coords_from_transform,
+    output=array(6),
+    compared="At θ = π both logarithms are accepted (the axis -ω̂, with its own v); a rotation "
+    "part longer than π is not.",
+    cases={
+        "example": lambda rng: [
+            Case(
+                (ml.transform_from_screw_axis([0, 0, 1.0, 0, -3, 2], np.pi / 2),),
+                "a quarter turn along the screw through (3, 0, 0), along z, pitch 2",
+            )
+        ],
+        "basic": lambda rng: [
+            Case((transform(rotation([0, 0, 1.0], np.pi / 2), [0, 0, 0]),), "a pure rotation"),
+            Case((transform(np.eye(3), [0, 2.0, 0]),), "a pure translation"),
+            Case((CAR_T_SB,), "the car's T_sb: a half turn (±)"),
+            Case(
+                (transform(rotation(unit([1, 2, 2]), 1.0), [1.0, -1, 0.5]),), "a general transform"
+            ),
+        ],
+        "random": _log6_random,
+        "edge": _log6_edge,
+    },
+    edge_text="the identity, pure translations, tiny θ (1e-7, 5e-7), θ = π about mixed and "
+    "coordinate axes (either logarithm), θ close to π, a rotation about a far axis",
+    accept=_log6_accept,
+    mistakes=[
+        Mistake(
+            "v returned without θ: the exponential coordinates are (ω̂θ, vθ)",
+            lambda T: _log6_written_out(T, theta_on_v=False),
+        ),
+        Mistake(
+            "the sign of the [ω̂]/2 term of G^-1(θ) is flipped: G^-1 = I/θ - [ω̂]/2 + ...",
+            lambda T: _log6_written_out(T, half=0.5),
+        ),
+        Mistake(
+            "v = p / θ: G^-1(θ) also has the terms -[ω̂]/2 + (1/θ - cot(θ/2)/2)[ω̂]^2",
+            lambda T: _log6_written_out(T, g_inv=False),
+        ),
+        Mistake(
+            "(v, ω) order: exponential coordinates are ordered (ω̂θ, vθ), angular part first",
+            lambda T: _swap_halves(_log6_written_out(T)),
+        ),
+        Mistake(
+            "a shortcut (0, p) for small θ: only θ == 0 gives (0, p)",
+            lambda T: _log6_written_out(T, small=1e-2),
+        ),
+        Mistake(
+            "for a pure translation the unit screw axis (0, p/‖p‖) returned: the exponential "
+            "coordinates are (0, p), the axis times the distance θ = ‖p‖",
+            lambda T: (
+                np.concatenate([np.zeros(3), _unit_or_zero(np.asarray(T, dtype=float)[:3, 3])])
+                if np.allclose(np.asarray(T, dtype=float)[:3, :3], np.eye(3), atol=0)
+                else None
+            ),
+        ),
+    ],
+)
+
+
+def _unit_or_zero(p) -> np.ndarray:
+    n = np.linalg.norm(p)
+    return p / n if n > 0 else p
+
 
 ASSIGNMENT = Assignment(
     name="1.9-twists-and-wrenches",
@@ -487,7 +1167,18 @@ ASSIGNMENT = Assignment(
 Every rigid-body displacement is a motion along a screw axis, and every rigid-body velocity
 (a twist) is a velocity about one. Conventions of the course: a twist is ordered
 $\mathcal V = (\omega, v)$, a screw axis $\mathcal S = (\omega, v)$, a wrench
-$\mathcal F = (m, f)$; $T_{ab}$ is the configuration of frame {b} in frame {a}.
+$\mathcal F = (m, f)$; $T_{ab}$ is the configuration of frame {b} in frame {a}. The tasks
+build on each other in the order below (the adjoint comes before the tasks that use it): you
+may call a function you wrote earlier in this notebook.
 """,
-    exercises=(SE3_EXP, CHANGE_WRENCH_FRAME, ADJOINT, SCREW_AXIS),
+    exercises=(
+        BODY_TWIST,
+        ADJOINT,
+        CHANGE_TWIST_FRAME,
+        CHANGE_WRENCH_FRAME,
+        SENSOR_WRENCH,
+        SCREW_AXIS,
+        SE3_EXP,
+        LOG_SE3,
+    ),
 )

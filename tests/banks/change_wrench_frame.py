@@ -58,6 +58,37 @@ def change_wrench_frame(T_ab, F_a):
     ),
 }
 
+WRONG.update(
+    {
+        "moment-not-moved": (
+            "the moment of the force about the new origin left out",
+            """
+def change_wrench_frame(T_ab, F_a):
+    R = T_ab[:3, :3]
+    return np.concatenate([R.T @ F_a[:3], R.T @ F_a[3:]])
+""",
+        ),
+        "cross-order": (
+            "sign of the [p]R block",
+            """
+def change_wrench_frame(T_ab, F_a):
+    R, p = T_ab[:3, :3], T_ab[:3, 3]
+    m, f = F_a[:3], F_a[3:]
+    return np.concatenate([R.T @ (m - np.cross(f, p)), R.T @ f])
+""",
+        ),
+        "rotation-not-transposed": (
+            None,
+            """
+def change_wrench_frame(T_ab, F_a):
+    R, p = T_ab[:3, :3], T_ab[:3, 3]
+    m, f = F_a[:3], F_a[3:]
+    return np.concatenate([R @ (m - np.cross(p, f)), R @ f])
+""",
+        ),
+    }
+)
+
 CORRECT = {
     "cross-products": """
 def change_wrench_frame(T_ab, F_a):
@@ -69,6 +100,10 @@ def change_wrench_frame(T_ab, F_a):
     + """
 def change_wrench_frame(T_ab, F_a):
     return [float(x) for x in _ad(T_ab).T @ F_a]
+""",
+    "reuses-adjoint": """
+def change_wrench_frame(T_ab, F_a):
+    return adjoint(T_ab).T @ F_a
 """,
     "via-inverse-adjoint": _AD
     + """

@@ -71,6 +71,66 @@ def se3_exp(S, theta):
     ),
 }
 
+WRONG.update(
+    {
+        "small-angle-shortcut": (
+            "a shortcut T = I for small θ",
+            _HEAD.replace(
+                "def se3_exp(S, theta):",
+                "def se3_exp(S, theta):\n    if abs(theta) < 1e-6:\n        return np.eye(4)",
+            )
+            + """
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+        "theta-plus-sin": (
+            "(θ + sin θ) or (1 - sin θ)",
+            _HEAD
+            + """
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta + np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+        "rotation-sign": (
+            "the sign of sin θ in the rotation",
+            """
+def se3_exp(S, theta):
+    w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
+    K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    R = np.eye(3) - np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+        "degrees": (
+            "θ converted from degrees",
+            _HEAD.replace(
+                "def se3_exp(S, theta):", "def se3_exp(S, theta):\n    theta = np.radians(theta)"
+            )
+            + """
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+        "translation-threshold-too-wide": (
+            None,
+            """
+def se3_exp(S, theta):
+    w, v = np.asarray(S[:3], dtype=float), np.asarray(S[3:], dtype=float)
+    K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    if abs(theta) < 1e-3:
+        T = np.eye(4)
+        T[:3, 3] = v * theta
+        return T
+    R = np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+    }
+)
+
 CORRECT = {
     "scipy-expm": """
 from scipy.linalg import expm

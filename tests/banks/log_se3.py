@@ -1,0 +1,171 @@
+_LOG3 = """
+def _log3(R):
+    c = np.clip((np.trace(R) - 1) / 2, -1, 1)
+    theta = np.arccos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
+    if theta == 0:
+        return np.zeros(3), 0.0
+    if c >= 0:
+        return w / np.sin(theta), theta
+    B = ((R + R.T) / 2 - c * np.eye(3)) / (1 - c)
+    k = int(np.argmax(np.diag(B)))
+    u = B[:, k] / np.sqrt(B[k, k])
+    return (u if u @ w >= 0 else -u), theta
+
+
+def _K(w):
+    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+"""
+
+WRONG = {
+    "v-without-theta": (
+        "v returned without θ",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p])
+""",
+    ),
+    "half-term-sign": (
+        "the sign of the [ω̂]/2 term",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta + K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+    "v-is-p-over-theta": (
+        "v = p / θ",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    return np.concatenate([w * theta, p])
+""",
+    ),
+    "v-w-order": (
+        "(v, ω) order",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([p, np.zeros(3)])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([G_inv @ p * theta, w * theta])
+""",
+    ),
+    "small-angle-shortcut": (
+        "a shortcut (0, p) for small θ",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta < 1e-6:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+    "unit-axis-for-translation": (
+        "the unit screw axis (0, p/‖p‖)",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        n = np.linalg.norm(p)
+        return np.concatenate([np.zeros(3), p / n if n > 0 else p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+    "no-zero-case": (
+        "ZeroDivisionError",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+    "naive-log-near-pi": (
+        None,
+        """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    theta = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    if np.isclose(np.trace(R), -1):
+        B = (R + np.eye(3)) / 2
+        k = int(np.argmax(np.diag(B)))
+        w = B[:, k] / np.sqrt(B[k, k])
+        theta = np.pi
+    else:
+        W = (R - R.T) / (2 * np.sin(theta))
+        w = np.array([W[2, 1], W[0, 2], W[1, 0]])
+    K = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+}
+
+CORRECT = {
+    "scipy-rigid-transform": """
+from scipy.spatial.transform import RigidTransform
+
+def log_se3(T):
+    return RigidTransform.from_matrix(T).as_exp_coords()
+""",
+    "solve-G": _LOG3
+    + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+    return np.concatenate([w * theta, np.linalg.solve(G, p) * theta])
+""",
+    "list-with-cot": _LOG3
+    + """
+import math
+
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return [0.0, 0.0, 0.0] + [float(x) for x in p]
+    K = _K(w)
+    cot = math.cos(theta / 2) / math.sin(theta / 2)
+    v = (np.eye(3) - theta / 2 * K + (1 - theta / 2 * cot) * K @ K) @ p
+    return list(w * theta) + list(v)
+""",
+}
