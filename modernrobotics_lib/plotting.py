@@ -34,6 +34,8 @@ AXIS_COLORS = ("#FF6666", "#005533", "#1199EE")
 AXIS_NAMES = ("x", "y", "z")
 #: Colour and line style of a second, contrasting element (a path, a screw axis).
 ACCENT = "#333333"
+#: Colour of a path drawn on a grey surface (Okabe-Ito vermillion, colour-blind safe).
+PATH_COLOR = "#D55E00"
 
 
 @dataclass
@@ -218,10 +220,15 @@ def draw_frame(ax, T: Any, label: str, length: float = 1.0, style: str = "-") ->
         ax.quiver(
             *p, *d, color=AXIS_COLORS[i], linestyle=style, linewidth=2, arrow_length_ratio=0.15
         )
-        tip = p + 1.12 * d
-        ax.text(*tip, f"${name}_{{{label}}}$", color="black", fontsize=11, ha="center", va="center")
+        tip = p + 1.2 * d
+        ax.text(*tip, f"${name}_{{{label}}}$", color="black", fontsize=13, ha="center", va="center")
     ax.text(
-        *(p - 0.12 * length * R.sum(axis=1)), f"{{{label}}}", fontsize=11, ha="center", va="center"
+        *(p - 0.15 * length * R.sum(axis=1)),
+        f"$\\{{{label}\\}}$",
+        fontsize=13,
+        ha="center",
+        va="center",
+        bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.7, "pad": 1},
     )
     return frame_text(T, label)
 
@@ -232,6 +239,7 @@ def plot_frames(
     length: float = 1.0,
     styles: Mapping[str, str] | None = None,
     extra_points: Any = None,
+    view: tuple[float, float] | None = None,
 ) -> PlotResult:
     """One 3-D figure with the given frames, each a labelled triad.
 
@@ -245,13 +253,17 @@ def plot_frames(
     styles : mapping of label -> line style, optional
     extra_points : array_like, shape (n, 3), optional
         Points that must also fit in the view.
+    view : (elevation, azimuth) in degrees, optional
+        The camera, chosen so that frames apart in space are apart in the picture too.
 
     Returns
     -------
     PlotResult
         ``text`` lists every frame's origin, axes and axis-angle.
     """
-    fig, _, lines = _frames_figure(frames, title, length, styles, extra_points)
+    fig, ax, lines = _frames_figure(frames, title, length, styles, extra_points)
+    if view is not None:
+        ax.view_init(elev=view[0], azim=view[1])
     text = "\n".join(([title] if title else []) + lines)
     _show(fig)
     return PlotResult(fig, text, {"frames": {k: _as_frame(v, k) for k, v in frames.items()}})
@@ -327,7 +339,7 @@ def _frames_figure(frames, title=None, length=1.0, styles=None, extra_points=Non
     if not frames:
         raise ValueError("frames must name at least one frame; got an empty mapping")
     styles = dict(styles or {})
-    fig = plt.figure(figsize=(5.5, 5.5))
+    fig = plt.figure(figsize=(7.5, 7.5))
     ax = fig.add_subplot(projection="3d")
     lines, points = [], []
     for label, T in frames.items():
@@ -375,14 +387,15 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     axis_line = np.stack([-0.4 * w, 1.4 * w])
     fig, ax, lines = _frames_figure(
         frames,
-        f"Rot(omega_hat, {np.degrees(theta):.0f} deg)",
+        rf"$\mathrm{{Rot}}(\hat\omega, \theta)$, $\theta = {_fmt(theta, 2)}$ rad",
         styles={"s": ":", "b": "--", "b'": "-"},
         extra_points=axis_line,
     )
     ax.plot(*axis_line.T, color=ACCENT, linestyle="--", linewidth=1.5)
     ax.text(*(1.5 * w), r"$\hat\omega$", fontsize=12)
     text = (
-        f"rotation about omega_hat = {_fmt(w)} by theta = {np.degrees(theta):.1f} deg\n"
+        f"rotation about omega_hat = {_fmt(w)} by theta = {_fmt(theta)} rad "
+        f"({np.degrees(theta):.1f} deg)\n"
         f"Rot(omega_hat, theta) =\n{np.array2string(np.round(R, 3) + 0.0, precision=3)}\n"
         + "\n".join(lines)
     )
@@ -433,7 +446,7 @@ def plot_screw_motion(
     path = Ts[:, :3, 3]
     T_end = Ts[-1]
 
-    fig = plt.figure(figsize=(5.5, 5.5))
+    fig = plt.figure(figsize=(7.5, 7.5))
     ax = fig.add_subplot(projection="3d")
     start_text = draw_frame(ax, T0, "b", 1.0, ":")
     end_text = draw_frame(ax, T_end, "b'", 1.0, "-")
@@ -452,7 +465,8 @@ def plot_screw_motion(
     )
     ax.view_init(elev=25, azim=-125)
     pitch = "inf (pure translation)" if np.isinf(h) else _fmt(h)
-    ax.set_title(f"screw: h = {pitch}, theta = {_fmt(theta, 2)}")
+    pitch_tex = r"\infty" if np.isinf(h) else _fmt(h)
+    ax.set_title(rf"screw: $h = {pitch_tex}$, $\theta = {_fmt(theta, 2)}$ rad")
     text = (
         f"screw axis through q = {_fmt(q)} along s_hat = {_fmt(s)}, pitch h = {pitch}\n"
         f"S = (omega, v) = {_fmt(S)}\n"
@@ -550,7 +564,7 @@ def plot_2r_workspace(L1: float, L2: float, theta: Any = None, ax=None) -> PlotR
             f"tip at {_fmt(tip)}, ||tip|| = {_fmt(np.linalg.norm(tip))}"
         )
         data["tip"] = tip
-    ax.set_title("2R arm: task space R^2, workspace an annulus")
+    ax.set_title(r"2R arm: task space $\mathbb{R}^2$, workspace an annulus")
     if own:
         _show(fig)
     return PlotResult(fig, text, data)
@@ -619,8 +633,8 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
     flat.set_xlim(-0.5, two_pi + 0.5)
     flat.set_ylim(-0.5, two_pi + 0.5)
     flat.set_aspect("equal")
-    flat.set_xlabel("theta1 (rad)")
-    flat.set_ylabel("theta2 (rad)")
+    flat.set_xlabel(r"$\theta_1$ (rad)")
+    flat.set_ylabel(r"$\theta_2$ (rad)")
     flat.set_title("joint angles: a square, edges glued")
 
     u, v = np.meshgrid(np.linspace(0, two_pi, 48), np.linspace(0, two_pi, 24))
@@ -629,19 +643,19 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
         X[..., 0],
         X[..., 1],
         X[..., 2],
-        color="#DDDDDD",
-        alpha=0.35,
-        edgecolor="#999999",
+        color="#EEEEEE",
+        alpha=0.25,
+        edgecolor="#BBBBBB",
         linewidth=0.2,
     )
     circle1 = _torus_point(np.linspace(0, two_pi, 100), 0.0)
     circle2 = _torus_point(0.0, np.linspace(0, two_pi, 100))
     torus.plot(*circle1.T, color="black", linewidth=1, linestyle=":")
     torus.plot(*circle2.T, color="black", linewidth=1, linestyle=":")
-    torus.text(*(circle1[25] * 1.1), "theta1 circle", fontsize=9)
-    torus.text(*(circle2[25] * 1.05 + [0, 0, 0.3]), "theta2 circle", fontsize=9)
+    torus.text(*(circle1[25] * 1.1), r"$\theta_1$ circle", fontsize=9)
+    torus.text(*(circle2[25] * 1.05 + [0, 0, 0.3]), r"$\theta_2$ circle", fontsize=9)
     _set_equal_3d(torus, X.reshape(-1, 3), margin=0.0)
-    torus.set_title("the same space: the torus T^2")
+    torus.set_title(r"the same space: the torus $T^2$")
     text = (
         "C-space of the 2R arm: theta1 and theta2 each live on a circle S^1, so the C-space is "
         "the torus T^2 = S^1 x S^1 (not the sphere S^2). On the square of joint angles the "
@@ -652,9 +666,13 @@ def plot_torus_cspace(path: Any = None, point: Any = None) -> PlotResult:
     if path is not None:
         path = as_array(path, "path", (2,)).reshape(-1, 2)
         broken = _break_wraps(path)
-        flat.plot(broken[:, 0], broken[:, 1], color=ACCENT, linestyle="-.", linewidth=2)
+        flat.plot(broken[:, 0], broken[:, 1], color=PATH_COLOR, linestyle="-.", linewidth=2.5)
         torus.plot(
-            *_torus_point(path[:, 0], path[:, 1]).T, color=ACCENT, linestyle="-.", linewidth=2
+            *_torus_point(path[:, 0], path[:, 1]).T,
+            color=PATH_COLOR,
+            linestyle="-.",
+            linewidth=3,
+            zorder=10,
         )
         text += (
             f"\npath (dash-dot) from {_fmt(path[0])} to {_fmt(path[-1])} rad; "
@@ -930,10 +948,11 @@ def plot_rolling_coin(
     A = np.array([rolling_coin_pfaffian(qi, r) for qi in q])
     residual = float(np.abs(np.einsum("nij,nj->ni", A, q_dot)).max())
 
-    fig = plt.figure(figsize=(6, 5.5))
+    fig = plt.figure(figsize=(7.5, 7))
     ax = fig.add_subplot(projection="3d")
-    ax.plot(q[:, 0], q[:, 1], 0 * q[:, 0], color=ACCENT, linestyle="--", linewidth=1.5)
-    ax.text(q[-1, 0], q[-1, 1], 0, "  contact path", fontsize=9)
+    ax.plot(q[:, 0], q[:, 1], 0 * q[:, 0], color=PATH_COLOR, linestyle="--", linewidth=2.5)
+    mid = len(q) // 2
+    ax.text(q[mid, 0], q[mid, 1], 0, "  contact path (dashed)", fontsize=10, color=PATH_COLOR)
     alpha = np.linspace(0, 2 * np.pi, 60)
     ez = np.array([0.0, 0.0, 1.0])
     pick = np.linspace(0, len(q) - 1, max(int(snapshots), 2)).round().astype(int)
@@ -947,14 +966,15 @@ def plot_rolling_coin(
         ax.plot(*spoke.T, color="black", linewidth=2)
         ax.quiver(x, y, 0, *(0.8 * r * u), color="#FF6666", arrow_length_ratio=0.25)
         ax.text(
-            *(c + [0, 0, 1.15 * r]),
-            f"t = {i * t_end / (len(q) - 1):.1f} s",
-            fontsize=8,
+            *(c + [0, 0, 1.3 * r]),
+            f"$t = {i * t_end / (len(q) - 1):.1f}$ s",
+            fontsize=10,
             ha="center",
         )
     pts = np.vstack([q[:, :2], q[:, :2]])
     _set_equal_3d(ax, np.column_stack([pts, np.r_[np.zeros(len(q)), np.full(len(q), 2 * r)]]))
-    ax.set_title("rolling coin: heading arrow (phi) and spoke (theta)")
+    ax.view_init(elev=40, azim=-70)
+    ax.set_title(r"rolling coin: heading arrow ($\phi$) and spoke ($\theta$)")
     text = (
         f"coin of radius r = {_fmt(r)} rolling without slipping, phi_dot = {_fmt(phi_dot)}, "
         f"theta_dot = {_fmt(theta_dot)} rad/s for {_fmt(t_end)} s\n"
@@ -1024,7 +1044,7 @@ def interactive_rotation(
     """Rotate a frame about the axis omega_hat by theta, with a slider for theta.
 
     Draws :func:`plot_rotation` at the starting angle; in a live notebook a slider
-    (theta in degrees, -180 to 180) redraws it.
+    (theta in radians, -pi to pi, like every slider of the course) redraws it.
 
     Parameters
     ----------
@@ -1036,8 +1056,8 @@ def interactive_rotation(
     """
     w = as_unit_vector(omega_hat, "omega_hat")
     return _interactive(
-        lambda theta_deg: plot_rotation(w, np.radians(theta_deg)),
-        {"theta_deg": (float(np.degrees(theta)), -180.0, 180.0, 5.0, "theta (deg)")},
+        lambda theta: plot_rotation(w, theta),
+        {"theta": (float(theta), -np.pi, np.pi, 0.05, r"$\theta$ (rad)")},
         widgets,
     )
 
@@ -1055,7 +1075,7 @@ def interactive_screw(
     """
     return _interactive(
         lambda theta: plot_screw_motion(q, s_hat, h, theta),
-        {"theta": (float(theta), 0.0, 2 * np.pi, 0.05, "theta (rad)")},
+        {"theta": (float(theta), 0.0, 2 * np.pi, 0.05, r"$\theta$ (rad)")},
         widgets,
     )
 
@@ -1072,7 +1092,7 @@ def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
     wrapped = np.mod(theta, two_pi)
     right.plot(*wrapped, marker="o", color="black", markersize=9)
     right.annotate(
-        f"theta = {_fmt(wrapped, 2)}",
+        rf"$\theta = {_fmt(wrapped, 2)}$",
         wrapped,
         textcoords="offset points",
         xytext=(8, 8),
@@ -1081,9 +1101,9 @@ def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
     right.set_xlim(-0.3, two_pi + 0.3)
     right.set_ylim(-0.3, two_pi + 0.3)
     right.set_aspect("equal")
-    right.set_xlabel("theta1 (rad)")
-    right.set_ylabel("theta2 (rad)")
-    right.set_title("C-space (square with glued edges = torus)")
+    right.set_xlabel(r"$\theta_1$ (rad)")
+    right.set_ylabel(r"$\theta_2$ (rad)")
+    right.set_title(r"C-space: the square with glued edges, the torus $T^2$")
     text = ws.text + f"\nC-space point (theta1, theta2) = {_fmt(wrapped)} rad on T^2"
     _show(fig)
     return PlotResult(fig, text, ws.data)
@@ -1092,14 +1112,13 @@ def plot_2r_arm(L1: float, L2: float, theta: Any) -> PlotResult:
 def interactive_2r(
     L1: float = 1.0, L2: float = 0.6, theta: Any = (0.8, 1.2), widgets: bool | None = None
 ) -> PlotResult:
-    """Drag the 2R arm's two joints with sliders (degrees); draws :func:`plot_2r_arm`."""
+    """Drag the 2R arm's two joints with sliders (radians); draws :func:`plot_2r_arm`."""
     theta = as_array(theta, "theta", (2,), batch=False)
-    deg = np.degrees(theta)
     return _interactive(
-        lambda theta1_deg, theta2_deg: plot_2r_arm(L1, L2, np.radians([theta1_deg, theta2_deg])),
+        lambda theta1, theta2: plot_2r_arm(L1, L2, [theta1, theta2]),
         {
-            "theta1_deg": (float(deg[0]), -180.0, 180.0, 5.0, "theta1 (deg)"),
-            "theta2_deg": (float(deg[1]), -180.0, 180.0, 5.0, "theta2 (deg)"),
+            "theta1": (float(theta[0]), -np.pi, np.pi, 0.05, r"$\theta_1$ (rad)"),
+            "theta2": (float(theta[1]), -np.pi, np.pi, 0.05, r"$\theta_2$ (rad)"),
         },
         widgets,
     )

@@ -62,7 +62,7 @@ def test_draw_frame_labels_every_axis_and_uses_the_axis_colours():
     labels = texts(fig)
     for name in ("x", "y", "z"):
         assert f"${name}_{{b}}$" in labels
-    assert "{b}" in labels
+    assert r"$\{b\}$" in labels
     assert quiver_colors(ax) == [c.lower() for c in AXIS_COLORS]
     assert text.startswith("{b}: origin (4, 0.4, 0)")
     assert "x_b = (-1, 0, 0)" in text and "z_b = (0, 0, -1)" in text
@@ -98,8 +98,9 @@ def test_plot_rotation_matches_the_rodrigues_example():
     result = plotting.plot_rotation(OMEGA, np.radians(30))
     expected = [[0.866, -0.250, 0.433], [0.250, 0.967, 0.058], [-0.433, 0.058, 0.899]]
     np.testing.assert_allclose(result.data["R"], expected, atol=1e-3)
-    assert "theta = 30.0 deg" in result.text
+    assert "theta = 0.524 rad (30.0 deg)" in result.text
     assert r"$\hat\omega$" in texts(result.figure)
+    assert result.figure.axes[0].get_title().startswith(r"$\mathrm{Rot}(\hat\omega, \theta)$")
 
 
 def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
@@ -109,7 +110,7 @@ def test_plot_rotation_from_a_start_orientation_rotates_about_the_fixed_axis():
         result.data["R_sb_new"], rotation_from_axis_angle([0, 0, 1], 0.5) @ R_sb
     )
     labels = texts(result.figure)
-    assert "{b}" in labels and "{b'}" in labels
+    assert r"$\{b\}$" in labels and r"$\{b'\}$" in labels
 
 
 def test_plot_screw_motion_reports_the_published_screw_axis():
@@ -151,7 +152,7 @@ def test_plot_torus_cspace_path_crosses_glued_edges():
     assert "T^2 = S^1 x S^1" in result.text
     assert "leaves the square 1 time(s)" in result.text
     flat, torus = result.figure.axes
-    assert flat.get_xlabel() == "theta1 (rad)" and torus.name == "3d"
+    assert flat.get_xlabel() == r"$\theta_1$ (rad)" and torus.name == "3d"
 
 
 def test_torus_path_is_drawn_wrapped_with_a_gap_at_each_glued_edge():
@@ -234,10 +235,11 @@ def test_interactive_adds_sliders_in_a_live_kernel(monkeypatch):
     monkeypatch.setattr("IPython.display.display", lambda obj: shown.append(obj))
     result = plotting.interactive_rotation([0, 0, 1], 0.5)
     sliders = [c for c in result.widget.children if type(c).__name__ == "FloatSlider"]
-    assert [s.description for s in sliders] == ["theta (deg)"]
-    assert sliders[0].value == pytest.approx(np.degrees(0.5))
+    assert [s.description for s in sliders] == [r"$\theta$ (rad)"]
+    assert sliders[0].value == pytest.approx(0.5)
+    assert (sliders[0].min, sliders[0].max) == pytest.approx((-np.pi, np.pi))
     output = result.widget.children[-1]
-    sliders[0].value = 90.0  # redraws into the Output widget without error
+    sliders[0].value = 1.5  # redraws into the Output widget without error
     assert type(output).__name__ == "Output"
     assert shown and shown[-1] is result.widget
     # widgets=False never shows sliders
@@ -287,3 +289,45 @@ def test_four_bar_cspace_long_crank_joins_the_branches_into_one_loop():
     steps = np.linalg.norm(np.diff(loop, axis=0), axis=1)
     assert steps.max() < 0.3  # drawn without jumps, the branches meeting at the limits
     assert "one closed curve" in result.text
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: plotting.interactive_rotation([0, 0, 1], 0.5),
+        lambda: plotting.interactive_screw(theta=1.0),
+        lambda: plotting.interactive_2r(1.0, 0.6, (0.8, 1.2)),
+    ],
+    ids=["rotation", "screw", "2r"],
+)
+def test_every_slider_is_an_angle_in_radians_with_a_math_label(monkeypatch, make):
+    pytest.importorskip("ipywidgets")
+    monkeypatch.setattr(plotting, "_widgets_available", lambda: True)
+    monkeypatch.setattr("IPython.display.display", lambda obj: None)
+    sliders = [c for c in make().widget.children if type(c).__name__ == "FloatSlider"]
+    assert sliders
+    for slider in sliders:
+        assert slider.description.startswith("$\\theta") and slider.description.endswith("(rad)")
+        assert slider.max - slider.min <= 2 * np.pi + 1e-12  # radians, not degrees
+
+
+def test_titles_and_axis_labels_use_math_for_symbols():
+    figures = [
+        plotting.plot_rotation(OMEGA, 0.5).figure,
+        plotting.plot_screw_motion([3, 0, 0], [0, 0, 1], 2, 1.0).figure,
+        plotting.plot_2r_arm(1.0, 0.6, [0.8, 1.2]).figure,
+        plotting.plot_torus_cspace().figure,
+        plotting.plot_four_bar_cspace().figure,
+    ]
+    for fig in figures:
+        for ax in fig.axes:
+            for label in (ax.get_title(), ax.get_xlabel(), ax.get_ylabel()):
+                for word in ("theta", "omega", "phi", "T^2", "R^2"):
+                    outside_math = "".join(label.split("$")[::2])  # the text between formulas
+                    assert word not in outside_math, f"plain-text {word!r} in {label!r}"
+
+
+def test_plot_frames_view_sets_the_camera():
+    result = plotting.plot_frames({"s": np.eye(4), "b": T_CAR}, view=(10, -40))
+    ax = result.figure.axes[0]
+    assert (ax.elev, ax.azim) == (10, -40)
