@@ -305,7 +305,8 @@ is $\pi$. (`np.mod(x, 2 * np.pi)` is in $[0, 2\pi)$ for any float `x`.)
             lambda t: np.pi / 2 - np.mod(np.pi / 2 - t, np.pi),
         ),
         Mistake(
-            "degrees: the angle is in radians, the period is 2π, not 360",
+            "no wrapping (or a period of 360, as if θ were in degrees): θ is in radians and "
+            "the period is 2π",
             lambda t: 180.0 - np.mod(180.0 - t, 360.0),
         ),
     ],

@@ -210,6 +210,14 @@ def _reach_edge(rng):
         Case((np.array([0.0, 1.0 - 9e-7]), 2.0, 1.0), "9e-7 inside the inner circle: reached"),
         Case((np.array([-(1.0 - 1.1e-6), 0.0]), 1.0, 2.0), "1.1e-6 inside the inner circle"),
         Case((np.array([1e-7, 0.0]), 0.5, 0.5), "equal links, next to the base"),
+        Case(
+            (np.array([3.0 + TOLERANCE, 0.0]), 2.0, 1.0),
+            "exactly the slack beyond the outer circle: reached",
+        ),
+        Case(
+            (np.array([0.0, -(1.0 - TOLERANCE)]), 2.0, 1.0),
+            "exactly the slack inside the inner circle: reached",
+        ),
     ]
 
 
@@ -268,6 +276,13 @@ Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (
             "strict inequalities: the boundary circles are reachable (arm stretched out or "
             "folded), use <=",
             lambda p, L1, L2: _reach(p, abs(L1 - L2), L1 + L2, True),
+        ),
+        Mistake(
+            "a strict inequality at the slack's edge: a point exactly TOLERANCE outside a circle "
+            "still counts as reached (<=)",
+            lambda p, L1, L2: bool(
+                abs(L1 - L2) - TOLERANCE < np.hypot(p[0], p[1]) < L1 + L2 + TOLERANCE
+            ),
         ),
         Mistake(
             "no slack: allow TOLERANCE = 1e-6 beyond both circles for rounding",
@@ -419,6 +434,10 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
         Mistake(
             "the law of cosines with a wrong sign: cos θ2 = (x^2 + y^2 - L1^2 - L2^2) / (2 L1 L2)",
             lambda p, L1, L2: _ik(p, L1, L2, law=True),
+        ),
+        Mistake(
+            "each row as (θ2, θ1): a row is (θ1, θ2)",
+            lambda p, L1, L2: _ik(p, L1, L2)[:, ::-1],
         ),
         Mistake(
             "the same θ1 for both solutions: each elbow has its own θ1",

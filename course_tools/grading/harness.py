@@ -463,6 +463,8 @@ class Exercise:
             number = float(result)
             if not math.isfinite(number):
                 return None, "Expected a finite number."
+            if out.kind == "count" and abs(number - round(number)) >= COUNT_TOL:
+                return number, f"A count is a whole number; received {number:g}."
             return number, None
         try:
             value = np.asarray(result)

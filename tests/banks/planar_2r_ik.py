@@ -111,3 +111,8 @@ def planar_2r_ik(p, L1, L2):
     return out
 """,
 }
+
+WRONG["row-order"] = (
+    "each row as (θ2, θ1)",
+    _changed("rows.append([t1, t2])", "rows.append([t2, t1])"),
+)

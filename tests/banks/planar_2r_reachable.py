@@ -92,3 +92,12 @@ def planar_2r_reachable(p, L1, L2):
     return np.logical_and(r >= abs(L1 - L2) - TOLERANCE, r <= L1 + L2 + TOLERANCE)
 """,
 }
+
+WRONG["strict-with-slack"] = (
+    "a strict inequality at the slack's edge",
+    """
+def planar_2r_reachable(p, L1, L2):
+    r = np.hypot(p[0], p[1])
+    return bool(abs(L1 - L2) - TOLERANCE < r < L1 + L2 + TOLERANCE)
+""",
+)

@@ -67,3 +67,11 @@ def rigid_body_dof(n):
     return n + math.comb(int(n), 2)
 """,
 }
+
+WRONG["half-of-all"] = (
+    "A count is a whole number",
+    """
+def rigid_body_dof(n):
+    return (n + n * (n - 1)) / 2
+""",
+)
