@@ -214,7 +214,8 @@ def grubler_from_joints(m, N, joints):
     """Degrees of freedom of a mechanism by Grübler's formula, from its joint letters."""
     ### BEGIN SOLUTION
     freedoms = {"R": 1, "P": 1, "H": 1, "C": 2, "U": 2, "S": 3}
-    return grubler(m, N, [freedoms[j] for j in joints])
+    f = [freedoms[j] for j in joints]
+    return m * (N - 1 - len(f)) + sum(f)
     ### END SOLUTION
 
 
