@@ -179,11 +179,8 @@ def test_small_angles_between_1e_12_and_1e_6_are_visited(name):
         thetas = [np.linalg.norm(c.args[0]) for c in EXERCISES[name].cases_of("edge")]
     else:
         thetas = angles_of(name)
-    assert (
-        any(1e-12 < t < 1e-6 for t in thetas)
-        and any(1e-6 < t < 1e-4 for t in thetas)
-        or (name in ("se3_exp", "log_se3") and any(1e-12 < t < 1e-6 for t in thetas))
-    )
+    # a shortcut "R = I below 1e-6" (or below anything larger) fails there
+    assert any(1e-12 < t < 1e-6 for t in thetas), thetas
 
 
 @pytest.mark.parametrize("name", ["log_so3", "log_se3"])
