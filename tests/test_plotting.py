@@ -331,3 +331,34 @@ def test_plot_frames_view_sets_the_camera():
     result = plotting.plot_frames({"s": np.eye(4), "b": T_CAR}, view=(10, -40))
     ax = result.figure.axes[0]
     assert (ax.elev, ax.azim) == (10, -40)
+
+
+def test_plot_mechanisms_draws_six_schematics_with_their_grubler_counts():
+    published = {
+        "four-bar linkage": 1,
+        "slider-crank": 1,
+        "Stephenson six-bar": 1,
+        "Watt six-bar": 1,
+        "Delta robot": 15,
+        "Stewart-Gough platform (UPS legs)": 6,
+    }
+    result = plotting.plot_mechanisms()
+    assert {k: v[-1] for k, v in result.data["counts"].items()} == published
+    titles = [ax.get_title() for ax in result.figure.axes]
+    assert len(titles) == 6 and all("$N = " in t and "dof" in t for t in titles)
+    assert "Delta robot: m = 6, N = 17, J = 21 (9R + 12S), dof = 15" in result.text
+
+
+def test_six_bar_schematics_have_two_ternary_links_adjacent_only_in_watt():
+    schematics = plotting.plot_mechanisms().data["schematics"]
+
+    def ternaries(name):
+        spec = schematics[name]
+        links = spec["links"]
+        assert len(links) == 6 and len(spec["joints"]) == 7  # N = 6, J = 7
+        return [set(link) for link in links if len(link) == 3]
+
+    stephenson, watt = ternaries("Stephenson six-bar"), ternaries("Watt six-bar")
+    assert len(stephenson) == len(watt) == 2
+    assert not stephenson[0] & stephenson[1]  # Stephenson: no joint in common
+    assert len(watt[0] & watt[1]) == 1  # Watt: the two ternary links share a joint
