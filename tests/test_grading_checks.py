@@ -247,7 +247,7 @@ def test_exercise_names_are_unique_and_assignments_in_section_order():
 # -- naming a mistake only when it explains the failures ----------------------------------------
 
 
-def _toy(mistakes, values):
+def _toy(mistakes, values, output=None):
     """An exercise f(x) = x on the cases x = 0, 1, ..., whose student returns values[x]."""
     from course_tools.grading.harness import NUMBER, Case, Exercise
 
@@ -260,7 +260,7 @@ def _toy(mistakes, values):
         solution=f,
         instructions="## f\n\nWrite `f(x)`.",
         reference=lambda x: float(x),
-        output=NUMBER,
+        output=output or NUMBER,
         cases={"basic": lambda rng: [Case((float(x),), f"x = {x}") for x in range(len(values))]},
         points={"basic": 1},
         edge_text="",
@@ -304,6 +304,15 @@ def test_mistakes_the_cases_cannot_tell_apart_are_named_together():
     failed = _fails(exercise, student)
     assert "doubled" in failed.mistake and "squared" in failed.mistake
     assert "one of these" in str(failed)
+
+
+def test_for_a_count_the_mistake_the_passing_cases_contradict_is_dropped():
+    from course_tools.grading.harness import COUNT, Mistake
+
+    mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
+    # x = 1 passes: "doubled" would have failed it (2), "squared" not (1); x = 2 fails with 4.
+    exercise, student = _toy(mistakes, [0.0, 1.0, 4.0], COUNT)
+    assert _fails(exercise, student).mistake == "squared"
 
 
 def test_a_received_value_no_mistake_gives_names_nothing():

@@ -337,16 +337,18 @@ class Exercise:
     ) -> CheckFailed | None:
         """The failure of ``part`` (not raised), or None when every case passes."""
         cases = self.cases_of(part, seed)
-        failures = []
+        failures, passed = [], []
         for index, case in enumerate(cases):
             expected = self.reference(*copy.deepcopy(case.args))
             failure = self._failure(student, case, expected)
             if failure is not None:
                 failures.append((index, case, expected, failure))
+            else:
+                passed.append((case, expected))
         if not failures:
             print(f"{self.name}: all {len(cases)} {part} cases passed")
             return None
-        mistakes, explained = self._name(failures)
+        mistakes, explained = self._name(failures, passed)
         index, case, expected, failure = explained[0] if mistakes else failures[0]
         note = f" ({case.note})" if case.note else ""
         lines = [
@@ -375,14 +377,17 @@ class Exercise:
             "\n".join(lines) + failure.noise, mistake=named, diagnosis=failure.diagnosis
         )
 
-    def _name(self, failures: list) -> tuple[list[Mistake], list]:
+    def _name(self, failures: list, passed: Sequence = ()) -> tuple[list[Mistake], list]:
         """The known mistakes that explain the failing cases, and the failures they explain.
 
         A mistake is named only when it reproduces the received value on more than half of
-        the failing cases. When several explain as many (the cases cannot tell them apart, e.g.
-        a heading of 0 in a swapped sine and cosine), all of them that explain a common case
-        are named together. The message shows the first failure they all explain, so a named
-        mistake always explains the case shown.
+        the failing cases. For a bool, a count or a choice, where wrong formulas often agree by
+        chance, of those that explain as many the ones the passing cases contradict least are
+        kept (a mistake that would have failed a case the student passed is a worse
+        explanation); when several remain (the cases cannot tell them apart, e.g. a heading of
+        0 in a swapped sine and cosine), all of them that explain a common case are named
+        together. The message shows the first failure they all explain, so a named mistake
+        always explains the case shown.
         """
         scored = []
         for mistake in self._candidates():
@@ -393,6 +398,9 @@ class Exercise:
             return [], []
         top = max(len(explained) for _, explained in scored)
         tied = [(m, e) for m, e in scored if len(e) == top]
+        if len(tied) > 1 and passed and self.output.kind in ("bool", "count", "choice"):
+            against = [sum(self._contradicts(m, c, e) for c, e in passed) for m, _ in tied]
+            tied = [t for t, n in zip(tied, against) if n == min(against)]
         first, shown = tied[0]
         names, common = [first], [f[0] for f in shown]
         for mistake, explained in tied[1:]:
@@ -554,6 +562,17 @@ class Exercise:
         else:
             same = functools.partial(_same_value, self.output, atol=self.atol, rtol=self.rtol)
         return same(wrong, value) and not same(wrong, expected)
+
+    def _contradicts(self, mistake: Mistake, case: Case, expected: Any) -> bool:
+        """Whether ``mistake`` would have failed ``case``, which the student passed."""
+        wrong = mistake.formula(expected) if mistake.of_expected else None
+        if not mistake.of_expected:
+            wrong = quiet_value(mistake.formula, case.args)
+        if wrong is None:
+            return True
+        if self.equivalent is not None:
+            return not self._equivalent(wrong, expected)
+        return not _same_value(self.output, wrong, expected, self.atol, self.rtol)
 
     def _equivalent(self, a: Any, b: Any) -> bool:
         try:
