@@ -73,7 +73,8 @@ def build(outdir: Path, stage_dir: Path = STAGE) -> float:
     """Stage the sources in ``stage_dir`` and build the HTML site into ``outdir``: seconds."""
     start = time.perf_counter()
     src = stage(stage_dir)
-    cmd = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-j", "1", str(src), str(outdir)]
+    # -E: a fresh environment, so that a changed library or figure re-runs every chapter
+    cmd = [sys.executable, "-m", "sphinx", "-E", "-b", "html", "-q", str(src), str(outdir)]
     subprocess.run(cmd, check=True, cwd=src)
     return time.perf_counter() - start
 
