@@ -305,6 +305,10 @@ def _log_edge(rng):
         Case((rotation(mixed, np.pi - 2e-3),), "θ = π - 2e-3: tr R + 1 = 4e-6"),
         Case((rotation(unit([3, -4, 12]), np.pi - 1e-5),), "θ = π - 1e-5"),
         Case((rotation(unit([-1, -2, 2]), np.pi / 2 + 0.1),), "θ just above π/2, mixed signs"),
+        Case(
+            (rotation(unit([0, -3, 1]), 2.5),),
+            "θ = 2.5 about an axis with ω̂1 = 0 and its largest entry negative",
+        ),
         Case((rotation(unit([1, 0, 1]), 2 * np.pi + 0.5),), "a rotation by 2π + 0.5"),
         Case((rotation(unit([2, 1, -2]), -(np.pi - 0.2)),), "a rotation by -(π - 0.2)"),
     ]

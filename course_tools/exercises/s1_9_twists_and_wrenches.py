@@ -838,7 +838,7 @@ def se3_exp(S, theta):
     ### END SOLUTION
 
 
-def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.0):
+def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.0, k2=None):
     S = np.asarray(S, dtype=float)
     w, v = (S[3:], S[:3]) if swap else (S[:3], S[3:])
     K = skew_matrix(w)
@@ -846,7 +846,7 @@ def _se3_exp_terms(S, theta, *, swap=False, theta_in_G=True, c=1.0, G=True, d=1.
         Gm = (
             np.eye(3) * (theta if theta_in_G else 1.0)
             + c * (1 - np.cos(theta)) * K
-            + (theta - np.sin(theta)) * K @ K
+            + (theta - np.sin(theta) if k2 is None else k2(theta)) * K @ K
         )
     else:
         Gm = np.eye(3) * theta
@@ -963,7 +963,12 @@ the one of 1.7: copy your own code into this notebook if you like.
             lambda S, t: np.eye(4) if abs(t) < 1e-2 else _se3_exp_terms(S, t),
         ),
         Mistake(
-            "(θ + sin θ) or (1 - sin θ) in place of (θ - sin θ) in front of [ω]^2 in G(θ)",
+            "(1 - sin θ) in place of (θ - sin θ) in front of [ω]^2 in G(θ): "
+            "G(θ) = I θ + (1 - cos θ)[ω] + (θ - sin θ)[ω]^2",
+            lambda S, t: _se3_exp_terms(S, t, k2=lambda t: 1 - np.sin(t)),
+        ),
+        Mistake(
+            "(θ + sin θ) in place of (θ - sin θ) in front of [ω]^2 in G(θ)",
             lambda S, t: transform(
                 rotation(np.asarray(S)[:3], t),
                 (
@@ -1045,7 +1050,15 @@ def _log6_accept(case, expected, value) -> bool:
     return bool(ml.exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))
 
 
-def _log6_written_out(T, *, half=-0.5, theta_on_v=True, g_inv=True, small=0.0):
+def _log6_flipped_at_pi(T):
+    x = _log6_written_out(T)
+    if abs(np.linalg.norm(x[:3]) - np.pi) > 1e-9:
+        return None
+    x[:3] *= -1
+    return x
+
+
+def _log6_written_out(T, *, half=-0.5, theta_on_v=True, g_inv=True, small=0.0, cot=0.5):
     """The solution's formulas, written out again (the mistakes vary them)."""
     T = np.asarray(T, dtype=float)
     R, p = T[:3, :3], T[:3, 3]
@@ -1064,7 +1077,7 @@ def _log6_written_out(T, *, half=-0.5, theta_on_v=True, g_inv=True, small=0.0):
     K = skew_matrix(w)
     G_inv = np.eye(3) / theta
     if g_inv:
-        G_inv = G_inv + half * K + (1 / theta - 1 / (2 * np.tan(theta / 2))) * K @ K
+        G_inv = G_inv + half * K + (1 / theta - cot / np.tan(theta / 2)) * K @ K
     v = G_inv @ p
     return np.concatenate([w * theta, v * theta if theta_on_v else v])
 
@@ -1135,6 +1148,15 @@ Write `log_se3(T)`: `T` is a 4×4 transform (a numpy array); return $\mathcal S\
         Mistake(
             "(v, ω) order: exponential coordinates are ordered (ω̂θ, vθ), angular part first",
             lambda T: _swap_halves(_log6_written_out(T)),
+        ),
+        Mistake(
+            "cot(θ/2) not halved in G^-1(θ): the coefficient of [ω̂]^2 is 1/θ - cot(θ/2)/2",
+            lambda T: _log6_written_out(T, cot=1.0),
+        ),
+        Mistake(
+            "at θ = π the axis flipped without its own v: the other logarithm of a half turn "
+            "is (-ω̂π, v') with v' = G^-1 p for the axis -ω̂; flip nothing, or recompute v",
+            lambda T: _log6_flipped_at_pi(T),
         ),
         Mistake(
             "a shortcut (0, p) for small θ: only θ == 0 gives (0, p)",

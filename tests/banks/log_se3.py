@@ -113,6 +113,37 @@ def log_se3(T):
     return np.concatenate([w * theta, G_inv @ p * theta])
 """,
     ),
+    "cot-not-halved": (
+        "cot(θ/2) not halved",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 1 / np.tan(theta / 2)) * K @ K
+    return np.concatenate([w * theta, G_inv @ p * theta])
+""",
+    ),
+    "flips-only-the-axis-at-pi": (
+        "the axis flipped without its own v",
+        _LOG3
+        + """
+def log_se3(T):
+    R, p = T[:3, :3], T[:3, 3]
+    w, theta = _log3(R)
+    if theta == 0:
+        return np.concatenate([np.zeros(3), p])
+    K = _K(w)
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    v = G_inv @ p * theta
+    if np.pi - theta < 1e-6:
+        w = -w  # "either sign is right at pi", but v stays that of +w
+    return np.concatenate([w * theta, v])
+""",
+    ),
     "naive-log-near-pi": (
         None,
         """

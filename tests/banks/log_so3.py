@@ -180,6 +180,25 @@ def log_so3(R):
     ),
 }
 
+WRONG["sign-from-one-entry"] = (
+    "the sign of ω̂ near π not chosen",
+    """
+def log_so3(R):
+    c = np.clip((np.trace(R) - 1) / 2, -1, 1)
+    theta = np.arccos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
+    if theta == 0:
+        return np.zeros(3)
+    if c >= 0:
+        return w * theta / np.sin(theta)
+    B = ((R + R.T) / 2 - c * np.eye(3)) / (1 - c)
+    k = int(np.argmax(np.diag(B)))
+    u = B[:, k] / np.sqrt(B[k, k])
+    # the sign compared on the first entry only: no help when it is 0
+    return (u if u[0] * w[0] >= 0 else -u) * theta
+""",
+)
+
 CORRECT = {
     "scipy-rotvec": """
 from scipy.spatial.transform import Rotation

@@ -85,10 +85,18 @@ WRONG.update(
             + _TAIL,
         ),
         "theta-plus-sin": (
-            "(θ + sin θ) or (1 - sin θ)",
+            "(θ + sin θ) in place of (θ - sin θ)",
             _HEAD
             + """
     G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta + np.sin(theta)) * K @ K
+    p = G @ v"""
+            + _TAIL,
+        ),
+        "one-minus-sin": (
+            "(1 - sin θ) in place of (θ - sin θ)",
+            _HEAD
+            + """
+    G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (1 - np.sin(theta)) * K @ K
     p = G @ v"""
             + _TAIL,
         ),
