@@ -19,7 +19,7 @@ from ..grading.cases import (
     unit,
     vee,
 )
-from ..grading.harness import ATOL, RTOL, Case, Exercise, Mistake, array
+from ..grading.harness import ATOL, NUMBER, RTOL, Case, Exercise, Mistake, array
 from . import Assignment
 
 
@@ -820,6 +820,178 @@ tests for an infinite pitch.)
     ],
 )
 
+# -- the screw of a twist: its pitch and a point of its axis ------------------------------------
+
+
+def screw_pitch(V):
+    """The pitch h = omega . v / |omega|^2 of the screw of the twist V = (omega, v)."""
+    ### BEGIN SOLUTION
+    V = np.asarray(V, dtype=float)
+    w, v = V[:3], V[3:]
+    return float(w @ v / (w @ w))
+    ### END SOLUTION
+
+
+def screw_point(V):
+    """The point q = omega x v / |omega|^2 of the screw axis of V nearest the origin."""
+    ### BEGIN SOLUTION
+    V = np.asarray(V, dtype=float)
+    w, v = V[:3], V[3:]
+    return np.cross(w, v) / (w @ w)
+    ### END SOLUTION
+
+
+def _pitch_reference(V):
+    w, v = np.asarray(V, dtype=float)[:3], np.asarray(V, dtype=float)[3:]
+    return float(np.dot(w, v) / np.dot(w, w))
+
+
+def _point_reference(V):
+    w, v = np.asarray(V, dtype=float)[:3], np.asarray(V, dtype=float)[3:]
+    return np.cross(w, v) / np.dot(w, w)
+
+
+def _twist_of_screw(q, s_hat, h, rate) -> np.ndarray:
+    """V = S θ̇ for the screw (q, ŝ, h) turning at θ̇ = rate (written out)."""
+    s = unit(s_hat)
+    return np.concatenate([s, -np.cross(s, q) + h * s]) * rate
+
+
+def _screw_of_twist_random(rng):
+    cases = []
+    for s in random_axes(rng, 12):
+        q = rng.uniform(-3, 3, size=3)
+        h, rate = float(rng.uniform(-2, 2)), float(rng.uniform(0.2, 3))
+        cases.append(Case((_twist_of_screw(q, s, h, rate),), "a random screw motion"))
+    return cases
+
+
+def _screw_of_twist_basic(rng):
+    return [
+        Case((CAR_V_S,), "the car's spatial twist, book example 3.23"),
+        Case((np.array([0, 0, 1.0, 0, 0, 0]),), "a rotation about z through the origin"),
+        Case(
+            (_twist_of_screw([0, 2.0, 0], [1, 0, 0], 0.0, 1.5),), "a revolute joint off the origin"
+        ),
+        Case((_twist_of_screw([1.0, 1, 0], [0, 1, 1], 0.5, 2.0),), "a general screw"),
+    ]
+
+
+def _screw_of_twist_edge(rng):
+    return [
+        Case((_twist_of_screw([0, 0, 0.0], [1, -2, 2], 3.0, 1.0),), "the axis through the origin"),
+        Case((_twist_of_screw([5.0, -5, 0], [0, 0, 1], -3.0, 1.0),), "a negative pitch"),
+        Case((_twist_of_screw([1.0, 2, 3], [1, 1, 0], 0.7, 1e-3),), "a slow motion, ‖ω‖ = 1e-3"),
+        Case((_twist_of_screw([-1.0, 0, 2], [0, -1, 1], 0.2, 50.0),), "a fast motion, ‖ω‖ = 50"),
+        Case(
+            (_twist_of_screw([2.0, 0, 0], [3, 0, 4], 1.0, 2.0),),
+            "q given off the nearest point: the answer is the point of the axis nearest 0",
+        ),
+    ]
+
+
+_SCREW_OF_TWIST = r"""
+A twist $\mathcal V = (\omega, v)$ with $\omega \ne 0$ is a motion along a screw axis: a
+rotation at the rate $\dot\theta = \|\omega\|$ about the axis through a point $q$ with the
+direction $\hat s = \omega/\|\omega\|$, combined with a translation along it, $h\dot\theta$
+per second (the pitch $h$). Work it out from
+$\mathcal V = \mathcal S\dot\theta$ with $\mathcal S = (\hat s, -\hat s \times q + h\hat s)$:
+dot $v$ with $\hat s$ for the pitch; cross $\hat s$ with $v$ for the point (choose $q$ on the
+axis nearest the origin, so that $\hat s \cdot q = 0$).
+"""
+
+SCREW_PITCH = Exercise(
+    solution=screw_pitch,
+    instructions=r"""
+## Exercise: the pitch of a twist's screw
+"""
+    + _SCREW_OF_TWIST
+    + r"""
+Write `screw_pitch(V)`: `V` is a twist ordered $(\omega, v)$, a numpy array of shape (6,) with
+$\omega \ne 0$ (a pure translation, $\omega = 0$, has the pitch $h = \infty$; it is never
+passed); return the pitch $h$ (linear over angular speed), a number.
+
+{{accepted}}
+""",
+    reference=_pitch_reference,
+    output=NUMBER,
+    cases={
+        "example": lambda rng: [
+            Case((np.array([0, 0, 2.0, 0, -6, 4]),), "the screw through (3, 0, 0) along z, θ̇ = 2")
+        ],
+        "basic": _screw_of_twist_basic,
+        "random": _screw_of_twist_random,
+        "edge": _screw_of_twist_edge,
+    },
+    edge_text="an axis through the origin, a negative pitch, slow and fast motions",
+    mistakes=[
+        Mistake(
+            "ω · v not divided by ‖ω‖^2: h = ω · v / ‖ω‖^2 (ŝ · v / θ̇ with θ̇ = ‖ω‖)",
+            lambda V: float(np.dot(np.asarray(V)[:3], np.asarray(V)[3:])),
+        ),
+        Mistake(
+            "ω · v divided by ‖ω‖ only: ŝ · v is h θ̇, so divide once more by θ̇ = ‖ω‖",
+            lambda V: float(
+                np.dot(np.asarray(V)[:3], np.asarray(V)[3:]) / np.linalg.norm(np.asarray(V)[:3])
+            ),
+        ),
+        Mistake(
+            "‖v‖ / ‖ω‖: v also holds the rotation's -ŝ × q θ̇; only its part along ŝ is the pitch",
+            lambda V: float(np.linalg.norm(np.asarray(V)[3:]) / np.linalg.norm(np.asarray(V)[:3])),
+        ),
+        Mistake(
+            "(v, ω) order: a twist is V = (ω, v), angular part first",
+            lambda V: _pitch_reference(_swap_halves(V)),
+        ),
+    ],
+)
+
+SCREW_POINT = Exercise(
+    solution=screw_point,
+    instructions=r"""
+## Exercise: a point on a twist's screw axis
+"""
+    + _SCREW_OF_TWIST
+    + r"""
+Write `screw_point(V)`: `V` is a twist ordered $(\omega, v)$, a numpy array of shape (6,) with
+$\omega \ne 0$ (a pure translation has no axis point; it is never passed); return the point
+$q$ of the screw axis nearest the origin, shape (3,). Check your answer: $\omega \cdot q = 0$,
+and `screw_axis(q, ω/‖ω‖, h) * ‖ω‖` gives `V` back.
+
+{{accepted}}
+""",
+    reference=_point_reference,
+    output=array(3),
+    cases={
+        "example": lambda rng: [
+            Case((np.array([0, 0, 2.0, 0, -6, 4]),), "the screw through (3, 0, 0) along z, θ̇ = 2")
+        ],
+        "basic": _screw_of_twist_basic,
+        "random": _screw_of_twist_random,
+        "edge": _screw_of_twist_edge,
+    },
+    edge_text="an axis through the origin, a negative pitch, slow and fast motions, a q given "
+    "off the nearest point",
+    mistakes=[
+        Mistake(
+            "v × ω instead of ω × v: the sign of the cross product (q = ω × v / ‖ω‖^2)",
+            lambda V: -_point_reference(V),
+        ),
+        Mistake(
+            "ω × v divided by ‖ω‖ only: ŝ × v = q θ̇, so divide once more by θ̇ = ‖ω‖",
+            lambda V: _point_reference(V) * np.linalg.norm(np.asarray(V)[:3]),
+        ),
+        Mistake(
+            "ω × v not divided by ‖ω‖^2",
+            lambda V: _point_reference(V) * float(np.dot(np.asarray(V)[:3], np.asarray(V)[:3])),
+        ),
+        Mistake(
+            "(v, ω) order: a twist is V = (ω, v), angular part first",
+            lambda V: _point_reference(_swap_halves(V)),
+        ),
+    ],
+)
+
 # -- the exponential of a screw -----------------------------------------------------------------
 
 
@@ -1200,6 +1372,8 @@ may call a function you wrote earlier in this notebook.
         CHANGE_WRENCH_FRAME,
         SENSOR_WRENCH,
         SCREW_AXIS,
+        SCREW_PITCH,
+        SCREW_POINT,
         SE3_EXP,
         LOG_SE3,
     ),
