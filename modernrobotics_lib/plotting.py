@@ -621,6 +621,70 @@ def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResu
     return PlotResult(fig, text, {"R": R, "R_sb_new": R_new})
 
 
+def plot_exp_coords_ball(rotations: Any = None, antipode: Any = (0.8, 0.6, 0.0)) -> PlotResult:
+    """SO(3) as the solid ball of radius pi: each rotation at its exponential coordinates.
+
+    The ball is drawn as a translucent sphere of radius pi; each given rotation is a dot at
+    log R (axis times angle, |log R| <= pi); the two antipodal points +-pi u of the surface,
+    which are one half turn, are joined by a dashed line.
+
+    Parameters
+    ----------
+    rotations : array_like, shape (n, 3, 3), optional
+        Rotations to place (default: 40 seeded random ones).
+    antipode : array_like, shape (3,)
+        Direction u of the antipodal pair drawn.
+
+    Returns
+    -------
+    PlotResult
+        ``data["points"]``: the exponential coordinates (n, 3); ``data["antipodes"]``: (2, 3).
+    """
+    from .rotation_exp import exp_coords_from_rotation, rotation_from_exp_coords
+
+    plt = _pyplot()
+    if rotations is None:
+        rng = np.random.default_rng(0)
+        rotations = rotation_from_exp_coords(rng.uniform(-np.pi, np.pi, (40, 3)))
+    rotations = as_array(rotations, "rotations", (3, 3)).reshape(-1, 3, 3)
+    points = np.array([exp_coords_from_rotation(R) for R in rotations])
+    u = as_unit_vector(antipode, "antipode")
+    pair = np.array([np.pi * u, -np.pi * u])
+    fig = plt.figure(figsize=(7, 7))
+    ax = fig.add_subplot(projection="3d")
+    a, b = np.meshgrid(np.linspace(0, 2 * np.pi, 40), np.linspace(0, np.pi, 20))
+    ax.plot_surface(
+        np.pi * np.cos(a) * np.sin(b),
+        np.pi * np.sin(a) * np.sin(b),
+        np.pi * np.cos(b),
+        color="#EEEEEE",
+        alpha=0.15,
+        edgecolor="#CCCCCC",
+        linewidth=0.2,
+    )
+    ax.scatter(*points.T, color="#1199EE", s=18, depthshade=False)
+    ax.plot(*pair.T, color=PATH_COLOR, linestyle="--", linewidth=2)
+    ax.scatter(*pair.T, color=PATH_COLOR, s=60, depthshade=False)
+    ax.text(*(pair[0] * 1.08), r"$\pi\hat u$", fontsize=13)
+    ax.text(*(pair[1] * 1.08), r"$-\pi\hat u$", fontsize=13)
+    ax.text(*(pair[1] * 1.08 - [0, 0, 0.6]), "the same half turn", fontsize=10)
+    ax.scatter(0, 0, 0, color="black", s=30)
+    ax.text(0, 0, 0.25, "$I$", fontsize=13)
+    _set_equal_3d(ax, np.vstack([np.eye(3) * np.pi, -np.eye(3) * np.pi]), margin=0.0)
+    ax.set_xlabel(r"$\hat\omega_1\theta$")
+    ax.set_ylabel(r"$\hat\omega_2\theta$")
+    ax.set_zlabel(r"$\hat\omega_3\theta$")
+    ax.set_title(r"$SO(3)$ as the ball $\|\hat\omega\theta\| \leq \pi$, antipodes glued")
+    text = (
+        f"{len(points)} rotations placed at their exponential coordinates log R: all inside the "
+        f"ball of radius pi (largest |log R| = {np.linalg.norm(points, axis=1).max():.3f}); the "
+        "centre is the identity; the antipodal surface points "
+        f"{_fmt(pair[0])} and {_fmt(pair[1])} are the same half turn"
+    )
+    _show(fig)
+    return PlotResult(fig, text, {"points": points, "antipodes": pair})
+
+
 # --------------------------------------------------------------------------------------------
 # screws
 

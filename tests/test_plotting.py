@@ -362,3 +362,21 @@ def test_six_bar_schematics_have_two_ternary_links_adjacent_only_in_watt():
     assert len(stephenson) == len(watt) == 2
     assert not stephenson[0] & stephenson[1]  # Stephenson: no joint in common
     assert len(watt[0] & watt[1]) == 1  # Watt: the two ternary links share a joint
+
+
+def test_exp_coords_ball_places_every_rotation_inside_radius_pi_and_glues_antipodes():
+    rotations = [rotation_from_axis_angle([0, 0, 1], a) for a in (0.0, 1.0, np.pi - 1e-9)]
+    result = plotting.plot_exp_coords_ball(rotations)
+    norms = np.linalg.norm(result.data["points"], axis=1)
+    np.testing.assert_allclose(norms, [0.0, 1.0, np.pi - 1e-9], atol=1e-9)
+    plus, minus = result.data["antipodes"]
+    np.testing.assert_allclose(np.linalg.norm(plus), np.pi)
+    np.testing.assert_allclose(minus, -plus)
+    from modernrobotics_lib import rotation_from_exp_coords
+
+    np.testing.assert_allclose(
+        rotation_from_exp_coords(plus), rotation_from_exp_coords(minus), atol=1e-12
+    )
+    assert "$" in result.figure.axes[0].get_title()
+    default = plotting.plot_exp_coords_ball().data["points"]
+    assert len(default) == 40 and np.linalg.norm(default, axis=1).max() <= np.pi + 1e-12
