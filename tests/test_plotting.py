@@ -16,6 +16,7 @@ from modernrobotics_lib import (
     constraints,
     plotting,
     rotation_from_axis_angle,
+    rotation_from_exp_coords,
     transform_from_screw_axis,
 )
 from modernrobotics_lib.plotting import AXIS_COLORS
@@ -372,8 +373,6 @@ def test_exp_coords_ball_places_every_rotation_inside_radius_pi_and_glues_antipo
     plus, minus = result.data["antipodes"]
     np.testing.assert_allclose(np.linalg.norm(plus), np.pi)
     np.testing.assert_allclose(minus, -plus)
-    from modernrobotics_lib import rotation_from_exp_coords
-
     np.testing.assert_allclose(
         rotation_from_exp_coords(plus), rotation_from_exp_coords(minus), atol=1e-12
     )
