@@ -249,6 +249,10 @@ $[\omega_s]R$ for some $\omega_s$) are 3×3 numpy arrays; return $\omega_s$.
             lambda R, Rd: -_vee_of(np.asarray(R).T @ Rd),
         ),
         Mistake("Ṙ R instead of Ṙ R^T: R^-1 = R^T", lambda R, Rd: _vee_of(np.asarray(Rd) @ R)),
+        Mistake(
+            "ω read from Ṙ itself: Ṙ = [ω_s] R is skew-symmetric only at R = I; [ω_s] = Ṙ R^T",
+            lambda R, Rd: _vee_of(Rd),
+        ),
     ],
 )
 
@@ -312,6 +316,10 @@ are 3×3 numpy arrays; return $\omega_b$. (You may call your `unskew` or
             lambda R, Rd: np.asarray(R) @ _vee_of(np.asarray(Rd) @ np.asarray(R).T),
         ),
         Mistake("R Ṙ instead of R^T Ṙ: R^-1 = R^T", lambda R, Rd: _vee_of(np.asarray(R) @ Rd)),
+        Mistake(
+            "ω read from Ṙ itself: Ṙ = R [ω_b] is skew-symmetric only at R = I; [ω_b] = R^T Ṙ",
+            lambda R, Rd: _vee_of(Rd),
+        ),
     ],
 )
 

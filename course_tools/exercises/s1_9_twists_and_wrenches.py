@@ -173,6 +173,16 @@ $(\omega_b, v_b)$, shape (6,).
             ),
         ),
         Mistake(
+            "v_b = R^T v_s: the spatial v_s is the velocity of the point of the body at the "
+            "origin of {s}, not of {b}'s origin; v_b = R^T ṗ",
+            lambda T, Td: np.concatenate(
+                [
+                    _body_twist_written_out(T, Td)[:3],
+                    _twist_parts(T, Td)[0].T @ _spatial_twist_written_out(T, Td)[3:],
+                ]
+            ),
+        ),
+        Mistake(
             "ω_b with the spatial v_s: both halves come from the same matrix, T^-1 Ṫ",
             lambda T, Td: np.concatenate(
                 [_body_twist_written_out(T, Td)[:3], _spatial_twist_written_out(T, Td)[3:]]

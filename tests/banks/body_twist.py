@@ -51,6 +51,18 @@ def body_twist(T_sb, T_sb_dot):
     ),
 }
 
+WRONG["rotated-spatial-v"] = (
+    "v_b = R^T v_s",
+    """
+def body_twist(T_sb, T_sb_dot):
+    R, p = T_sb[:3, :3], T_sb[:3, 3]
+    W = T_sb_dot[:3, :3] @ R.T
+    w_s = np.array([W[2, 1], W[0, 2], W[1, 0]])
+    v_s = T_sb_dot[:3, 3] - np.cross(w_s, p)
+    return np.concatenate([R.T @ w_s, R.T @ v_s])
+""",
+)
+
 CORRECT = {
     "transpose-is-enough-for-the-top-rows": """
 def body_twist(T_sb, T_sb_dot):

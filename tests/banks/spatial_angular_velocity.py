@@ -41,6 +41,15 @@ def spatial_angular_velocity(R, R_dot):
     ),
 }
 
+WRONG["vee-of-R-dot"] = (
+    "ω read from Ṙ itself",
+    """
+def spatial_angular_velocity(R, R_dot):
+    W = R_dot
+    return np.array([W[2, 1], W[0, 2], W[1, 0]])
+""",
+)
+
 CORRECT = {
     "inverse-and-average": """
 def spatial_angular_velocity(R, R_dot):
