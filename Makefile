@@ -33,6 +33,7 @@ bench: $(STAMP)
 
 bench-grading: $(STAMP)
 	$(BIN)/python benchmarks/bench_grading.py
+	$(BIN)/python benchmarks/bench_judge.py
 
 # Self-check for self-study: grade your copy of an exercise against the hidden tests. Fewer
 # points is an ordinary answer, not a failure of make (python -m course_tools.selfcheck exits 1

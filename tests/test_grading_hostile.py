@@ -326,6 +326,9 @@ def test_the_messages_say_what_happened(graded):
     assert "did not return within 3 s" in hang
     exit_message = course.result(ASSIGNMENT, "exit").cell("rodrigues-example").message
     assert "ended the Python process" in exit_message
+    # The kernel, which sees the library, passed this test; the judge's verdict counts, and says so.
+    reference = course.result(ASSIGNMENT, "ref-import").cell("rodrigues-example").message
+    assert "In your notebook this test passed" in reference
 
 
 def test_the_report_lists_what_each_student_tried(graded):
