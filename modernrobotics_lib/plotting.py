@@ -572,6 +572,90 @@ def _frames_figure(frames, title=None, length=1.0, styles=None, extra_points=Non
     return fig, ax, lines
 
 
+def plot_displacements(
+    T_sb: Any,
+    omega_hat: Any,
+    theta: float,
+    p: Any,
+    length: float = 0.8,
+    view: tuple[float, float] | None = (10, -40),
+) -> PlotResult:
+    """A frame {b} displaced by T = (Rot(omega_hat, theta), p) in the fixed and in the body frame,
+    with the paths its origin takes.
+
+    Fixed frame, T_sb' = T T_sb: the origin swings on an arc about the axis omega_hat through
+    the origin of {s}, then moves by p written in {s}. Body frame, T_sb'' = T_sb T: the origin
+    moves by p written in {b} (a straight segment), then the frame turns in place.
+
+    Parameters
+    ----------
+    T_sb : array_like, shape (4, 4)
+    omega_hat : array_like, shape (3,)
+        Unit rotation axis (read in {s} for {b'}, in {b} for {b''}).
+    theta : float
+        Angle in radians.
+    p : array_like, shape (3,)
+        Translation (read in {s} for {b'}, in {b} for {b''}).
+    length : float
+        Length of the drawn axes.
+    view : (elevation, azimuth) in degrees, optional
+
+    Returns
+    -------
+    PlotResult
+        ``data``: ``T_sb1`` (T T_sb), ``T_sb2`` (T_sb T), and the drawn origin paths ``path1``,
+        ``path2`` (each (n, 3)).
+    """
+    from .rotation_exp import rotation_from_axis_angle
+    from .se3 import rp_to_transform
+
+    T_sb = as_transform(T_sb, "T_sb")
+    w = as_unit_vector(omega_hat, "omega_hat")
+    theta = as_scalar(theta, "theta")
+    p = as_array(p, "p", (3,), batch=False)
+    T = rp_to_transform(rotation_from_axis_angle(w, theta), p)
+    T_sb1, T_sb2 = T @ T_sb, T_sb @ T
+    o = T_sb[:3, 3]
+    arc = np.array([rotation_from_axis_angle(w, a) @ o for a in np.linspace(0, theta, 40)])
+    path1 = np.vstack([arc, arc[-1] + np.linspace(0, 1, 20)[:, None] * p])
+    path2 = o + np.linspace(0, 1, 20)[:, None] * (T_sb[:3, :3] @ p)
+    frames = {"s": np.eye(4), "b": T_sb, "b'": T_sb1, "b''": T_sb2}
+    title = r"fixed-frame $\{b'\} = T\,T_{sb}$ and body-frame $\{b''\} = T_{sb}T$"
+    fig, ax, lines = _frames_figure(
+        frames,
+        title,
+        length,
+        {"s": ":", "b": "-", "b'": "--", "b''": "-."},
+        extra_points=np.vstack([path1, path2]),
+    )
+    ax.plot(
+        *path1.T,
+        color=PATH_COLOR,
+        linestyle="--",
+        linewidth=2,
+        label=r"origin of $\{b'\}$: rotate about $\hat\omega$ in $\{s\}$, then translate",
+    )
+    ax.plot(
+        *path2.T,
+        color=ACCENT,
+        linestyle="-.",
+        linewidth=2,
+        label=r"origin of $\{b''\}$: translate in $\{b\}$, then turn in place",
+    )
+    ax.legend(loc="upper left", fontsize=9)
+    if view is not None:
+        ax.view_init(elev=view[0], azim=view[1])
+    text = (
+        f"T = (Rot({_fmt(w)}, {_fmt(theta)} rad), p = {_fmt(p)})\n"
+        f"{{b'}} = T T_sb: the origin swings on an arc about the axis through the origin of {{s}}, "
+        f"then moves by p in {{s}}: {_fmt(o)} -> {_fmt(T_sb1[:3, 3])} (dashed path)\n"
+        f"{{b''}} = T_sb T: the origin moves by p written in {{b}}, then the frame turns in "
+        f"place: {_fmt(o)} -> {_fmt(T_sb2[:3, 3])} (dash-dot path)\n" + "\n".join(lines)
+    )
+    _show(fig)
+    return PlotResult(fig, text, {"T_sb1": T_sb1, "T_sb2": T_sb2, "path1": path1, "path2": path2})
+
+
 def plot_rotation(omega_hat: Any, theta: float, R_start: Any = None) -> PlotResult:
     """A frame rotated about a fixed axis: the axis omega_hat, the frame before and after.
 

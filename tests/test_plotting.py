@@ -379,3 +379,16 @@ def test_exp_coords_ball_places_every_rotation_inside_radius_pi_and_glues_antipo
     assert "$" in result.figure.axes[0].get_title()
     default = plotting.plot_exp_coords_ball().data["points"]
     assert len(default) == 40 and np.linalg.norm(default, axis=1).max() <= np.pi + 1e-12
+
+
+def test_plot_displacements_draws_both_products_and_the_paths_of_the_origins():
+    T_sb = [[1, 0, 0, 1], [0, 0, -1, 2], [0, 1, 0, 0], [0, 0, 0, 1]]  # 90 deg about x at (1, 2, 0)
+    result = plotting.plot_displacements(T_sb, [0, 0, 1], np.pi / 2, [0, 0, -2])
+    T = np.array([[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, -2], [0, 0, 0, 1]], dtype=float)
+    np.testing.assert_allclose(result.data["T_sb1"], T @ T_sb, atol=1e-12)
+    np.testing.assert_allclose(result.data["T_sb2"], np.array(T_sb) @ T, atol=1e-12)
+    for path, end in (("path1", "T_sb1"), ("path2", "T_sb2")):
+        np.testing.assert_allclose(result.data[path][0], [1, 2, 0], atol=1e-12)
+        np.testing.assert_allclose(result.data[path][-1], result.data[end][:3, 3], atol=1e-12)
+    arc = result.data["path1"][:40]  # the fixed-frame swing keeps the distance to the z_s axis
+    np.testing.assert_allclose(np.hypot(arc[:, 0], arc[:, 1]), np.sqrt(5))
