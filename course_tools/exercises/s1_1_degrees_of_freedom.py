@@ -430,6 +430,11 @@ own axes.)
             True,
         ),
         Mistake(
+            "the SPS legs' base joints counted as universal joints: a spherical joint has "
+            "f = 3, so each SPS leg has 3 + 1 + 3 = 7 freedoms",
+            lambda mechanism: (14, 18, 36) if mechanism == "Stewart-Gough SPS" else None,
+        ),
+        Mistake(
             "J and sum f_i swapped: return (N, J, sum f_i) in this order",
             lambda expected: np.array([expected[0], expected[2], expected[1]], dtype=float),
             True,

@@ -62,7 +62,7 @@ def mechanism_counts(mechanism):
         _changed('"Delta": (17, 21, 45)', '"Delta": (16, 21, 45)'),
     ),
     "sps-as-ups": (
-        None,
+        "counted as universal joints",
         _changed("(14, 18, 42)", "(14, 18, 36)"),
     ),
     "slider-as-five-links": (
