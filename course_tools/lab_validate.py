@@ -34,6 +34,10 @@ SELF_CHECK_HINT = (
 )
 
 
+def _points(score: float, max_score: float) -> str:
+    return f"{score:g} / {max_score:g} point{'' if max_score == 1 else 's'}"
+
+
 def _is_grade(cell) -> bool:
     return bool(cell.metadata.get("nbgrader", {}).get("grade"))
 
@@ -92,9 +96,8 @@ def validate(notebook: Path, course_root: Path) -> dict:
         if cell.score < cell.max_score:
             source = (
                 f"{sources.get(cell.grade_id, cell.grade_id)}\n"
-                f"-> {cell.grade_id}: {cell.score:g} / {cell.max_score:g} points "
-                f"(self-check with the hidden tests: {result.score:g} / {result.max_score:g} "
-                "points for the notebook)"
+                f"-> {cell.grade_id}: {_points(cell.score, cell.max_score)} (self-check with "
+                f"the hidden tests: {_points(result.score, result.max_score)} for the notebook)"
             )
             message = cell.message or "no message"
             failed.append({"source": source, "error": html.escape(message), "raw_error": message})
