@@ -1,195 +1,172 @@
-"""The student's workspace, the two JupyterLab configurations, Validate's wording, feedback pages.
+"""Tests of modernrobotics_lib.workspace: the planar 2R arm's workspace (notes 1.4)."""
 
-The browser drives all of these in tests/test_browser.py; here each piece is checked alone.
-"""
-
-from __future__ import annotations
-
-import io
-import json
-import re
-import shutil
-import sqlite3
-import subprocess
-import sys
-from pathlib import Path
-
-import nbformat
+import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from course_tools import feedback, lab_validate, workspace
-from course_tools.scratch import ScratchCourse
+from modernrobotics_lib.workspace import (
+    planar_2r_fk,
+    planar_2r_ik,
+    planar_2r_reachable,
+    planar_2r_workspace,
+)
 
-ROOT = Path(__file__).resolve().parent.parent
-RELEASE = ROOT / "exercises" / "1.1-degrees-of-freedom" / "degrees_of_freedom.ipynb"
-
-
-def fake_course(tmp_path: Path) -> Path:
-    """A course directory with two chapters and one exercise."""
-    root = tmp_path / "course-dir"
-    for rel in ("course/index.ipynb", "course/a.ipynb", "exercises/x/x.ipynb"):
-        path = root / rel
-        path.parent.mkdir(parents=True, exist_ok=True)
-        nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(rel)]), path)
-    return root
+L1, L2 = 2.0, 1.0
 
 
-def test_the_first_sync_copies_every_course_and_exercise_notebook(tmp_path):
-    report = workspace.sync(ROOT, tmp_path / "my-work")
-    expected = workspace.course_notebooks(ROOT)
-    assert report.first_time and sorted(report.added) == expected
-    assert "course/index.ipynb" in expected and any(r.startswith("exercises/") for r in expected)
-    for rel in expected:
-        assert (tmp_path / "my-work" / rel).read_bytes() == (ROOT / rel).read_bytes()
-    assert "Your workspace is" in report.text()
+@pytest.mark.parametrize(
+    "theta, p",
+    [
+        ([0, 0], [3, 0]),
+        ([np.pi / 2, 0], [0, 3]),
+        ([0, np.pi], [1, 0]),
+        ([np.pi / 2, -np.pi / 2], [1, 2]),
+        ([np.pi, np.pi / 2], [-2, -1]),
+    ],
+)
+def test_planar_2r_fk_known_points(theta, p):
+    np.testing.assert_allclose(planar_2r_fk(theta, L1, L2), p, atol=1e-15)
 
 
-def test_the_start_page_links_lead_to_the_students_copies(tmp_path):
-    work = tmp_path / "my-work"
-    workspace.sync(ROOT, work)
-    index = nbformat.read(work / "course" / "index.ipynb", 4)
-    text = "".join(c.source for c in index.cells if c.cell_type == "markdown")
-    links = re.findall(r"\]\(([^)#]+\.ipynb)", text)
-    assert any(link.startswith("../exercises/") for link in links), links
-    for link in links:
-        target = (work / "course" / link).resolve()
-        assert target.is_relative_to(work) and target.exists(), link
+def test_planar_2r_fk_is_batched_and_periodic():
+    rng = np.random.default_rng(11)
+    theta = rng.uniform(-np.pi, np.pi, size=(4, 5, 2))
+    p = planar_2r_fk(theta, L1, L2)
+    assert p.shape == (4, 5, 2)
+    np.testing.assert_array_equal(p[1, 2], planar_2r_fk(theta[1, 2], L1, L2))
+    np.testing.assert_allclose(planar_2r_fk(theta + [2 * np.pi, -2 * np.pi], L1, L2), p, atol=1e-14)
 
 
-def test_a_copy_is_never_overwritten_and_an_update_is_reported(tmp_path):
-    root, work = fake_course(tmp_path), tmp_path / "my-work"
-    workspace.sync(root, work)
-    mine = work / "course" / "a.ipynb"
-    mine.write_text(mine.read_text().replace("course/a.ipynb", "my notes"))
-    # The course changes a.ipynb and brings a new chapter.
-    nbformat.write(nbformat.v4.new_notebook(), root / "course" / "a.ipynb")
-    nbformat.write(nbformat.v4.new_notebook(), root / "course" / "b.ipynb")
-    report = workspace.sync(root, work)
-    assert not report.first_time
-    assert report.added == ["course/b.ipynb"] and report.updated_upstream == ["course/a.ipynb"]
-    assert "my notes" in mine.read_text()
-    assert "course/b.ipynb" in report.text() and "rename your copy" in report.text()
-    # Renamed aside, the copy is made afresh from the new version, and no longer reported.
-    mine.rename(work / "course" / "a-old.ipynb")
-    report = workspace.sync(root, work)
-    assert report.added == ["course/a.ipynb"] and report.updated_upstream == []
-    assert workspace.sync(root, work).text() == ""
+@pytest.mark.parametrize(
+    "lengths, radii",
+    [((2, 1), (1, 3)), ((1, 2), (1, 3)), ((1.5, 1.5), (0, 3)), ((0.3, 0.2), (0.1, 0.5))],
+)
+def test_planar_2r_workspace(lengths, radii):
+    r_min, r_max = planar_2r_workspace(*lengths)
+    assert (r_min, r_max) == pytest.approx(radii)
+    assert isinstance(r_min, float) and isinstance(r_max, float)
 
 
-def test_the_student_server_is_rooted_at_the_workspace(tmp_path):
-    srv = workspace.server("student", ROOT, tmp_path / "w", port=9999, token="t")
-    assert f"--ServerApp.root_dir={(tmp_path / 'w').resolve()}" in srv.argv
-    assert "--ServerApp.ip=127.0.0.1" in srv.argv and "--ServerApp.port=9999" in srv.argv
-    assert srv.argv[-1] == str((tmp_path / "w" / "course" / "index.ipynb").resolve())
-    assert srv.env["JUPYTER_CONFIG_DIR"] == str(ROOT / "jupyter_config" / "student")
-    assert srv.cwd == ROOT  # where the Validate handler finds nbgrader_config.py
-    assert srv.env["PATH"].split(":")[0] == str(Path(sys.executable).parent)
-    instructor = workspace.server("instructor", ROOT)
-    assert f"--ServerApp.root_dir={ROOT}" in instructor.argv
-    assert instructor.env["JUPYTER_CONFIG_DIR"] == str(ROOT / "jupyter_config" / "instructor")
+def test_every_configuration_reaches_the_annulus():
+    rng = np.random.default_rng(12)
+    theta = rng.uniform(-np.pi, np.pi, size=(1000, 2))
+    radius = np.linalg.norm(planar_2r_fk(theta, L1, L2), axis=-1)
+    assert (radius >= 1 - 1e-12).all() and (radius <= 3 + 1e-12).all()
+    assert planar_2r_reachable(planar_2r_fk(theta, L1, L2), L1, L2).all()
 
 
-def _config(role: str, name: str) -> dict:
-    return json.loads((ROOT / "jupyter_config" / role / name).read_text())
+def test_reachable_at_and_beyond_the_boundary_radii():
+    angles = np.linspace(-np.pi, np.pi, 13)
+    directions = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+    r_min, r_max = planar_2r_workspace(L1, L2)
+    # Exactly on both boundary circles: stretched (theta2 = 0) and folded (theta2 = pi) arm.
+    assert planar_2r_reachable(r_max * directions, L1, L2).all()
+    assert planar_2r_reachable(r_min * directions, L1, L2).all()
+    assert planar_2r_reachable(
+        planar_2r_fk(np.stack([angles, 0 * angles], -1), L1, L2), L1, L2
+    ).all()
+    assert planar_2r_reachable(
+        planar_2r_fk(np.stack([angles, np.pi + 0 * angles], -1), L1, L2), L1, L2
+    ).all()
+    # Just outside: out of reach beyond the tolerance, reachable within it.
+    assert not planar_2r_reachable((r_max + 1e-3) * directions, L1, L2).any()
+    assert not planar_2r_reachable((r_min - 1e-3) * directions, L1, L2).any()
+    assert planar_2r_reachable((r_max + 1e-3) * directions, L1, L2, tol=1e-2).all()
+    assert not planar_2r_reachable((r_max + 1e-9) * directions, L1, L2, tol=0).any()
+    assert planar_2r_reachable([0.0, 0.0], L1, L2) is False
+    assert planar_2r_reachable([0.0, 0.0], 1.0, 1.0) is True
+    assert planar_2r_reachable([0.0, 2.0], L1, L2) is True
 
 
-def test_students_see_no_instructor_or_exchange_views():
-    disabled = _config("student", "labconfig/page_config.json")["disabledExtensions"]
-    for plugin in ("menu", "formgrader", "create-assignment", "assignment-list", "course-list"):
-        assert disabled.get(f"@jupyter/nbgrader:{plugin}") is True
-    assert "@jupyter/nbgrader:validate-assignment" not in disabled
-    server = _config("student", "jupyter_server_config.json")["ServerApp"]["jpserver_extensions"]
-    for ext in ("formgrader", "assignment_list", "course_list", "validate_assignment"):
-        assert server[f"nbgrader.server_extensions.{ext}"] is False
-    assert server["course_tools.lab_validate"] is True
+def test_ik_inverts_fk_with_both_elbows():
+    rng = np.random.default_rng(13)
+    theta = rng.uniform(-np.pi, np.pi, size=(500, 2))
+    p = planar_2r_fk(theta, L1, L2)
+    theta_pos, theta_neg = planar_2r_ik(p, L1, L2)
+    assert theta_pos.shape == theta_neg.shape == (500, 2)
+    np.testing.assert_allclose(planar_2r_fk(theta_pos, L1, L2), p, atol=1e-12)
+    np.testing.assert_allclose(planar_2r_fk(theta_neg, L1, L2), p, atol=1e-12)
+    assert (theta_pos[:, 1] >= 0).all() and (theta_neg[:, 1] <= 0).all()
+    for t in (theta_pos, theta_neg):
+        assert (t > -np.pi).all() and (t <= np.pi).all()
+    # The original configuration is one of the two.
+    original = np.where((theta[:, 1] >= 0)[:, None], theta_pos, theta_neg)
+    np.testing.assert_allclose(np.cos(original - theta), 1.0, atol=1e-9)
 
 
-def test_instructors_keep_formgrader_and_create_assignment():
-    disabled = _config("instructor", "labconfig/page_config.json")["disabledExtensions"]
-    assert "@jupyter/nbgrader:formgrader" not in disabled
-    assert "@jupyter/nbgrader:create-assignment" not in disabled
-    assert disabled["@jupyter/nbgrader:assignment-list"] is True  # needs an exchange
-    server = _config("instructor", "jupyter_server_config.json")["ServerApp"]["jpserver_extensions"]
-    assert "nbgrader.server_extensions.formgrader" not in server  # on, as installed
-    assert server["course_tools.lab_validate"] is True
+def test_ik_solutions_coincide_on_the_boundary():
+    for p in ([3.0, 0.0], [0.0, -1.0], planar_2r_fk([0.4, np.pi], L1, L2)):
+        theta_pos, theta_neg = planar_2r_ik(p, L1, L2)
+        np.testing.assert_allclose(np.cos(theta_pos - theta_neg), 1.0, atol=1e-12)
+        np.testing.assert_allclose(planar_2r_fk(theta_pos, L1, L2), p, atol=1e-12)
+    # Slightly outside but within tol: treated as on the boundary.
+    theta_pos, _ = planar_2r_ik([3.0 + 1e-9, 0.0], L1, L2)
+    np.testing.assert_allclose(theta_pos, [0.0, 0.0], atol=1e-12)
 
 
-def test_a_half_made_gradebook_is_repaired(tmp_path):
-    from nbgrader.api import Base
-    from sqlalchemy import create_engine
-
-    db = tmp_path / "gradebook.db"
-    Base.metadata.create_all(bind=create_engine(f"sqlite:///{db}"))  # tables, no alembic stamp
-    workspace.ensure_gradebook(tmp_path)
-    with sqlite3.connect(db) as con:
-        (version,) = con.execute("SELECT version_num FROM alembic_version").fetchone()
-    assert version
-    workspace.ensure_gradebook(tmp_path)  # a whole gradebook is left as it is
-    with sqlite3.connect(db) as con:
-        assert con.execute("SELECT count(*) FROM alembic_version").fetchone() == (1,)
+def test_ik_at_the_centre_of_an_equal_link_arm():
+    theta_pos, theta_neg = planar_2r_ik([0.0, 0.0], 1.0, 1.0)
+    np.testing.assert_allclose(planar_2r_fk(theta_pos, 1.0, 1.0), [0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(planar_2r_fk(theta_neg, 1.0, 1.0), [0.0, 0.0], atol=1e-12)
 
 
-def test_nbgrader_validate_says_only_the_visible_tests_ran():
-    from nbgrader.validator import Validator
-
-    lab_validate.install_honest_cli()
-    validator = Validator()
-    validator.stream = io.StringIO()
-    validator._course_tools_filename = "my-work/exercises/x/x.ipynb"
-    validator._print_num_failed(0)
-    said = validator.stream.getvalue()
-    assert "Success" not in said and "visible tests pass" in said
-    assert "make check NB=my-work/exercises/x/x.ipynb" in said
-    assert "python -m course_tools.selfcheck" in said
+@given(r=st.floats(1.0, 3.0), angle=st.floats(-np.pi, np.pi))
+def test_ik_reaches_every_point_of_the_workspace(r, angle):
+    p = [r * np.cos(angle), r * np.sin(angle)]
+    for theta in planar_2r_ik(p, L1, L2):
+        np.testing.assert_allclose(planar_2r_fk(theta, L1, L2), p, atol=1e-7)
 
 
-def test_validate_explains_a_notebook_without_tests():
-    reply = lab_validate.validate(ROOT / "course" / "index.ipynb", ROOT)
-    assert reply["success"] is False and "no tests" in reply["value"]
+def test_functions_do_not_modify_their_input():
+    theta = np.array([[0.1, 0.2], [0.3, 0.4]])
+    p = np.array([[2.0, 1.0], [0.0, 1.5]])
+    copies = theta.copy(), p.copy()
+    planar_2r_fk(theta, L1, L2)
+    planar_2r_reachable(p, L1, L2)
+    planar_2r_ik(p, L1, L2)
+    np.testing.assert_array_equal(theta, copies[0])
+    np.testing.assert_array_equal(p, copies[1])
 
 
-def test_feedback_pages_carry_no_paths_of_the_grading_machine():
-    scrub = feedback.path_scrubber(ROOT)
-    numpy_file = f"{sys.prefix}/lib/python3.11/site-packages/numpy/linalg/_linalg.py"
-    assert scrub(f"File {numpy_file}:12") == "File site-packages/numpy/linalg/_linalg.py:12"
-    assert scrub(f"File {ROOT}/course_tools/grading/x.py") == "File course_tools/grading/x.py"
+@pytest.mark.parametrize(
+    "name, lengths",
+    [("L1", (0.0, 1.0)), ("L2", (1.0, -1.0)), ("L1", ("two", 1.0)), ("L2", (1.0, np.inf))],
+)
+def test_bad_link_lengths(name, lengths):
+    for call in (
+        lambda: planar_2r_fk([0, 0], *lengths),
+        lambda: planar_2r_workspace(*lengths),
+        lambda: planar_2r_reachable([1, 0], *lengths),
+        lambda: planar_2r_ik([1, 0], *lengths),
+    ):
+        with pytest.raises(ValueError, match=rf"^{name} must be"):
+            call()
 
 
-@pytest.mark.slow
-def test_feedback_renders_math_from_a_local_mathjax(tmp_path):
-    course = ScratchCourse(ROOT, tmp_path)
-    assignment = "1.1-degrees-of-freedom"
-    course.generate(assignment)
-    course.submit("alice", assignment, RELEASE)
-    course.autograde(assignment, "alice")
-    course.nbgrader("generate_feedback", assignment, "--force")
-    page = tmp_path / "feedback" / "alice" / assignment / "degrees_of_freedom.html"
-    html = page.read_text()
-    src = re.search(r'<script src="([^"]*MathJax\.js[^"]*)"', html).group(1)
-    assert src.startswith("../../mathjax/MathJax.js")
-    assert (page.parent / src.split("?")[0]).resolve().is_file()
-    assert "cdnjs" not in html and str(tmp_path) not in html and str(ROOT) not in html
+def test_planar_2r_fk_bad_theta():
+    with pytest.raises(ValueError, match=r"^theta must have shape \(\.\.\., 2\)"):
+        planar_2r_fk([0.0, 0.0, 0.0], L1, L2)
+    with pytest.raises(ValueError, match=r"^theta must be finite"):
+        planar_2r_fk([0.0, np.nan], L1, L2)
 
 
-@pytest.mark.slow
-def test_make_check_prints_no_make_error_for_fewer_points():
-    if shutil.which("make") is None:
-        pytest.skip("no make")
-    proc = subprocess.run(
-        ["make", "--no-print-directory", "check", f"NB={RELEASE.relative_to(ROOT)}"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "make: ***" not in proc.stdout + proc.stderr
-    assert "0 / " in proc.stdout and "Not full marks yet" in proc.stdout
-    missing = subprocess.run(
-        ["make", "--no-print-directory", "check", "NB=no/such.ipynb"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert missing.returncode == 2 and "cannot grade" in missing.stderr
+@pytest.mark.parametrize("func", [planar_2r_reachable, planar_2r_ik])
+def test_bad_p_and_tol(func):
+    with pytest.raises(ValueError, match=r"^p must have shape \(\.\.\., 2\)"):
+        func([1.0], L1, L2)
+    with pytest.raises(ValueError, match=r"^p must be finite"):
+        func([np.inf, 0.0], L1, L2)
+    with pytest.raises(ValueError, match=r"^tol must be non-negative"):
+        func([2.0, 0.0], L1, L2, tol=-1e-6)
+
+
+def test_ik_refuses_unreachable_points():
+    with pytest.raises(
+        ValueError,
+        match=r"^p must be in the workspace 1 <= \|p\| <= 3; "
+        r"got \[0.5, 0.0\] \(at index 1\), \|p\| = 0.5",
+    ):
+        planar_2r_ik([[2.0, 0.0], [0.5, 0.0]], L1, L2)
+    with pytest.raises(ValueError, match=r"^p must be in the workspace"):
+        planar_2r_ik([0.0, 3.01], L1, L2)
