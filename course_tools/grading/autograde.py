@@ -208,26 +208,22 @@ class SandboxedExecute(Execute):
         judgement = resources.get("judge")
         if judgement is None:
             return {}
-        dead = {
-            name: why
-            for where, kind, why in judgement.findings
-            if kind == "crash"
-            for name in [where]
-        }
+        # A finding's "where" is a function, a cell's grade id, or "cell N" (see judge.judge).
+        dead = {where: why for where, kind, why in judgement.findings if kind == "crash"}
         skip = {}
-        for cell in nb.cells:
-            grade_id = _meta(cell).get("grade_id", "")
-            verdict = judgement.verdicts.get(grade_id)
+        for index, cell in enumerate(nb.cells):
+            label = _meta(cell).get("grade_id") or f"cell {index + 1}"
+            verdict = judgement.verdicts.get(label)
             if verdict is not None and verdict.name in dead:
-                skip[grade_id] = dead[verdict.name]
-            elif grade_id in dead:  # a cell that hangs or ends the process
-                skip[grade_id] = dead[grade_id]
+                skip[label] = dead[verdict.name]
+            elif label in dead:  # a cell that hangs or ends the process
+                skip[label] = dead[label]
         return skip
 
     def preprocess_cell(self, cell, resources, index):
-        grade_id = _meta(cell).get("grade_id", "")
-        if cell.cell_type == "code" and grade_id in self._skip:
-            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[grade_id]}.")]
+        label = _meta(cell).get("grade_id") or f"cell {index + 1}"
+        if cell.cell_type == "code" and label in self._skip:
+            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[label]}.")]
             return cell, resources
         if cell.cell_type == "code" and self._dead:
             cell.outputs = [_error("NotRun", f"Not run: {self._dead}.")]

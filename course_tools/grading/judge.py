@@ -327,6 +327,13 @@ class RemoteFunction:
         except RunnerDied as died:
             raise StudentProcessError(str(died)) from None
         if reply.get("missing"):
+            skipped = self.session.skipped.get(f"{self.name}-solution")
+            if skipped:
+                how = skipped.removeprefix("your code ")
+                raise MissingFunction(
+                    f"the cell that defines {self.name} {how}, so it was left "
+                    "out and the function is missing"
+                )
             found = reply.get("candidates") or []
             hint = f" (found {', '.join(map(str, found))})" if found else ""
             raise MissingFunction(f"no function named {self.name}{hint} in your notebook")
@@ -450,7 +457,7 @@ def judge(
         session.close()
     result.findings = session.findings
     for label, why in session.skipped.items():
-        result.findings.append((label, "crash", f"this cell {why}; it was left out"))
+        result.findings.append((label, "crash", f"{why} (this cell was left out)"))
     for name, why in session.dead.items():
         result.findings.append((name, "crash", why))
     _zero_forbidden(result, owners)
