@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -30,11 +31,19 @@ def selfcheck(*args, cwd=ROOT):
 def with_solution(tmp_path: Path, body: str, name="degrees_of_freedom.ipynb") -> Path:
     nb = nbformat.read(RELEASE, 4)
     for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("solution"):
+        if cell.metadata.get("nbgrader", {}).get("grade_id") == "grubler-solution":
             cell.source = body
     path = tmp_path / name
     nbformat.write(nb, path)
     return path
+
+
+def grubler_points(report: str) -> dict[str, int]:
+    """The points of grubler's test cells in a self-check report."""
+    return {
+        part: int(float(score))
+        for part, score in re.findall(r"grubler-(\w+) +([\d.]+) / [\d.]+", report)
+    }
 
 
 def state():
@@ -54,8 +63,9 @@ def test_a_release_scores_zero_and_says_why():
     digest = hashlib.sha256(RELEASE.read_bytes()).hexdigest()
     proc = selfcheck(RELEASE)
     assert proc.returncode == 1, proc.stderr
-    assert "1.1-degrees-of-freedom/degrees_of_freedom.ipynb: 0 / 6 points" in proc.stdout
-    assert "grubler-edge" in proc.stdout and "NotImplementedError" in proc.stdout
+    assert "1.1-degrees-of-freedom/degrees_of_freedom.ipynb: 0 / " in proc.stdout
+    assert re.search(r"grubler-edge +0 / 2", proc.stdout) and "NotImplementedError" in proc.stdout
+    assert "Not full marks yet" in proc.stdout
     assert hashlib.sha256(RELEASE.read_bytes()).hexdigest() == digest
     assert state() == before
 
@@ -70,20 +80,19 @@ def test_a_nearly_right_answer_gets_its_points_and_the_named_mistake(tmp_path):
     )
     proc = selfcheck(path, "--assignment", "1.1-degrees-of-freedom")
     assert proc.returncode == 1, proc.stderr
-    assert ": 2 / 6 points" in proc.stdout
-    assert "grubler-example  1 / 1" in proc.stdout
+    assert grubler_points(proc.stdout) == {"example": 1, "basic": 1, "random": 0, "edge": 0}
     assert "clipped to 0" in proc.stdout
 
 
-def test_a_right_answer_scores_full_from_anywhere(tmp_path):
+def test_a_right_answer_gets_all_its_points_from_anywhere(tmp_path):
     path = with_solution(
         tmp_path,
         "def grubler(m, N, joint_freedoms):\n"
         "    return m * (N - 1) - sum(m - f for f in joint_freedoms)\n",
     )
     proc = selfcheck(path, "--course", ROOT, cwd=tmp_path)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert ": 6 / 6 points" in proc.stdout
+    assert proc.returncode in (0, 1), proc.stdout + proc.stderr  # 1: the other tasks are left
+    assert grubler_points(proc.stdout) == {"example": 1, "basic": 1, "random": 2, "edge": 2}
 
 
 @pytest.mark.parametrize(
@@ -106,7 +115,7 @@ def test_a_notebook_of_unknown_name_needs_the_assignment(tmp_path):
     assert proc.returncode == 2 and "--assignment" in proc.stderr
 
 
-def test_a_duplicated_graded_cell_is_explained(tmp_path):
+def test_a_duplicated_graded_cell_is_graded_once(tmp_path):
     nb = nbformat.read(RELEASE, 4)
     index = next(
         i
@@ -119,5 +128,5 @@ def test_a_duplicated_graded_cell_is_explained(tmp_path):
     path = tmp_path / RELEASE.name
     nbformat.write(nb, path)
     proc = selfcheck(path)
-    assert proc.returncode == 2
-    assert "more than one copy of the graded cell(s) grubler-example" in proc.stderr
+    assert proc.returncode == 1, proc.stderr  # graded (the last copy counts), not refused
+    assert proc.stdout.count("grubler-example ") == 1
