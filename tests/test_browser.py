@@ -379,8 +379,14 @@ def test_formgrader_lists_the_nine_assignments(browser, instructor):
     found = sorted(names.all_text_contents())
     expected = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
     assert found == expected and len(found) == 9
-    assert "Nbgrader" in pg.locator(".lm-MenuBar-itemLabel").all_text_contents()
     shot(pg, "08-instructor-formgrader")
+    # Create Assignment in the right sidebar; the Nbgrader menu without the exchange's views.
+    assert pg.locator(".lm-TabBar-tab[title='Nbgrader Create Assignment']").count() == 1
+    pg.locator(".lm-MenuBar-itemLabel", has_text="Nbgrader").click()
+    items = pg.locator(".lm-Menu-item:not(.lm-mod-hidden) .lm-Menu-itemLabel").all_text_contents()
+    assert "Formgrader" in items and "Create assignment" in items, items
+    assert "Assignment List" not in items and "Course List" not in items, items
+    shot(pg, "09-instructor-nbgrader-menu")
     context.close()
     assert " 500 " not in instructor.log.read_text()
 
