@@ -26,6 +26,7 @@ from pathlib import Path
 import pytest
 
 from course_tools.banks import entries, submission
+from course_tools.exercises import ASSIGNMENT_OF
 from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
@@ -146,4 +147,6 @@ def test_feedback_shows_the_points_and_the_named_mistake(graded):
     (html,) = (course.root / "feedback" / student / assignment).glob("*.html")
     text = html.read_text(encoding="utf-8")
     assert "clipped to 0" in text
-    assert "Score: 2.0 / 6.0" in text or "2.0 / 6.0" in text
+    # grubler loses its random (2) and edge (2) points; the notebook's other tasks are solved.
+    total = sum(e.max_score for e in ASSIGNMENT_OF["grubler"].exercises)
+    assert f"{total - 4:.1f} / {total:.1f}" in text
