@@ -60,6 +60,8 @@ class SyncReport:
         elif self.added:
             lines.append(f"New in this version of the course, copied into {self.workspace}:")
             lines.extend(f"  {name}" for name in self.added)
+        elif not self.updated_upstream:
+            lines.append(f"Your workspace is {self.workspace}: nothing new in the course.")
         if self.updated_upstream:
             lines.append(
                 "Changed in the course since you copied them (your copies are kept as they are):"

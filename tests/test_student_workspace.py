@@ -74,7 +74,7 @@ def test_a_copy_is_never_overwritten_and_an_update_is_reported(tmp_path):
     mine.rename(work / "course" / "a-old.ipynb")
     report = workspace.sync(root, work)
     assert report.added == ["course/a.ipynb"] and report.updated_upstream == []
-    assert workspace.sync(root, work).text() == ""
+    assert "nothing new" in workspace.sync(root, work).text()
 
 
 def test_the_student_server_is_rooted_at_the_workspace(tmp_path):
