@@ -6,10 +6,13 @@ split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
-- one student per bank entry (tests/banks): the release with that function's solution cell
-  replaced by the entry (the other functions of the notebook solved) -> less than full on the
-  function's cells with the named mistake in a failure message (wrong entries), full marks
-  (correct alternatives).
+- one student per sampled bank entry (tests/banks; see `sample`): the release with that
+  function's solution cell replaced by the entry (the other functions of the notebook solved)
+  -> less than full on the function's cells with the named mistake in a failure message (wrong
+  entries), full marks (correct alternatives), and per part the points the checks give when
+  run in place (test_grading_banks.py runs every entry that way).
+
+Every correct entry also goes through the judge alone (no nbgrader, no kernel).
 
 `nbgrader export` must then write a grades.csv with the expected totals. Scores are read from the
 gradebook, never from an exit code (`nbgrader validate` exits 0 even when tests fail).
@@ -23,17 +26,40 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import nbformat
 import pytest
 
+from course_tools.bankcheck import grade
 from course_tools.banks import entries, submission
 from course_tools.exercises import ASSIGNMENT_OF
+from course_tools.grading import judge
 from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENTS = sorted(p.name for p in (ROOT / "solutions").iterdir() if p.is_dir())
-ENTRIES = entries(ROOT / "tests" / "banks")
+ALL_ENTRIES = entries(ROOT / "tests" / "banks")
+#: Entries the tests below name.
+NAMED = {"wrong-grubler-clipped-at-zero", "wrong-rodrigues-small-angle-shortcut"}
+
+
+def sample(every: list) -> list:
+    """What nbgrader grades end to end: per exercise its first wrong entry with a keyword (else
+    its first wrong one) and its first correct one, and the entries the tests name. Every entry
+    goes straight through the checks in test_grading_banks.py, and every correct one through
+    the judge in test_judge_banks below; the banks are too big to autograde whole here."""
+    chosen = {}
+    for entry in every:
+        kind = (entry.function, entry.correct)
+        better = kind in chosen and chosen[kind].keyword is None and entry.keyword is not None
+        if kind not in chosen or (better and not entry.correct):
+            chosen[kind] = entry
+    picked = {e.student for e in chosen.values()} | NAMED
+    return [e for e in every if e.student in picked]
+
+
+ENTRIES = sample(ALL_ENTRIES)
 
 
 class Graded:
@@ -112,6 +138,31 @@ def test_wrong_implementation_scores_less_than_full(graded, entry):
 def test_correct_alternative_scores_full_marks(graded, entry):
     r = graded.result(entry.assignment, entry.student)
     assert r.score == r.max_score, r.report()
+
+
+@pytest.mark.parametrize("entry", ENTRIES, ids=lambda e: e.student)
+def test_nbgrader_scores_each_part_as_the_checks_do(graded, entry):
+    # The judge (another process, JSON values) and the checks run in place agree, part by part.
+    cells = {c.grade_id: c.score for c in graded.result(entry.assignment, entry.student).cells}
+    direct = grade(entry).points
+    assert {p: cells[f"{entry.function}-{p}"] for p in direct} == direct
+
+
+@pytest.mark.parametrize("entry", [e for e in ALL_ENTRIES if e.correct], ids=lambda e: e.student)
+def test_judge_banks_every_correct_entry_scores_full(entry):
+    # Every correct alternative, through the judge alone (no nbgrader, no kernel: fast).
+    assignment = ASSIGNMENT_OF[entry.function]
+    source = ROOT / "solutions" / assignment.name / f"{assignment.notebook}.ipynb"
+    nb = nbformat.read(source, 4)
+    for cell in nb.cells:
+        if cell.metadata.get("nbgrader", {}).get("grade_id") == f"{entry.function}-solution":
+            cell.source = entry.source
+    mine = {
+        g: v
+        for g, v in judge.judge(nb, entry.student, assignment.name).verdicts.items()
+        if v.name == entry.function
+    }
+    assert mine and all(v.passed for v in mine.values()), [v.message for v in mine.values()]
 
 
 def test_partial_credit_between_zero_and_full(graded):
