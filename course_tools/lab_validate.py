@@ -20,11 +20,13 @@ from __future__ import annotations
 
 import asyncio
 import html
+import io
 import json
 from pathlib import Path
 
 import nbformat
 
+NBGRADER_SUCCESS = "Success! Your notebook passes all the tests.\n"
 SELF_CHECK_HINT = (
     "Only the visible tests (the worked examples) ran; the hidden tests that grade the "
     "notebook did not. Grade your saved notebook with the hidden tests too:\n"
@@ -49,7 +51,7 @@ def validate(notebook: Path, course_root: Path) -> dict:
     ``type_changed`` or ``failed`` lists those cells; ``success: False`` shows ``value`` as an
     error.
     """
-    from nbgrader.validator import Validator
+    from nbgrader import utils
 
     from .scratch import GradingError
     from .selfcheck import selfcheck
@@ -61,9 +63,13 @@ def validate(notebook: Path, course_root: Path) -> dict:
             "value": f"{notebook.name} has no tests: Validate checks the exercise notebooks "
             "(under exercises/ in your workspace).",
         }
-    # nbgrader's own checks that need no run: a test cell edited, a cell's type changed.
-    static = Validator()
-    type_changed = static._get_type_changed_cells(nb)
+    # nbgrader's own checks that need no run: a cell's type changed, a test cell edited.
+    type_changed = [
+        c
+        for c in nb.cells
+        if (utils.is_grade(c) or utils.is_solution(c) or utils.is_locked(c))
+        and c.metadata.nbgrader.get("cell_type", c.cell_type) != c.cell_type
+    ]
     if type_changed:
         return {
             "success": True,
@@ -78,7 +84,13 @@ def validate(notebook: Path, course_root: Path) -> dict:
                 ]
             },
         }
-    changed = static._get_changed_cells(nb)
+    changed = [
+        c
+        for c in nb.cells
+        if utils.is_locked(c)
+        and "checksum" in c.metadata.nbgrader
+        and c.metadata.nbgrader.checksum != utils.compute_checksum(c)
+    ]
     if changed:
         return {
             "success": True,
@@ -108,24 +120,21 @@ def install_honest_cli() -> None:
     """Make ``nbgrader validate`` say that only the visible tests ran, and how to self-check."""
     from nbgrader.validator import Validator
 
-    if getattr(Validator, "_course_tools_honest", False):
+    if getattr(Validator, "course_tools_honest", False):
         return
     validate_and_print = Validator.validate_and_print
-    print_num_failed = Validator._print_num_failed
 
-    def remembering(self, filename):
-        self._course_tools_filename = filename
-        return validate_and_print(self, filename)
+    def honest(self, filename):
+        stream, self.stream = self.stream, io.StringIO()
+        try:
+            validate_and_print(self, filename)
+        finally:
+            said, self.stream = self.stream.getvalue(), stream
+        visible = "The visible tests pass. " + SELF_CHECK_HINT.format(path=filename)
+        stream.write(said.replace(NBGRADER_SUCCESS, visible))
 
-    def honest(self, num_failed):
-        if num_failed:
-            return print_num_failed(self, num_failed)
-        path = getattr(self, "_course_tools_filename", "YOUR_NOTEBOOK.ipynb")
-        self.stream.write("The visible tests pass. " + SELF_CHECK_HINT.format(path=path))
-
-    Validator.validate_and_print = remembering
-    Validator._print_num_failed = honest
-    Validator._course_tools_honest = True
+    Validator.validate_and_print = honest
+    Validator.course_tools_honest = True
 
 
 # -- the Jupyter server extension ---------------------------------------------------------------

@@ -130,18 +130,29 @@ def test_a_half_made_gradebook_is_repaired(tmp_path):
         assert con.execute("SELECT count(*) FROM alembic_version").fetchone() == (1,)
 
 
-def test_nbgrader_validate_says_only_the_visible_tests_ran():
+def test_nbgrader_validate_says_only_the_visible_tests_ran(tmp_path):
     from nbgrader.validator import Validator
 
+    cell = nbformat.v4.new_code_cell("assert 1 + 1 == 2")
+    cell.metadata.nbgrader = {
+        "grade": True,
+        "solution": False,
+        "locked": False,
+        "grade_id": "visible",
+        "points": 1,
+        "schema_version": 3,
+    }
+    nb = nbformat.v4.new_notebook(cells=[cell])
+    nb.metadata.kernelspec = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    path = tmp_path / "x.ipynb"
+    nbformat.write(nb, path)
     lab_validate.install_honest_cli()
     validator = Validator()
     validator.stream = io.StringIO()
-    validator._course_tools_filename = "my-work/exercises/x/x.ipynb"
-    validator._print_num_failed(0)
+    validator.validate_and_print(str(path))
     said = validator.stream.getvalue()
     assert "Success" not in said and "visible tests pass" in said
-    assert "make check NB=my-work/exercises/x/x.ipynb" in said
-    assert "python -m course_tools.selfcheck" in said
+    assert f"make check NB={path}" in said and "python -m course_tools.selfcheck" in said
 
 
 def test_validate_explains_a_notebook_without_tests():
