@@ -64,8 +64,9 @@ def right_answer() -> str:
     return next(iter(bank.CORRECT.values())).strip() + "\n"
 
 
-# The tracked notebooks whose copies the browser opens, runs and saves. (Only these: other
-# engineers may be editing the rest of a shared work tree while the test runs.)
+# The tracked notebooks whose copies the browser opens, runs and saves, checked with the
+# Jupyter configuration folders that the servers read. (Only these: other engineers may be
+# editing the rest of a shared work tree while the test runs.)
 OPENED = ("course/index.ipynb", CHAPTER, EXERCISE)
 
 
@@ -81,7 +82,7 @@ def _ran_cells(path: str) -> list[int]:
 
 def _git_status() -> str:
     return subprocess.run(
-        ["git", "status", "--porcelain", "--untracked-files=no", "--", *OPENED],
+        ["git", "status", "--porcelain", "--", *OPENED, workspace.CONFIG],
         cwd=ROOT,
         capture_output=True,
         text=True,
