@@ -22,6 +22,7 @@ from pathlib import Path
 
 import nbformat
 
+from .grading.sandbox import sandbox_warning
 from .scratch import GradingError, NotebookResult, ScratchCourse, find_course_root
 
 STUDENT = "selfcheck"
@@ -87,6 +88,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"selfcheck: cannot grade this notebook: {exc}", file=sys.stderr)
         return 2
     print(result.report())
+    warning = sandbox_warning()
+    if warning:  # grading worked, but the student's code ran without the sandbox
+        print(f"selfcheck: {warning}", file=sys.stderr)
     if result.score == result.max_score:
         print("Full marks: the visible and the hidden tests pass.")
         return 0
