@@ -17,8 +17,9 @@ written):
 * one notebook: the wall time of `nbgrader autograde <assignment> --student <one>` for the
   solution notebook of each assignment, one call each (process start-up, kernel start-up, the
   hidden tests, the gradebook), and their median;
-* the banks: the wall time of ONE `nbgrader autograde` call grading every bank entry
-  (tests/banks) plus the untouched releases, and the time per notebook.
+* the banks: the wall time of ONE `nbgrader autograde` call grading a sample of the banks
+  (per task a wrong and a correct entry; ``--whole-banks``: every entry) plus the untouched
+  releases, and the time per notebook.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import time
 from pathlib import Path
 
 from course_tools.bankcheck import grade, naming
-from course_tools.banks import entries, submission
+from course_tools.banks import entries, sample, submission
 from course_tools.exercises import ASSIGNMENTS
 from course_tools.scratch import ScratchCourse
 
@@ -101,6 +102,11 @@ def main(argv: list[str] | None = None) -> int:
         help="grade each solution notebook this many times (default 1)",
     )
     parser.add_argument(
+        "--whole-banks",
+        action="store_true",
+        help="autograde every bank entry (default: a sample, per task a wrong and a correct one)",
+    )
+    parser.add_argument(
         "--checks-only",
         action="store_true",
         help="print only the catch-and-name table (no nbgrader run)",
@@ -143,16 +149,18 @@ def main(argv: list[str] | None = None) -> int:
         bank.generate("*")
         work = Path(tmp) / "work"
         work.mkdir()
-        for entry in bank_entries:
+        graded = bank_entries if args.whole_banks else sample(bank_entries)
+        for entry in graded:
             bank.submit(entry.student, entry.assignment, submission(bank, entry, work))
         for a in assignments:
             name = bank.notebook_name(a)
             bank.submit("release", a, bank.root / "exercises" / a / f"{name}.ipynb")
-        count = len(bank_entries) + len(assignments)
+        count = len(graded) + len(assignments)
         total = timed(bank.autograde, "*", "*")
-        wrong = sum(not e.correct for e in bank_entries)
+        wrong = sum(not e.correct for e in graded)
         print(
-            f"banks: {wrong} wrong + {len(bank_entries) - wrong} correct entries + "
+            f"banks{'' if args.whole_banks else ' (a sample)'}: {wrong} wrong + "
+            f"{len(graded) - wrong} correct entries + "
             f"{len(assignments)} releases = {count} notebooks in one autograde call: "
             f"{total:.1f} s total, {total / count:.2f} s per notebook"
         )

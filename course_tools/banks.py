@@ -70,6 +70,25 @@ def entries(folder: Path) -> list[Entry]:
     return out
 
 
+def sample(every: list[Entry], also: set[str] = frozenset()) -> list[Entry]:
+    """A few entries that stand for the bank: per exercise its first wrong entry with a keyword
+    (else its first wrong one) and its first correct one, and the entries whose students are
+    in ``also`` (what nbgrader grades end to end when the whole bank would take too long)."""
+    chosen: dict[tuple[str, bool], Entry] = {}
+    for entry in every:
+        kind = (entry.function, entry.correct)
+        upgrade = (
+            kind in chosen
+            and not entry.correct
+            and chosen[kind].keyword is None
+            and entry.keyword is not None
+        )
+        if kind not in chosen or upgrade:
+            chosen[kind] = entry
+    picked = {e.student for e in chosen.values()} | set(also)
+    return [e for e in every if e.student in picked]
+
+
 def solution_sources(nb) -> dict[str, str]:
     """grade_id -> source of the solution cells of a notebook."""
     return {

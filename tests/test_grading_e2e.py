@@ -6,7 +6,7 @@ split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
-- one student per sampled bank entry (tests/banks; see `sample`): the release with that
+- one student per sampled bank entry (tests/banks; see course_tools.banks.sample): the release with that
   function's solution cell replaced by the entry (the other functions of the notebook solved)
   -> less than full on the function's cells with the named mistake in a failure message (wrong
   entries), full marks (correct alternatives), and per part the points the checks give when
@@ -30,7 +30,7 @@ import nbformat
 import pytest
 
 from course_tools.bankcheck import grade
-from course_tools.banks import entries, submission
+from course_tools.banks import entries, sample, submission
 from course_tools.exercises import ASSIGNMENT_OF
 from course_tools.grading import judge
 from course_tools.scratch import ScratchCourse
@@ -44,22 +44,9 @@ ALL_ENTRIES = entries(ROOT / "tests" / "banks")
 NAMED = {"wrong-grubler-clipped-at-zero", "wrong-rodrigues-small-angle-shortcut"}
 
 
-def sample(every: list) -> list:
-    """What nbgrader grades end to end: per exercise its first wrong entry with a keyword (else
-    its first wrong one) and its first correct one, and the entries the tests name. Every entry
-    goes straight through the checks in test_grading_banks.py, and every correct one through
-    the judge in test_judge_banks below; the banks are too big to autograde whole here."""
-    chosen = {}
-    for entry in every:
-        kind = (entry.function, entry.correct)
-        better = kind in chosen and chosen[kind].keyword is None and entry.keyword is not None
-        if kind not in chosen or (better and not entry.correct):
-            chosen[kind] = entry
-    picked = {e.student for e in chosen.values()} | NAMED
-    return [e for e in every if e.student in picked]
-
-
-ENTRIES = sample(ALL_ENTRIES)
+# The banks are too big to autograde whole here: every entry goes straight through the checks
+# (test_grading_banks.py) and every correct one through the judge (below).
+ENTRIES = sample(ALL_ENTRIES, NAMED)
 
 
 class Graded:
