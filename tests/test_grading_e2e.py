@@ -6,8 +6,8 @@ split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
-- one student per sampled bank entry (tests/banks; see course_tools.banks.sample): the release with that
-  function's solution cell replaced by the entry (the other functions of the notebook solved)
+- one student per sampled bank entry (tests/banks, course_tools.banks.sample): the release with
+  that function's solution cell replaced by the entry (the other functions of the notebook solved)
   -> less than full on the function's cells with the named mistake in a failure message (wrong
   entries), full marks (correct alternatives), and per part the points the checks give when
   run in place (test_grading_banks.py runs every entry that way).
