@@ -16,6 +16,8 @@ The verdict on a wrong entry's names, over the failing parts:
 
 from __future__ import annotations
 
+import contextlib
+import io
 from dataclasses import dataclass, field
 
 from .banks import Entry
@@ -62,7 +64,8 @@ def grade(entry: Entry) -> Graded:
     graded = Graded({})
     for part in exercise.parts:
         try:
-            exercise.check(func, part)
+            with contextlib.redirect_stdout(io.StringIO()):  # "all N cases passed"
+                exercise.check(func, part)
             graded.points[part] = exercise.points[part]
         except CheckFailed as exc:
             graded.points[part] = 0
