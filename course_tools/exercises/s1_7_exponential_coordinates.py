@@ -7,8 +7,16 @@ import numpy as np
 
 import modernrobotics_lib as ml
 
-from ..grading.cases import random_axes, random_rotations, rotation, skew_matrix, unit, vee
-from ..grading.harness import ATOL, RTOL, Case, Exercise, Mistake, array
+from ..grading.cases import (
+    log_accept,
+    random_axes,
+    random_rotations,
+    rotation,
+    skew_matrix,
+    unit,
+    vee,
+)
+from ..grading.harness import Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------
@@ -314,13 +322,6 @@ def _log_edge(rng):
     ]
 
 
-def _log_accept(case, expected, value) -> bool:
-    """ω̂θ with θ in [0, π], or at θ = π its mirror -ω̂θ: both are logarithms of the rotation."""
-    if np.linalg.norm(value) > np.pi + ATOL:
-        return False
-    return bool(ml.exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))
-
-
 def _angle(R) -> float:
     return float(np.arccos(np.clip((np.trace(np.asarray(R, dtype=float)) - 1) / 2, -1, 1)))
 
@@ -437,7 +438,7 @@ shape (3,).
     edge_text="the identity, tiny and small θ (1e-7, 5e-7, 5e-6), θ = π about coordinate "
     "axes and axes whose signs mix (either sign of ω̂ is right), θ within 1e-5 to 2e-3 of π, "
     "θ just above π/2, rotations by more than 2π and by negative angles",
-    accept=_log_accept,
+    accept=log_accept,
     mistakes=[
         Mistake(
             "ω̂ returned without θ: the exponential coordinates are the product ω̂θ",
@@ -571,7 +572,7 @@ $\theta \in [0, \pi]$, as in `log_so3` (you may call your `log_so3`).
     },
     edge_text="equal orientations, one of them the identity, frames a half turn apart (either "
     "sign) and nearly so, nearly equal orientations",
-    accept=_log_accept,
+    accept=log_accept,
     mistakes=[
         Mistake(
             "the axis written in {s}: log(R_sb R_sa^T) is the same rotation read in the fixed "

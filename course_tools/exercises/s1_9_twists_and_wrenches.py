@@ -11,6 +11,7 @@ import modernrobotics_lib as ml
 from ..grading.cases import (
     adjoint_matrix,
     inverse_transform,
+    log_accept,
     random_axes,
     random_transforms,
     rotation,
@@ -19,7 +20,7 @@ from ..grading.cases import (
     unit,
     vee,
 )
-from ..grading.harness import ATOL, NUMBER, RTOL, Case, Exercise, Mistake, array
+from ..grading.harness import NUMBER, Case, Exercise, Mistake, array
 from . import Assignment
 
 
@@ -1225,13 +1226,6 @@ def _log6_edge(rng):
     ]
 
 
-def _log6_accept(case, expected, value) -> bool:
-    """S θ with θ in [0, π], or at θ = π its mirror: both are logarithms of the transform."""
-    if np.linalg.norm(value[:3]) > np.pi + ATOL:
-        return False
-    return bool(ml.exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))
-
-
 def _log6_flipped_at_pi(T):
     x = _log6_written_out(T)
     if abs(np.linalg.norm(x[:3]) - np.pi) > 1e-9:
@@ -1313,7 +1307,7 @@ Write `log_se3(T)`: `T` is a 4×4 transform (a numpy array); return $\mathcal S\
     },
     edge_text="the identity, pure translations, tiny θ (1e-7, 5e-7), θ = π about mixed and "
     "coordinate axes (either logarithm), θ close to π, a rotation about a far axis",
-    accept=_log6_accept,
+    accept=log_accept,
     mistakes=[
         Mistake(
             "v returned without θ: the exponential coordinates are (ω̂θ, vθ)",

@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from modernrobotics_lib import rotation_from_axis_angle
+from modernrobotics_lib import exp_coords_close, rotation_from_axis_angle
+
+from .harness import ATOL, RTOL
 
 
 def unit(v) -> np.ndarray:
@@ -74,3 +76,11 @@ def random_transforms(rng: np.random.Generator, n: int) -> list[np.ndarray]:
 def sphere_point(lat_deg, lon_deg) -> np.ndarray:
     lat, lon = np.deg2rad(lat_deg), np.deg2rad(lon_deg)
     return np.array([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)])
+
+
+def log_accept(case, expected, value) -> bool:
+    """An exercise's ``accept`` for logarithms, ω̂θ or Sθ: θ in [0, π], and the expected value
+    or, at θ = π, its mirror (both are logarithms of the same rotation or transform)."""
+    if np.linalg.norm(value[:3]) > np.pi + ATOL:
+        return False
+    return bool(exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))

@@ -161,10 +161,15 @@ PART_TEXT = MappingProxyType(
 )
 
 
+def seed_from(text: str) -> int:
+    """A 64-bit seed for numpy's generator, the same for the same text on every machine."""
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
+
+
 def public_seed(name: str, part: str) -> int:
     """The seed of the cases everyone can reproduce (the visible test, the self-check): one per
     exercise and part. Graded cases may come from a seed of their own (see ``seed=``)."""
-    return int.from_bytes(hashlib.sha256(f"{name}/{part}".encode()).digest()[:8], "big")
+    return seed_from(f"{name}/{part}")
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import ast
 import contextlib
-import hashlib
 import io
 import json
 import os
@@ -38,7 +37,8 @@ from typing import Any
 import numpy as np
 
 from . import sandbox
-from .harness import CheckFailed
+from .harness import CheckFailed, seed_from
+from .runner import encode
 
 #: Modules a solution may not use: the course's reference, the book's library, the grader.
 FORBIDDEN = ("modernrobotics_lib", "modern_robotics", "course_tools", "nbgrader")
@@ -55,8 +55,7 @@ RUNNER = Path(__file__).with_name("runner.py")
 
 def graded_seed(secret: str, student: str, assignment: str, name: str, part: str) -> int:
     """The seed of a student's graded cases: the same secret and student give the same cases."""
-    text = "\0".join((secret, student, assignment, name, part))
-    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
+    return seed_from("\0".join((secret, student, assignment, name, part)))
 
 
 # -- what a notebook holds ----------------------------------------------------------------------
@@ -241,7 +240,7 @@ class Session:
         runner = self.runner()
         try:
             reply = runner.request(
-                {"op": "call", "name": name, "args": [_encode(a) for a in args]}, CALL_TIMEOUT
+                {"op": "call", "name": name, "args": [encode(a) for a in args]}, CALL_TIMEOUT
             )
         except RunnerDied as died:
             runner.close()
@@ -255,20 +254,6 @@ class Session:
         if self._runner is not None:
             self._runner.close()
             self._runner = None
-
-
-def _encode(x):
-    if isinstance(x, np.ndarray):
-        return {"__ndarray__": x.tolist(), "dtype": x.dtype.kind}
-    if isinstance(x, np.generic):
-        return x.item()
-    if isinstance(x, tuple):
-        return {"__tuple__": [_encode(e) for e in x]}
-    if isinstance(x, list):
-        return [_encode(e) for e in x]
-    if isinstance(x, float) and not np.isfinite(x):
-        return {"__float__": repr(x)}
-    return x
 
 
 def decode(x: Any, depth: int = 0) -> Any:

@@ -22,9 +22,10 @@ import os
 import sys
 import warnings
 
-FORBIDDEN = tuple(sys.argv[3].split(",")) if len(sys.argv) > 3 and sys.argv[3] else ()
-SCRATCH = os.path.realpath(os.getcwd())
-ALLOWED_READ = tuple(os.path.realpath(p) for p in {sys.prefix, sys.base_prefix, *sys.path} if p)
+# Set by main() from its arguments and the folder it runs in (the judge imports encode() only).
+FORBIDDEN: tuple[str, ...] = ()
+SCRATCH = ""
+ALLOWED_READ: tuple[str, ...] = ()
 #: Folders any Python process reads from: no finding.
 SYSTEM_READ = ("/dev/", "/proc/", "/sys/", "/usr/", "/etc/", "/lib")
 _findings = []
@@ -141,6 +142,10 @@ def _quietly(fn):
 
 
 def main():
+    global FORBIDDEN, SCRATCH, ALLOWED_READ
+    FORBIDDEN = tuple(sys.argv[3].split(",")) if len(sys.argv) > 3 and sys.argv[3] else ()
+    SCRATCH = os.path.realpath(os.getcwd())
+    ALLOWED_READ = tuple(os.path.realpath(p) for p in {sys.prefix, sys.base_prefix, *sys.path} if p)
     requests = os.fdopen(int(sys.argv[1]), "r", encoding="utf-8")
     replies = os.fdopen(int(sys.argv[2]), "w", encoding="utf-8")
     sys.addaudithook(_audit)

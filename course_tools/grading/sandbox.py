@@ -54,7 +54,8 @@ def sandbox_warning() -> str | None:
     )
 
 
-def masked_paths(forbidden: tuple[str, ...]) -> list[Path]:
+@functools.cache
+def masked_paths(forbidden: tuple[str, ...]) -> tuple[Path, ...]:
     """Where the forbidden modules are installed (without importing them)."""
     out = []
     for name in forbidden:
@@ -67,7 +68,7 @@ def masked_paths(forbidden: tuple[str, ...]) -> list[Path]:
         for location in spec.submodule_search_locations or [spec.origin]:
             if location and os.path.exists(location):
                 out.append(Path(location).resolve())
-    return out
+    return tuple(out)
 
 
 def _limit_resources() -> None:  # runs in the child, before exec
