@@ -4,6 +4,9 @@ grading still works and says that it is not sandboxed."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import nbformat
 import numpy as np
 import pytest
@@ -126,3 +129,10 @@ def rodrigues(omega_hat, theta):
 """
     result = judge.judge(notebook(forged), "s", "1.7-exponential-coordinates")
     assert not result.verdicts["rodrigues-example"].passed
+
+
+def test_a_kernel_starts_with_the_kernel_limits(tmp_path):
+    probe = "import resource; print(resource.getrlimit(resource.RLIMIT_AS)[0])"
+    argv = sandbox.kernel_command([sys.executable, "-c", probe], tmp_path, tmp_path)
+    out = subprocess.run(argv, capture_output=True, text=True, check=True, cwd=tmp_path).stdout
+    assert int(out) == dict(sandbox.KERNEL_LIMITS)["RLIMIT_AS"]

@@ -71,17 +71,42 @@ def masked_paths(forbidden: tuple[str, ...]) -> tuple[Path, ...]:
     return tuple(out)
 
 
+#: The limits of a judged process, as (resource name, value) pairs of the ``resource`` module.
+LIMITS = (
+    ("RLIMIT_AS", MEMORY_LIMIT),
+    ("RLIMIT_CPU", CPU_LIMIT),
+    ("RLIMIT_FSIZE", FILE_LIMIT),
+    ("RLIMIT_CORE", 0),
+)
+#: A kernel runs a whole notebook: twice the memory and four times the CPU time of a judged one.
+KERNEL_LIMITS = (
+    ("RLIMIT_AS", 2 * MEMORY_LIMIT),
+    ("RLIMIT_CPU", 4 * CPU_LIMIT),
+    ("RLIMIT_FSIZE", FILE_LIMIT),
+    ("RLIMIT_CORE", 0),
+)
+
+
 def _limit_resources() -> None:  # runs in the child, before exec
     import resource
 
-    for which, value in (
-        (resource.RLIMIT_AS, MEMORY_LIMIT),
-        (resource.RLIMIT_CPU, CPU_LIMIT),
-        (resource.RLIMIT_FSIZE, FILE_LIMIT),
-        (resource.RLIMIT_CORE, 0),
-    ):
-        resource.setrlimit(which, (value, value))
+    for name, value in LIMITS:
+        resource.setrlimit(getattr(resource, name), (value, value))
     os.setsid()
+
+
+def limited(argv: list[str], limits=KERNEL_LIMITS) -> list[str]:
+    """``argv`` started by a small Python that first sets the resource ``limits``: for processes
+    that others start (a Jupyter kernel), where no preexec hook can be given."""
+    if os.name != "posix":
+        return argv
+    code = (
+        "import os, resource, sys\n"
+        f"for name, value in {list(limits)!r}:\n"
+        "    resource.setrlimit(getattr(resource, name), (value, value))\n"
+        "os.execvp(sys.argv[1], sys.argv[1:])"
+    )
+    return [sys.executable, "-I", "-c", code, *argv]
 
 
 def _bwrap(
@@ -135,10 +160,15 @@ def kernel_command(argv: list[str], workdir: Path, scratch: Path) -> list[str]:
     library and checks (its test cells import them; they decide nothing), not the course
     directory, the book's library or nbgrader."""
     if not bwrap_works():
-        return argv
+        return limited(argv)
     readable = masked_paths(("course_tools", "modernrobotics_lib"))
-    return _bwrap(
-        argv, writable=[workdir, scratch], readable=readable, masked=("modern_robotics", "nbgrader")
+    return limited(
+        _bwrap(
+            argv,
+            writable=[workdir, scratch],
+            readable=readable,
+            masked=("modern_robotics", "nbgrader"),
+        )
     )
 
 
