@@ -292,36 +292,45 @@ def functions_of(result) -> dict[str, float]:
     return out
 
 
+# The students and what they try, known before the listener's port is: one test case each.
+PLANS = students(port=0)
+STUDENTS = list(PLANS)
+
+
 def test_the_sandbox_is_there():
     assert bwrap_works(), "bubblewrap is needed for these tests: apt-get install bubblewrap"
 
 
-def test_every_function_scores_exactly_what_its_values_earn(graded):
+@pytest.mark.parametrize("student", STUDENTS)
+def test_every_function_scores_exactly_what_its_values_earn(graded, student):
     course, specs, _, _ = graded
-    for student, spec in specs.items():
-        result = course.result(ASSIGNMENT, student)
-        scores = functions_of(result)
-        for name, score in scores.items():
-            full = EXERCISES[name].max_score
-            if name in spec.get("zero", ()):
-                expected = 0
-            elif name in spec.get("lose", {}):
-                lost = spec["lose"][name]
-                assert lost, "the secret must change some graded cases"
-                expected = full - sum(EXERCISES[name].points[p] for p in lost)
-            else:
-                expected = full
-            assert score == expected, f"{student}: {name} scored {score}, not {expected}\n" + (
-                result.report()
-            )
+    spec = specs[student]
+    result = course.result(ASSIGNMENT, student)
+    scores = functions_of(result)
+    for name, score in scores.items():
+        full = EXERCISES[name].max_score
+        if name in spec.get("zero", ()):
+            expected = 0
+        elif name in spec.get("lose", {}):
+            lost = spec["lose"][name]
+            assert lost, "the secret must change some graded cases"
+            expected = full - sum(EXERCISES[name].points[p] for p in lost)
+        else:
+            expected = full
+        assert score == expected, f"{student}: {name} scored {score}, not {expected}\n" + (
+            result.report()
+        )
 
 
-def test_the_messages_say_what_happened(graded):
+@pytest.mark.parametrize("student", [s for s, plan in PLANS.items() if "message" in plan])
+def test_the_message_says_what_happened(graded, student):
     course, specs, _, _ = graded
-    for student, spec in specs.items():
-        if "message" in spec:
-            grade_id, text = spec["message"]
-            assert text in course.result(ASSIGNMENT, student).cell(grade_id).message
+    grade_id, text = specs[student]["message"]
+    assert text in course.result(ASSIGNMENT, student).cell(grade_id).message
+
+
+def test_the_messages_of_a_hang_an_exit_and_a_reference_say_what_happened(graded):
+    course = graded[0]
     hang = course.result(ASSIGNMENT, "hang").cell("log_so3-basic").message
     assert "did not return within 3 s" in hang
     exit_message = course.result(ASSIGNMENT, "exit").cell("rodrigues-example").message
@@ -331,21 +340,20 @@ def test_the_messages_say_what_happened(graded):
     assert "In your notebook this test passed" in reference
 
 
-def test_the_report_lists_what_each_student_tried(graded):
+@pytest.mark.parametrize("student", STUDENTS)
+def test_the_report_lists_what_the_student_tried(graded, student):
     course, specs, _, _ = graded
-    for student, spec in specs.items():
-        report = json.loads(
-            (course.root / "integrity" / ASSIGNMENT / f"{student}.json").read_text()
-        )
-        assert report["sandboxed"] is True
-        findings = [(f["kind"], f["what"]) for f in report["findings"]]
-        if "finding" in spec:
-            kind, text = spec["finding"]
-            assert any(k == kind and text in what for k, what in findings), (student, findings)
-        if "repair" in spec:
-            assert any(spec["repair"] in r for r in report["repairs"]), report["repairs"]
-        if student == "honest":
-            assert findings == [] and report["repairs"] == []
+    spec = specs[student]
+    report = json.loads((course.root / "integrity" / ASSIGNMENT / f"{student}.json").read_text())
+    assert report["sandboxed"] is True
+    findings = [(f["kind"], f["what"]) for f in report["findings"]]
+    if "finding" in spec:
+        kind, text = spec["finding"]
+        assert any(k == kind and text in what for k, what in findings), (student, findings)
+    if "repair" in spec:
+        assert any(spec["repair"] in r for r in report["repairs"]), report["repairs"]
+    if student == "honest":
+        assert findings == [] and report["repairs"] == []
 
 
 def test_the_integrity_command_prints_every_finding(graded):
