@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab instructor test bench bench-grading check course exercises format clean site
+.PHONY: lab instructor test test-fast system-packages bench bench-grading check course exercises format clean site
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -25,8 +25,23 @@ lab: $(STAMP)
 instructor: $(STAMP)
 	$(BIN)/python -m course_tools.workspace instructor
 
-test: $(STAMP)
+# The Debian packages of the tests, as package:command: bubblewrap, the grader's sandbox
+# (tests/test_grading_hostile.py, tests/test_judge.py), and chromium, which the browser tests drive
+# (nothing downloads a browser). Installed when missing, as root or with a sudo that needs no
+# password; otherwise make stops and prints the command to run. make lab and make instructor do
+# not need them: without bubblewrap the self-check and the grader work unsandboxed and say so
+# (README, "The judge and its sandbox"), as on macOS or Windows.
+SYSTEM_PACKAGES := bubblewrap:bwrap chromium:chromium
+
+system-packages:
+	@scripts/system-packages.sh $(SYSTEM_PACKAGES)
+
+test: system-packages $(STAMP)
 	$(BIN)/python -m pytest
+
+# Everything but the slow tests (the browser, end-to-end nbgrader grading, the website build).
+test-fast: system-packages $(STAMP)
+	$(BIN)/python -m pytest -m "not slow"
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
