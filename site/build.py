@@ -5,6 +5,9 @@ Stages one Sphinx source folder in ``_build/site-src`` from the repository's own
 * ``site/index.md`` and ``site/conf.py`` (the landing page and the configuration),
 * ``course/*.ipynb`` (built from ``course/*.md``; executed by MyST-NB during the build),
 * ``exercises/*/*.ipynb`` (the released exercises, shown read-only with a download link),
+* ``docs/*.md`` and ``CHANGELOG.md`` (the guides and the release notes, Markdown pages whose
+  relative links work on GitHub and, staged at the same relative paths, on the site too), with
+  the figures they show, ``site/figures/*.png``,
 * ``_mathjax/mathjax``: MathJax 2.7 from the ``jupyter-server-mathjax`` package,
 
 then runs ``sphinx-build -b html`` into OUTDIR (default ``_build/site``). No network access is
@@ -24,12 +27,16 @@ import nbformat
 ROOT = Path(__file__).resolve().parent.parent
 SITE = ROOT / "site"
 STAGE = ROOT / "_build" / "site-src"
+#: The Markdown pages of the repository staged as pages of the site, at their own paths.
+PAGES = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "docs").glob("*.md")) + [
+    "CHANGELOG.md"
+]
 
 READ_ONLY_NOTE = (
     "**A read-only view of this exercise.** To work on it, download the notebook "
     "{{download}}`{name} </_downloads_src/{path}>` (or copy `{path}` from the repository), "
-    "open your copy in JupyterLab and run it there; the repository's README "
-    '("For students") tells how to grade it yourself.'
+    "open your copy in JupyterLab and run it there; {{doc}}`For students </docs/student-guide>` "
+    "tells how to grade it yourself."
 )
 
 
@@ -53,6 +60,11 @@ def stage(stage_dir: Path = STAGE) -> Path:
     shutil.copytree(mathjax_dir(), stage_dir / "_mathjax" / "mathjax")
     for nb in sorted((ROOT / "course").glob("*.ipynb")):
         shutil.copy2(nb, stage_dir / "course" / nb.name)
+    for page in PAGES:
+        target = stage_dir / page
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / page, target)
+    shutil.copytree(SITE / "figures", stage_dir / "site" / "figures")
     for nb in sorted((ROOT / "exercises").glob("*/*.ipynb")):
         rel = nb.relative_to(ROOT).as_posix()
         download = stage_dir / "_downloads_src" / rel

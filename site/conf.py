@@ -1,7 +1,8 @@
 """Sphinx configuration of the course website, built by ``make site`` (see site/build.py).
 
-The site is built from the course notebooks (course/*.ipynb, generated from course/*.md) and the
-released exercises (exercises/*/*.ipynb), staged into one source folder by site/build.py. It must
+The site is built from the course notebooks (course/*.ipynb, generated from course/*.md), the
+released exercises (exercises/*/*.ipynb) and the guides (docs/*.md, CHANGELOG.md), staged into one
+source folder by site/build.py. It must
 build and render with no internet access: MathJax 2.7 is served from the jupyter-server-mathjax
 package, the ipywidgets HTML manager from site/_static/vendor/, and the theme's own assets ship
 with it. Nothing is loaded from a CDN; tests/test_site.py checks the built pages for that.

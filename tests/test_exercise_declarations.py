@@ -1,6 +1,6 @@
 """The exercise declarations (course_tools/exercises) are whole, and what is derived from them
 agrees: each solution runs in its notebook's namespace, stated tolerances are filled in, and
-the README's table of exercises is the one the declarations give."""
+the table of exercises in docs/exercises.md is the one the declarations give."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ from course_tools.grading.harness import PARTS
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def readme_table() -> str:
+def exercise_table() -> str:
     rows = [
         "| section | assignment (notebook) | functions the student writes (points) |",
         "|---|---|---|",
@@ -29,10 +29,10 @@ def readme_table() -> str:
     return "\n".join(rows)
 
 
-def test_the_readme_table_is_derived_from_the_declarations():
-    table = readme_table()
-    assert table in (ROOT / "README.md").read_text(encoding="utf-8"), (
-        "README.md must hold the table of exercises as the declarations give it:\n" + table
+def test_the_table_of_exercises_is_derived_from_the_declarations():
+    table = exercise_table()
+    assert table in (ROOT / "docs" / "exercises.md").read_text(encoding="utf-8"), (
+        "docs/exercises.md must hold the table of exercises as the declarations give it:\n" + table
     )
 
 

@@ -58,9 +58,9 @@ def test_garbage_is_refused_by_name(name, garbage):
     ), message
 
 
-def test_the_readme_maps_every_public_function():
+def test_the_library_page_maps_every_public_function():
     import pathlib
 
-    readme = (pathlib.Path(__file__).parents[1] / "README.md").read_text()
-    assert [name for name in PUBLIC if f"`{name}" not in readme and f" {name}" not in readme] == []
+    page = (pathlib.Path(__file__).parents[1] / "docs" / "library.md").read_text(encoding="utf-8")
+    assert [name for name in PUBLIC if f"`{name}" not in page and f" {name}" not in page] == []
     assert len(FACADE) == 24
