@@ -1,6 +1,6 @@
 """Accuracy and speed of the library's exp and log, side by side with scipy and modern_robotics.
 
-Run with ``make bench``. Prints a Markdown table (the README shows the latest one):
+Run with ``make bench``. Prints a Markdown table (docs/benchmarks.md shows the latest one):
 
 * accuracy: max abs element error of exp(log(R)) vs R and log(exp(w)) vs w over 2,000 random
   axes in each band of theta; at theta = pi exactly, either sign of the axis counts as right;

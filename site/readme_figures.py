@@ -1,6 +1,7 @@
-"""Write the README's example figures, site/figures/*.png, from modernrobotics_lib.plotting.
+"""Write the figures the docs show, site/figures/*.png, from modernrobotics_lib.plotting.
 
-Run ``.venv/bin/python site/readme_figures.py`` after changing one of the drawn figures.
+Run ``.venv/bin/python site/readme_figures.py`` after changing one of the drawn figures; they
+are shown in docs/student-guide.md (on GitHub and on the course website).
 """
 
 from pathlib import Path
