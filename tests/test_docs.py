@@ -6,7 +6,7 @@ reads it), and a link to a heading (``page.md#heading``) to a heading of that pa
 docs/ and CHANGELOG.md are pages of the course website: site/build.py stages them at their own
 paths and site/index.md lists them in a toctree, so their links must lead to what the site has
 too (other pages, the course and exercise notebooks, the figures), never to a file only the
-repository has.
+repository has. The source files a page names (``course_tools/grading/judge.py``) exist.
 """
 
 import importlib.util
@@ -108,3 +108,17 @@ def test_a_pages_links_lead_to_what_the_site_has_too(page):
         and not on_the_site((page.parent / target.partition("#")[0]).resolve())
     ]
     assert not outside, f"{rel(page)} links what only the repository has: {outside}"
+
+
+#: Files the pages name that are not meant to exist: the authoring guide's example exercise.
+EXAMPLES = {"tests/banks/rotation_inverse.py"}
+SOURCE = re.compile(
+    r"`((?:course_tools|modernrobotics_lib|benchmarks|site|tests|jupyter_config)/[\w./-]+\.\w+)`"
+)
+
+
+@pytest.mark.parametrize("page", [README] + PAGES, ids=rel)
+def test_the_files_a_page_names_exist(page):
+    named = set(SOURCE.findall(page.read_text(encoding="utf-8"))) - EXAMPLES
+    missing = [name for name in sorted(named) if not (ROOT / name).exists()]
+    assert not missing, f"{rel(page)} names files the repository does not have: {missing}"
