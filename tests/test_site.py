@@ -1,7 +1,8 @@
 """The course website (``make site``, site/build.py) builds offline and renders what it must.
 
 One fresh build (about half a minute) into a temporary folder, then checks on its pages: every
-chapter and exercise has a page; a chapter's page carries typeset math (served by the local
+chapter, exercise and guide (docs/*.md, CHANGELOG.md) has a page, the guides' links lead to the
+site's own pages and files; a chapter's page carries typeset math (served by the local
 MathJax) and its executed figures as image files; the exercises are read-only pages linking to
 their notebook; the search index holds the course's words; and no page loads a script, a
 stylesheet or a font from outside the site. When Playwright and Debian's chromium are there,
@@ -76,6 +77,21 @@ def test_exercises_are_read_only_pages_that_link_their_notebook(site):
         links = re.findall(r'href="([^"]*_downloads/[^"]+\.ipynb)"', html)
         assert links, f"{rel}: no download link to the notebook"
         assert (site / rel.parent / links[0]).resolve().is_file(), links[0]
+
+
+def test_the_guides_are_pages_whose_links_lead_to_the_site(site):
+    for page in site_build.PAGES:
+        html_page = site / Path(page).with_suffix(".html")
+        assert html_page.is_file(), page
+        html = html_page.read_text(encoding="utf-8")
+        main = html[html.index("<main") : html.index("</main>")]
+        assert "<h1" in main, f"{page}: no title"
+        for target in re.findall(r'(?:href|src)="([^"#:]+)(?:#[^"]*)?"', main):
+            assert (html_page.parent / target).resolve().is_file(), f"{page}: {target}"
+    html = (site / "docs" / "student-guide.html").read_text(encoding="utf-8")
+    assert 'href="../course/1.1-degrees-of-freedom.html"' in html  # a chapter, as a page
+    assert 'href="exercises.html"' in html  # another guide
+    assert re.search(r'<img[^>]+src="\.\./_images/mechanisms\.png"', html)  # a figure
 
 
 def test_the_site_is_searchable(site):
