@@ -39,8 +39,6 @@ CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 LAUNCH_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"]
 CHAPTER = "course/1.4-task-space-and-workspace.ipynb"  # figures and two joint sliders
 EXERCISE = "exercises/1.4-workspace/workspace.ipynb"  # planar_2r_reachable
-READY = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownOutput"
-CURRENT = ".jp-NotebookPanel:not(.lm-mod-hidden)"
 
 # Wrong on the worked example: the test of the annulus turned round.
 WRONG = """def planar_2r_reachable(p, L1, L2):
@@ -192,89 +190,166 @@ def shot(pg, name: str) -> None:
     pg.screenshot(path=str(SHOTS / f"{name}.png"))
 
 
-def open_notebook(pg, lab: Lab, path: str) -> None:
-    pg.goto(lab.url(f"lab/tree/{path}?reset"))  # only this notebook, no restored tabs
-    pg.wait_for_selector(READY)
-    pg.wait_for_function(
-        "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) "
-        ".jp-Notebook-ExecutionIndicator, .jp-KernelStatus') !== null"
-    )
+# Every wait below is for a state that holds whatever JupyterLab's windowing shows. A notebook
+# in a background tab is hidden with `content-visibility: hidden` (no lm-mod-hidden class), and
+# the cells of the current one out of view need not be rendered: a notebook is found by its tab's
+# path, its cells by their index in the file, their text read with textContent, the kernel's
+# state from the toolbar and /api/sessions.
+CURRENT_PANEL = """(path) => {
+    const tab = document.querySelector('#jp-main-dock-panel .lm-TabBar-tab.jp-mod-current');
+    return tab && tab.title.split('\\n').includes('Path: ' + path) ? tab.dataset.id : null;
+}"""
+NUMBERED = r"/^\[\d+\]:?$/"  # an input prompt once its cell has run: [12]:
+PROMPT = (
+    "(el, i) => el.querySelector("
+    "`.jp-Cell[data-windowed-list-index='${i}'] .jp-InputPrompt`)?.textContent.trim()"
+)
 
 
-def wait_until_idle(pg, lab: Lab, path: str, timeout: float = 180) -> None:
-    """No cell shows [*] and the kernel of ``path`` has been idle for about 2 s."""
+class Notebook:
+    """The notebook ``path`` (relative to the server's root) in the current tab of the page."""
+
+    def __init__(self, pg, lab: Lab, path: str):
+        self.pg, self.lab, self.path = pg, lab, path
+        self.cells = json.loads((lab.root / path).read_text())["cells"]
+        panel_id = pg.wait_for_function(CURRENT_PANEL, arg=path).json_value()
+        self.panel = pg.locator(f"[id='{panel_id}']")
+        # Loaded: the first cell shows the file's first line, and the kernel is idle.
+        first = "".join(self.cells[0]["source"]).splitlines()[0].lstrip("# ").strip("*_` ")
+        pg.wait_for_function(
+            "([el, text]) => el.querySelector(\".jp-Cell[data-windowed-list-index='0']\")"
+            "?.textContent.includes(text)",
+            arg=[self.panel.element_handle(), first],
+        )
+        self.panel.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").wait_for(
+            state="attached"
+        )
+        self.wait_until_idle()
+
+    def index_of(self, text: str) -> int:
+        """The index of the first cell of the file whose source holds ``text``."""
+        return next(i for i, c in enumerate(self.cells) if text in "".join(c["source"]))
+
+    def cell(self, index: int):
+        return self.panel.locator(f".jp-Cell[data-windowed-list-index='{index}']")
+
+    def code_cells(self) -> list[int]:
+        return [i for i, c in enumerate(self.cells) if c["cell_type"] == "code"]
+
+    def prompts(self, indices: list[int]) -> list[str | None]:
+        """The input prompts of the cells ``indices``: [ ], [*] or [12]:."""
+        return self.panel.evaluate(f"(el, indices) => indices.map(i => ({PROMPT})(el, i))", indices)
+
+    def wait_until_run(self, indices: list[int], before: list, timeout: float = 180) -> None:
+        """Every cell of ``indices`` shows a new execution count; then the kernel is idle."""
+        ran = (
+            f"([el, indices, before]) => indices.every((i, k) => {{ const p = ({PROMPT})(el, i);"
+            f" return p != null && {NUMBERED}.test(p) && p !== before[k]; }})"
+        )
+        try:
+            self.pg.wait_for_function(
+                ran, arg=[self.panel.element_handle(), indices, before], timeout=timeout * 1000
+            )
+        except Exception as exc:
+            raise AssertionError(
+                f"cells {indices} of {self.path} did not all run: prompts {self.prompts(indices)}, "
+                f"error outputs {self.error_outputs()}"
+            ) from exc
+        self.wait_until_idle(timeout)
+
+    def wait_until_idle(self, timeout: float = 180) -> None:
+        """No cell shows [*], the toolbar says idle, and the kernel of the notebook has been
+        idle (by /api/sessions) for about 2 s."""
+        deadline, quiet_since = time.monotonic() + timeout, None
+        while time.monotonic() < deadline:
+            busy = self.panel.evaluate(
+                "el => [...el.querySelectorAll('.jp-InputPrompt')]"
+                ".some(e => e.textContent.includes('[*]')) || el.querySelector("
+                "'.jp-Notebook-ExecutionIndicator')?.dataset.status !== 'idle'"
+            )
+            kernels = [s["kernel"] for s in self.lab.api("sessions") if s["path"] == self.path]
+            if not busy and kernels and all(k["execution_state"] == "idle" for k in kernels):
+                quiet_since = quiet_since or time.monotonic()
+                if time.monotonic() - quiet_since > 2:
+                    return
+            else:
+                quiet_since = None
+            time.sleep(0.3)
+        raise AssertionError(f"the kernel of {self.path} did not become idle")
+
+    def run_all(self) -> None:
+        code = self.code_cells()
+        before = self.prompts(code)
+        self.pg.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+        self.pg.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+        self.wait_until_run(code, before)
+
+    def run_cell(self, index: int) -> None:
+        before = self.prompts([index])
+        self.cell(index).locator(".cm-content").click()
+        self.pg.keyboard.press("Shift+Enter")
+        self.wait_until_run([index], before)
+
+    def type_into(self, index: int, code: str) -> None:
+        self.cell(index).locator(".cm-content").click()
+        self.pg.keyboard.press("Control+A")
+        self.pg.keyboard.press("Delete")
+        self.pg.keyboard.insert_text(code)
+
+    def output_text(self, index: int) -> str:
+        return self.cell(index).locator(".jp-OutputArea").evaluate("e => e.textContent")
+
+    def error_outputs(self) -> list[str]:
+        return self.panel.evaluate(
+            "el => [...el.querySelectorAll('[data-mime-type=\"application/vnd.jupyter.stderr\"]')]"
+            ".map(e => e.textContent)"
+        )
+
+
+def wait_until_kernels_idle(lab: Lab, timeout: float = 60) -> None:
+    """Every kernel of the server has been idle (by /api/kernels) for about 2 s."""
     deadline, quiet_since = time.monotonic() + timeout, None
     while time.monotonic() < deadline:
-        busy = pg.evaluate(
-            "() => [...document.querySelectorAll('.jp-InputPrompt')]"
-            ".some(e => e.textContent.includes('[*]'))"
-        )
-        kernels = [s["kernel"] for s in lab.api("sessions") if s["path"] == path]
-        if not busy and kernels and all(k["execution_state"] == "idle" for k in kernels):
+        if all(k["execution_state"] == "idle" for k in lab.api("kernels")):
             quiet_since = quiet_since or time.monotonic()
             if time.monotonic() - quiet_since > 2:
                 return
         else:
             quiet_since = None
         time.sleep(0.3)
-    raise AssertionError("the notebook did not finish running")
+    raise AssertionError(f"the kernels did not become idle: {lab.api('kernels')}")
 
 
-def run_all(pg, lab: Lab, path: str) -> None:
-    pg.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
-    pg.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
-    time.sleep(1)
-    wait_until_idle(pg, lab, path)
-
-
-def error_outputs(pg) -> list[str]:
-    return pg.evaluate(
-        f"() => [...document.querySelectorAll('{CURRENT} "
-        '[data-mime-type="application/vnd.jupyter.stderr"]\')].map(e => e.textContent)'
-    )
-
-
-def cell_with(pg, text: str):
-    return pg.locator(f"{CURRENT} .jp-CodeCell").filter(has_text=text).first
-
-
-def type_into(pg, cell, code: str) -> None:
-    cell.locator(".cm-content").click()
-    pg.keyboard.press("Control+A")
-    pg.keyboard.press("Delete")
-    pg.keyboard.insert_text(code)
-
-
-def output_text(cell) -> str:
-    return cell.locator(".jp-OutputArea").evaluate("e => e.textContent")
+def open_notebook(pg, lab: Lab, path: str) -> Notebook:
+    pg.goto(lab.url(f"lab/tree/{path}?reset"))  # only this notebook, no restored tabs
+    return Notebook(pg, lab, path)
 
 
 # -- the student ---------------------------------------------------------------------------------
 
 
 def test_start_page_shows_the_course_and_no_instructor_tools(page, student):
-    open_notebook(page, student, "course/index.ipynb")
-    page.locator(f"{CURRENT} h1", has_text="Foundations of Robot Motion").wait_for()
+    start = open_notebook(page, student, "course/index.ipynb")
+    assert start.cell(0).locator("h1", has_text="Foundations of Robot Motion").count() == 1
     menus = page.locator(".lm-MenuBar-itemLabel").all_text_contents()
     assert "Nbgrader" not in menus, menus
     assert page.locator("#nbgrader-create_assignemnt").count() == 0  # the sidebar
-    assert page.locator(".jp-Toolbar :text-is('Validate')").count() == 1
+    assert start.panel.locator(".jp-Toolbar :text-is('Validate')").count() == 1
     shot(page, "01-student-start-page")
     # A link of the start page opens the student's copy of the exercise, not the release.
-    page.locator(f"{CURRENT} .jp-MarkdownOutput a", has_text="1.4").last.click()
-    page.wait_for_selector(".lm-TabBar-tab:has-text('workspace.ipynb')")
-    page.wait_for_selector(READY)
+    start.panel.locator(".jp-MarkdownOutput a", has_text="1.4").last.click()
+    Notebook(page, student, EXERCISE)
     assert page.url.split("?")[0].endswith(f"/lab/tree/{EXERCISE}"), page.url
     assert (student.root / EXERCISE).exists()
 
 
 def test_a_chapter_runs_with_figures_and_a_slider_that_redraws(page, student):
-    open_notebook(page, student, CHAPTER)
-    run_all(page, student, CHAPTER)
-    assert error_outputs(page) == []
-    figures = page.locator(f"{CURRENT} .jp-OutputArea-output img")
+    chapter = open_notebook(page, student, CHAPTER)
+    chapter.run_all()
+    assert chapter.error_outputs() == []
+    figures = chapter.panel.locator(".jp-OutputArea-output img")
     assert figures.count() >= 2
-    slider = page.locator(f"{CURRENT} .widget-slider, {CURRENT} .widget-hslider").first
+    slider = chapter.panel.locator(".widget-slider, .widget-hslider").first
     slider.scroll_into_view_if_needed()
     # The cell's output: the static figure at the starting values, the sliders, and below them
     # the live figure, drawn when a slider moves.
@@ -294,63 +369,63 @@ def test_a_chapter_runs_with_figures_and_a_slider_that_redraws(page, student):
         arg=[widget_area.element_handle(), before],
     )
     assert slider.locator(".widget-readout").first.text_content() != readout
-    wait_until_idle(page, student, CHAPTER)
-    assert error_outputs(page) == []
+    chapter.wait_until_idle()
+    assert chapter.error_outputs() == []
     shot(page, "03-chapter-after-drag")
 
 
-def run_cell(pg, lab: Lab, cell) -> None:
-    cell.locator(".cm-content").click()
-    pg.keyboard.press("Shift+Enter")
-    time.sleep(0.5)
-    wait_until_idle(pg, lab, EXERCISE)
-
-
 def test_an_exercise_copy_reports_a_wrong_and_a_right_answer(page, student):
-    open_notebook(page, student, EXERCISE)
-    setup = page.locator(f"{CURRENT} .jp-CodeCell").first  # numpy and the tolerance
-    solution = cell_with(page, "def planar_2r_reachable")
-    visible_test = cell_with(page, 'check("planar_2r_reachable"')
-    run_cell(page, student, setup)
-    type_into(page, solution, WRONG)
-    run_cell(page, student, solution)
-    run_cell(page, student, visible_test)
-    message = output_text(visible_test)
+    exercise = open_notebook(page, student, EXERCISE)
+    setup = exercise.code_cells()[0]  # numpy and the tolerance
+    solution = exercise.index_of("def planar_2r_reachable")
+    visible_test = exercise.index_of('check("planar_2r_reachable"')
+    exercise.run_cell(setup)
+    exercise.type_into(solution, WRONG)
+    exercise.run_cell(solution)
+    exercise.run_cell(visible_test)
+    message = exercise.output_text(visible_test)
     assert "CheckFailed" in message and "expected: True" in message and "received: False" in message
-    visible_test.scroll_into_view_if_needed()
+    exercise.cell(visible_test).scroll_into_view_if_needed()
     shot(page, "04-exercise-wrong")
-    type_into(page, solution, STRICT)
-    run_cell(page, student, solution)
-    run_cell(page, student, visible_test)
-    message = output_text(visible_test)
+    exercise.type_into(solution, STRICT)
+    exercise.run_cell(solution)
+    exercise.run_cell(visible_test)
+    message = exercise.output_text(visible_test)
     assert "CheckFailed" not in message and "example cases passed" in message, message
-    visible_test.scroll_into_view_if_needed()
+    exercise.cell(visible_test).scroll_into_view_if_needed()
     shot(page, "05-exercise-visible-test-passes")
 
 
-def _validate(page) -> str:
-    page.locator(f"{CURRENT} .jp-Toolbar :text-is('Validate')").click()
+def _validate(page, notebook: Notebook) -> str:
+    """Click Validate and read its dialog (nbgrader opens it once the result is there)."""
+    notebook.panel.locator(".jp-Toolbar :text-is('Validate')").click()
     dialog = page.locator(".jp-Dialog")
     dialog.wait_for(timeout=120_000)
-    return dialog.locator(".jp-Dialog-body").inner_text()
+    return dialog.locator(".jp-Dialog-body").evaluate("e => e.textContent")
+
+
+def _close_dialog(page) -> None:
+    page.locator(".jp-Dialog .jp-mod-accept").click()
+    page.locator(".jp-Dialog").wait_for(state="detached")
 
 
 def test_validate_reports_the_hidden_tests_honestly(page, student):
+    exercise = Notebook(page, student, EXERCISE)  # still open from the test before
     # STRICT passes the visible example but not the hidden edge cases (the boundary circles):
     # nbgrader's Validate said "Success!" here.
-    text = _validate(page)
+    text = _validate(page, exercise)
     page.locator(".jp-Dialog pre", has_text="planar_2r_reachable-edge").scroll_into_view_if_needed()
     shot(page, "06-validate-hidden-tests-fail")
     assert "Success" not in text, text
     assert "planar_2r_reachable-edge" in text and "self-check with the hidden tests" in text
-    page.locator(".jp-Dialog .jp-mod-accept").click()
-    solution = cell_with(page, "def planar_2r_reachable")
-    type_into(page, solution, right_answer())
-    run_cell(page, student, solution)
-    text = _validate(page)
+    _close_dialog(page)
+    solution = exercise.index_of("def planar_2r_reachable")
+    exercise.type_into(solution, right_answer())
+    exercise.run_cell(solution)
+    text = _validate(page, exercise)
     shot(page, "07-validate-right")
     assert "planar_2r_reachable-" not in text, text
-    page.locator(".jp-Dialog .jp-mod-accept").click()
+    _close_dialog(page)
 
 
 # -- the instructor ------------------------------------------------------------------------------
@@ -396,8 +471,11 @@ def test_formgrader_lists_the_nine_assignments(browser, instructor):
 
 
 def test_the_tracked_notebooks_are_unchanged(page, student, tracked):
-    page.goto(student.url("lab"))  # let autosave and the kernels run a little longer
-    time.sleep(3)
+    # The lab once more, with the workspace it restores: wait until it is up and every kernel
+    # has been idle for about 2 s, so that anything it would write is written.
+    page.goto(student.url("lab"))
+    page.locator("#jp-main-dock-panel").wait_for(state="attached")
+    wait_until_kernels_idle(student)
     # Compared with git rather than byte for byte: a colleague may commit meanwhile.
     assert _git_status() == tracked
     assert {path: _ran_cells(path) for path in OPENED} == {path: [] for path in OPENED}
