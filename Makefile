@@ -30,7 +30,7 @@ instructor: $(STAMP)
 # (nothing downloads a browser). Installed when missing, as root or with a sudo that needs no
 # password; otherwise make stops and prints the command to run. make lab and make instructor do
 # not need them: without bubblewrap the self-check and the grader work unsandboxed and say so
-# (README, "The judge and its sandbox"), as on macOS or Windows.
+# (docs/judge.md, "The sandbox"), as on macOS or Windows.
 SYSTEM_PACKAGES := bubblewrap:bwrap chromium:chromium
 
 system-packages:
