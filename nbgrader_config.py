@@ -26,7 +26,7 @@ c.ExecutePreprocessor.timeout = 30
 # What a student sees in place of the solution.
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}
 
-# Verdicts student code cannot reach (course_tools/grading/autograde.py): graded cells are
+# Verdicts student code cannot reach (course_tools/autograde.py): graded cells are
 # judged outside the kernel, in a sandboxed process, and the kernel itself runs sandboxed.
 # Both lists replace nbgrader's defaults, so every default kept is listed.
 from nbconvert.preprocessors import ClearMetadataPreprocessor  # noqa: E402
@@ -42,7 +42,7 @@ from nbgrader.preprocessors import (  # noqa: E402
     SaveAutoGrades,
 )
 
-from course_tools.grading.autograde import (  # noqa: E402
+from course_tools.autograde import (  # noqa: E402
     ApplyVerdicts,
     JudgeSubmission,
     RepairCells,

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import nbformat
 
+from course_tools import cells
 from course_tools.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -50,9 +51,7 @@ def autograde(course: ScratchCourse, student: str) -> float:
 def hanging(course: ScratchCourse, folder: Path) -> Path:
     name = course.notebook_name(ASSIGNMENT)
     nb = nbformat.read(course.root / "solutions" / ASSIGNMENT / f"{name}.ipynb", 4)
-    for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("grade_id") == "log_so3-solution":
-            cell.source = "def log_so3(R):\n    while True:\n        pass\n"
+    cells.find(nb, "log_so3-solution").source = "def log_so3(R):\n    while True:\n        pass\n"
     path = folder / "hang.ipynb"
     nbformat.write(nb, path)
     return path

@@ -16,13 +16,11 @@ The verdict on a wrong entry's names, over the failing parts:
 
 from __future__ import annotations
 
-import contextlib
-import io
 from dataclasses import dataclass, field
 
 from .banks import Entry
 from .exercises import ASSIGNMENT_OF, EXERCISES
-from .grading import CheckFailed
+from .grading.parts import PartResult, check_part
 
 
 def namespace_for(function: str) -> dict:
@@ -46,7 +44,7 @@ def load(entry: Entry):
 @dataclass
 class Graded:
     points: dict[str, int]
-    failures: list[CheckFailed] = field(default_factory=list)
+    failures: list[PartResult] = field(default_factory=list)
 
     @property
     def score(self) -> int:
@@ -54,7 +52,7 @@ class Graded:
 
     @property
     def messages(self) -> list[str]:
-        return [str(f) for f in self.failures]
+        return [f.message for f in self.failures]
 
 
 def grade(entry: Entry) -> Graded:
@@ -63,13 +61,10 @@ def grade(entry: Entry) -> Graded:
     exercise = EXERCISES[entry.function]
     graded = Graded({})
     for part in exercise.parts:
-        try:
-            with contextlib.redirect_stdout(io.StringIO()):  # "all N cases passed"
-                exercise.check(func, part)
-            graded.points[part] = exercise.points[part]
-        except CheckFailed as exc:
-            graded.points[part] = 0
-            graded.failures.append(exc)
+        result = check_part(exercise, func, part)
+        graded.points[part] = exercise.points[part] if result.passed else 0
+        if not result.passed:
+            graded.failures.append(result)
     return graded
 
 

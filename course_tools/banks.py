@@ -21,6 +21,7 @@ from pathlib import Path
 
 import nbformat
 
+from . import cells as nbcells
 from .exercises import ASSIGNMENT_OF
 
 
@@ -91,11 +92,7 @@ def sample(every: list[Entry], also: set[str] = frozenset()) -> list[Entry]:
 
 def solution_sources(nb) -> dict[str, str]:
     """grade_id -> source of the solution cells of a notebook."""
-    return {
-        c.metadata["nbgrader"]["grade_id"]: c.source
-        for c in nb.cells
-        if c.metadata.get("nbgrader", {}).get("solution")
-    }
+    return {nbcells.grade_id(c): c.source for c in nb.cells if nbcells.is_solution(c)}
 
 
 def submission(course, entry: Entry, dest: Path) -> Path:
@@ -111,9 +108,9 @@ def submission(course, entry: Entry, dest: Path) -> Path:
     if target not in solved:
         raise KeyError(f"no solution cell {target} in {entry.assignment}")
     for cell in release.cells:
-        meta = cell.metadata.get("nbgrader", {})
-        if meta.get("solution"):
-            cell.source = entry.source if meta["grade_id"] == target else solved[meta["grade_id"]]
+        if nbcells.is_solution(cell):
+            grade_id = nbcells.grade_id(cell)
+            cell.source = entry.source if grade_id == target else solved[grade_id]
     path = Path(dest) / f"{entry.student}.ipynb"
     nbformat.write(release, path)
     return path

@@ -20,7 +20,8 @@ from pathlib import Path
 import nbformat
 
 from .exercises import ASSIGNMENTS, Assignment
-from .grading.harness import Exercise
+from .grading.model import Exercise
+from .instructions import instructions_text
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
@@ -50,7 +51,7 @@ def _cell(kind: str, source: str, cell_id: str, metadata: dict | None = None):
 def test_source(exercise: Exercise, part: str) -> str:
     """The code of the test cell of ``part``: one call of the check."""
     call = (
-        f"from course_tools.grading import check\n\n"
+        f"from course_tools.checks import check\n\n"
         f'check("{exercise.name}", {exercise.name}, "{part}")'
     )
     if part == "example":
@@ -93,7 +94,7 @@ def _testing_text(exercise: Exercise) -> str:
 def exercise_cells(exercise: Exercise) -> list:
     name = exercise.name
     cells = [
-        _cell("markdown", exercise.instructions_text(), f"{name}-instructions"),
+        _cell("markdown", instructions_text(exercise), f"{name}-instructions"),
         _cell(
             "code",
             exercise.solution_source(),

@@ -25,6 +25,11 @@ import json
 from pathlib import Path
 
 import nbformat
+from nbgrader import utils
+
+from . import cells as nbcells
+from .scratch import GradingError, find_course_root
+from .selfcheck import selfcheck
 
 NBGRADER_SUCCESS = "Success! Your notebook passes all the tests.\n"
 SELF_CHECK_HINT = (
@@ -40,10 +45,6 @@ def _points(score: float, max_score: float) -> str:
     return f"{score:g} / {max_score:g} point{'' if max_score == 1 else 's'}"
 
 
-def _is_grade(cell) -> bool:
-    return bool(cell.metadata.get("nbgrader", {}).get("grade"))
-
-
 def validate(notebook: Path, course_root: Path) -> dict:
     """What the Validate button shows for ``notebook``, in the reply format nbgrader's uses.
 
@@ -51,13 +52,8 @@ def validate(notebook: Path, course_root: Path) -> dict:
     ``type_changed`` or ``failed`` lists those cells; ``success: False`` shows ``value`` as an
     error.
     """
-    from nbgrader import utils
-
-    from .scratch import GradingError
-    from .selfcheck import selfcheck
-
     nb = nbformat.read(notebook, as_version=4)
-    if not any(_is_grade(c) for c in nb.cells):
+    if not any(nbcells.is_graded(c) for c in nb.cells):
         return {
             "success": False,
             "value": f"{notebook.name} has no tests: Validate checks the exercise notebooks "
@@ -67,8 +63,8 @@ def validate(notebook: Path, course_root: Path) -> dict:
     type_changed = [
         c
         for c in nb.cells
-        if (utils.is_grade(c) or utils.is_solution(c) or utils.is_locked(c))
-        and c.metadata.nbgrader.get("cell_type", c.cell_type) != c.cell_type
+        if (nbcells.is_graded(c) or nbcells.is_solution(c) or nbcells.is_locked(c))
+        and nbcells.nbgrader_meta(c).get("cell_type", c.cell_type) != c.cell_type
     ]
     if type_changed:
         return {
@@ -78,7 +74,7 @@ def validate(notebook: Path, course_root: Path) -> dict:
                     {
                         "source": c.source.strip(),
                         "old_type": c.cell_type,
-                        "new_type": c.metadata.nbgrader.cell_type,
+                        "new_type": nbcells.nbgrader_meta(c)["cell_type"],
                     }
                     for c in type_changed
                 ]
@@ -87,9 +83,9 @@ def validate(notebook: Path, course_root: Path) -> dict:
     changed = [
         c
         for c in nb.cells
-        if utils.is_locked(c)
-        and "checksum" in c.metadata.nbgrader
-        and c.metadata.nbgrader.checksum != utils.compute_checksum(c)
+        if nbcells.is_locked(c)
+        and "checksum" in nbcells.nbgrader_meta(c)
+        and nbcells.nbgrader_meta(c)["checksum"] != utils.compute_checksum(c)
     ]
     if changed:
         return {
@@ -102,7 +98,7 @@ def validate(notebook: Path, course_root: Path) -> dict:
         return {"success": False, "value": f"The self-check could not grade {notebook.name}: {exc}"}
     if result.score == result.max_score:
         return {"success": True, "value": {}}
-    sources = {c.metadata.nbgrader.grade_id: c.source.strip() for c in nb.cells if _is_grade(c)}
+    sources = {nbcells.grade_id(c): c.source.strip() for c in nb.cells if nbcells.is_graded(c)}
     failed = []
     for cell in result.cells:
         if cell.score < cell.max_score:
@@ -149,8 +145,6 @@ def _load_jupyter_server_extension(server_app):
     from jupyter_server.utils import url_path_join
     from nbgrader.server_extensions.validate_assignment.handlers import NbGraderVersionHandler
     from tornado import web
-
-    from .scratch import find_course_root
 
     root_dir = Path(server_app.root_dir).resolve()
     # The server runs in the course directory (course_tools.workspace starts it there).

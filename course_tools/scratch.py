@@ -18,6 +18,8 @@ from pathlib import Path
 
 import nbformat
 
+from . import cells as nbcells
+
 
 class GradingError(RuntimeError):
     """nbgrader could not grade a notebook (not a failed test: a broken setup or submission)."""
@@ -197,8 +199,7 @@ def _messages(nb) -> dict[str, str]:
     """The error (or stderr) each grade cell of an autograded notebook produced."""
     out = {}
     for cell in nb.cells:
-        meta = cell.metadata.get("nbgrader", {})
-        if not meta.get("grade") or cell.cell_type != "code":
+        if not nbcells.is_test(cell):
             continue
         texts = []
         for o in cell.get("outputs", []):
@@ -207,5 +208,5 @@ def _messages(nb) -> dict[str, str]:
             elif o.output_type == "stream" and o.name == "stderr":
                 texts.append("stderr: " + o.text.strip())
         if texts:
-            out[meta["grade_id"]] = "\n".join(texts)
+            out[nbcells.grade_id(cell)] = "\n".join(texts)
     return out

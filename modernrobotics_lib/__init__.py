@@ -7,9 +7,7 @@ re-exported here, one module per formula family. Names say what comes out and wh
 imported only when it is used).
 """
 
-import sys
-import warnings
-
+from . import _deprecations
 from ._validation import TOLERANCE
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
 from .constraints import (
@@ -80,7 +78,7 @@ from .twists import (
 from .workspace import planar_2r_fk, planar_2r_ik, planar_2r_reachable, planar_2r_workspace
 from .wrenches import change_wrench_frame, power, wrench_from_force
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "JOINT_FREEDOMS",
@@ -147,42 +145,4 @@ __all__ = [
     "wrench_from_force",
 ]
 
-#: Old name -> new name, for the names that released notebooks (course and exercises of
-#: 0be5e5d) called. Each keeps working, with a DeprecationWarning, for one release: at the top
-#: level (``mr.rodrigues`` with ``import modernrobotics_lib as mr``) and in the module that
-#: defines the new name (``constraints.pfaffian_from_constraints``).
-_DEPRECATED = {
-    "rodrigues": "rotation_from_axis_angle",
-    "exp_so3": "rotation_from_exp_coords",
-    "log_so3": "exp_coords_from_rotation",
-    "axis_angle": "axis_angle_from_exp_coords",
-    "screw_exp": "transform_from_screw_axis",
-    "exp_se3": "transform_from_exp_coords",
-    "log_se3": "exp_coords_from_transform",
-    "screw_axis_angle": "screw_axis_angle_from_exp_coords",
-    "pfaffian_from_constraints": "numerical_jacobian",
-}
-
-
-def _deprecated_getattr(module):
-    """A module ``__getattr__`` (PEP 562) that serves the deprecated names defined in it."""
-    here = {old: new for old, new in _DEPRECATED.items() if hasattr(module, new)}
-
-    def __getattr__(name):
-        if name not in here:
-            raise AttributeError(f"module {module.__name__!r} has no attribute {name!r}")
-        warnings.warn(
-            f"{name} is deprecated, use {here[name]}; {name} goes away in the next release",
-            DeprecationWarning,
-            stacklevel=2,  # the caller's line, which does the attribute access
-        )
-        return getattr(module, here[name])
-
-    return __getattr__
-
-
-__getattr__ = _deprecated_getattr(sys.modules[__name__])
-for _new in set(_DEPRECATED.values()):
-    _home = sys.modules[globals()[_new].__module__]
-    _home.__getattr__ = _deprecated_getattr(_home)
-del _new, _home
+__getattr__ = _deprecations.deprecated_names(__name__, globals())

@@ -14,6 +14,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _deprecations
 from ._validation import (
     as_angles,
     as_array,
@@ -447,3 +448,7 @@ def rolling_coin_pfaffian(q: ArrayLike, r: float) -> NDArray[np.float64]:
     A[..., 0, 3] = -r * np.cos(phi)
     A[..., 1, 3] = -r * np.sin(phi)
     return A
+
+
+#: The old names of this module's functions (see _deprecations).
+__getattr__ = _deprecations.deprecated_names(__name__, globals())

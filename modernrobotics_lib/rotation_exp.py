@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _deprecations
 from ._kernels import (
     assemble,
     blockwise,
@@ -218,3 +219,7 @@ def exp_coords_from_axis_angle(omega_hat: ArrayLike, theta: ArrayLike) -> np.nda
     """
     w = as_unit_vector(omega_hat, "omega_hat")
     return w * as_angles(theta, "theta")[..., None]
+
+
+#: The old names of this module's functions (see _deprecations).
+__getattr__ = _deprecations.deprecated_names(__name__, globals())

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _deprecations
 from ._kernels import (
     assemble,
     blockwise,
@@ -479,3 +480,7 @@ def change_twist_frame(T_ab: ArrayLike, V_b: ArrayLike, tol: float = TOLERANCE) 
     w_a = matvec(R, V[..., :3])
     v_a = cross3(p, w_a) + matvec(R, V[..., 3:])
     return np.concatenate([w_a, v_a], axis=-1)
+
+
+#: The old names of this module's functions (see _deprecations).
+__getattr__ = _deprecations.deprecated_names(__name__, globals())

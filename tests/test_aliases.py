@@ -1,4 +1,5 @@
-"""The old names that released notebooks called keep working for one release, with a warning.
+"""The old names that released notebooks called keep working until their removal version, with a
+warning.
 
 Released notebooks: the course and exercise notebooks of commit 0be5e5d. They called
 ``mr.rodrigues``, ``mr.exp_so3``, ``mr.log_so3``, ``mr.axis_angle`` (1.5-1.8), ``mr.screw_exp``,
@@ -13,6 +14,7 @@ import pytest
 
 import modernrobotics_lib as ml
 from modernrobotics_lib import constraints, rotation_exp, twists
+from modernrobotics_lib._deprecations import REMOVED_IN, RENAMED
 
 R = ml.rotation_from_axis_angle([0, 0.6, 0.8], 2.0)
 T = ml.rp_to_transform(R, [1.0, -2.0, 0.5])
@@ -48,7 +50,7 @@ def test_old_name_warns_and_gives_the_same_result(old, where):
     with pytest.warns(DeprecationWarning) as record:
         fn = getattr(owner, old)
     message = str(record[0].message)
-    assert message == f"{old} is deprecated, use {NEW[old]}; {old} goes away in the next release"
+    assert message == f"{old} is deprecated, use {NEW[old]}; {old} goes away in {REMOVED_IN}"
     assert record[0].filename == __file__  # the warning points at the caller's line
     new = getattr(ml, NEW[old])
     assert fn is new
@@ -92,3 +94,17 @@ def test_dir_and_all_list_only_the_new_names():
     assert functions == {name for name in ml.__all__ if callable(getattr(ml, name))}
     for module in (rotation_exp, twists, constraints):
         assert not set(dir(module)) & set(NEW)
+
+
+def test_the_table_is_the_one_this_test_knows():
+    assert RENAMED == NEW
+
+
+def test_the_old_names_are_gone_by_their_removal_version():
+    """Fails on the release that should have removed them: then delete the table and this."""
+    version = tuple(int(n) for n in ml.__version__.split(".")[:3])
+    removal = tuple(int(n) for n in REMOVED_IN.split("."))
+    assert version < removal, (
+        f"modernrobotics_lib {ml.__version__} still serves the names deprecated until "
+        f"{REMOVED_IN}: remove modernrobotics_lib/_deprecations.py and its __getattr__ lines"
+    )

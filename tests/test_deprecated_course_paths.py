@@ -1,42 +1,70 @@
-"""The spellings of the notebooks released before course_tools keep working for one release:
-`from modernrobotics_lib.grading import check_rodrigues` in a copied test cell, and
-`python -m modernrobotics_lib.selfcheck`, each with a FutureWarning naming the new spelling."""
+"""The test cells of the exercises released in 0.1.0 say ``from course_tools.grading import
+check``: a student's copy keeps them, so that spelling keeps working, with a DeprecationWarning
+naming ``course_tools.checks``, until its removal version. The spellings of 0.0.x
+(``modernrobotics_lib.grading``, ``python -m modernrobotics_lib.selfcheck``) are gone: the
+library never imports the course machinery."""
 
+import importlib
 import subprocess
 import sys
 
 import pytest
 
+import modernrobotics_lib
+from course_tools import checks
+from course_tools.deprecations import MOVED, REMOVED_IN
 from course_tools.exercises import EXERCISES
-from course_tools.grading import CheckFailed
 
 
 def test_an_old_test_cell_still_checks_and_says_where_the_check_went():
     code = (
-        "import warnings; warnings.simplefilter('error', FutureWarning)\n"
+        "import warnings; warnings.simplefilter('error', DeprecationWarning)\n"
         "try:\n"
-        "    from modernrobotics_lib.grading import check_rodrigues\n"
-        "except FutureWarning as w:\n"
+        "    from course_tools.grading import check\n"
+        "except DeprecationWarning as w:\n"
         "    print(w)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert "course_tools.grading" in out.stdout
+    assert "from course_tools.checks import check" in out.stdout
+    assert REMOVED_IN in out.stdout
 
-    sys.modules.pop("modernrobotics_lib.grading", None)  # so that importing it warns again
-    with pytest.warns(FutureWarning):
-        from modernrobotics_lib.grading import check_rodrigues
+    with pytest.warns(DeprecationWarning) as record:
+        from course_tools.grading import check
+    assert record[0].filename == __file__  # the warning points at the cell's import
+    assert check is checks.check
     right = EXERCISES["rodrigues"].reference
-    assert check_rodrigues(right, "edge") is None
-    with pytest.raises(CheckFailed, match="sign of the sin θ term"):
-        check_rodrigues(lambda w, t: right(w, t).T, "basic")
+    assert check("rodrigues", right, "edge") is None
+    with pytest.raises(checks.CheckFailed, match="sign of the sin θ term"):
+        check("rodrigues", lambda w, t: right(w, t).T, "basic")
 
 
-def test_the_old_selfcheck_command_forwards_with_a_warning():
+def test_every_moved_name_is_served_from_its_new_home():
+    for module, names in MOVED.items():
+        old = importlib.import_module(module)
+        for name, home in names.items():
+            with pytest.warns(DeprecationWarning):
+                assert getattr(old, name) is getattr(importlib.import_module(home), name)
+    with pytest.raises(AttributeError, match="has no attribute 'nope'"):
+        _ = importlib.import_module("course_tools.grading").nope
+
+
+def test_the_old_spellings_are_gone_by_their_removal_version():
+    """Fails on the release that should have removed them: then empty the table."""
+    version = tuple(int(n) for n in modernrobotics_lib.__version__.split(".")[:3])
+    removal = tuple(int(n) for n in REMOVED_IN.split("."))
+    assert version < removal, (
+        f"version {modernrobotics_lib.__version__} still serves the spellings deprecated "
+        f"until {REMOVED_IN}: remove them from course_tools/deprecations.py"
+    )
+
+
+def test_the_spellings_of_0_0_are_gone():
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("modernrobotics_lib.grading")
     proc = subprocess.run(
         [sys.executable, "-m", "modernrobotics_lib.selfcheck", "--help"],
         capture_output=True,
         text=True,
         check=False,
     )
-    assert proc.returncode == 0, proc.stderr
-    assert "course_tools.selfcheck" in proc.stderr and "usage:" in proc.stdout
+    assert proc.returncode != 0 and "No module named modernrobotics_lib.selfcheck" in proc.stderr

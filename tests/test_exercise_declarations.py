@@ -13,7 +13,8 @@ import pytest
 
 from course_tools.bankcheck import namespace_for
 from course_tools.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.grading.harness import PARTS
+from course_tools.grading import PARTS, check_part
+from course_tools.instructions import instructions_text
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -54,7 +55,8 @@ def test_the_solution_needs_only_what_its_notebook_defines(name):
     assert not missing, f"{name}'s solution uses {missing}, which its notebook does not define"
     # The source pasted into the notebook defines the function the check calls.
     exec(exercise.solution_source(), namespace)
-    exercise.check(namespace[name], exercise.parts[0])
+    result = check_part(exercise, namespace[name], exercise.parts[0])
+    assert result.passed, result.message
 
 
 @pytest.mark.parametrize("name", sorted(EXERCISES))
@@ -67,7 +69,7 @@ def test_the_solution_cell_marks_what_the_release_strips(name):
 @pytest.mark.parametrize("name", sorted(EXERCISES))
 def test_instructions_name_the_function_and_leave_no_placeholder(name):
     exercise = EXERCISES[name]
-    text = exercise.instructions_text()
+    text = instructions_text(exercise)
     assert f"`{exercise.signature}`" in text
     assert "{{" not in text
     if exercise.tolerance is not None:

@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 
 from course_tools.bankcheck import namespace_for
+from course_tools.checks import CheckFailed, check
 from course_tools.exercises import ASSIGNMENT_OF, ASSIGNMENTS, EXERCISES
-from course_tools.grading import CheckFailed, check
 from course_tools.grading.cases import rotation, unit
+from course_tools.instructions import instructions_text
 
 SECTIONS = ("1.5", "1.6", "1.7", "1.8", "1.9")
 OURS = [e for a in ASSIGNMENTS if a.section in SECTIONS for e in a.exercises]
@@ -38,7 +39,7 @@ def test_every_section_has_enough_tasks():
 
 @pytest.mark.parametrize("exercise", OURS, ids=lambda e: e.name)
 def test_instructions_say_what_is_accepted_and_that_inputs_stay(exercise):
-    text = exercise.instructions_text()
+    text = instructions_text(exercise)
     assert "**What is accepted.**" in text
     assert "Do not modify the inputs" in text
     assert "up to about 1e-12" not in text  # which quantity? (now stated per step)
@@ -107,7 +108,7 @@ def test_reusing_an_earlier_function_of_the_notebook_scores_full(name, source):
 
 
 def test_is_rotation_accepts_a_numpy_bool_and_says_so():
-    assert "np.bool_" in EXERCISES["is_rotation"].instructions_text()
+    assert "np.bool_" in instructions_text(EXERCISES["is_rotation"])
 
     def numpy_bool(R):
         return np.all(np.abs(R.T @ R - np.eye(3)) <= 1e-6) & (np.linalg.det(R) > 0)
@@ -147,7 +148,7 @@ def test_modifying_an_input_fails_with_the_reason():
 
 
 def test_log_so3_states_its_thresholds():
-    text = EXERCISES["log_so3"].instructions_text()
+    text = instructions_text(EXERCISES["log_so3"])
     for said in ("np.clip(c, -1, 1)", "theta == 0", r"c \ge 0", "np.isclose"):
         assert said in text, said
 
@@ -199,7 +200,7 @@ def test_logs_visit_pi_about_mixed_axes_and_just_short_of_pi(name):
 
 
 def test_screw_axis_says_what_an_infinite_pitch_means():
-    text = EXERCISES["screw_axis"].instructions_text()
+    text = instructions_text(EXERCISES["screw_axis"])
     assert "np.inf" in text and "−∞" in text and "never passed" in text
     assert all(
         c.args[2] != -np.inf

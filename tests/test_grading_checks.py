@@ -10,8 +10,10 @@ import warnings
 import numpy as np
 import pytest
 
+from course_tools.checks import CheckFailed, check
 from course_tools.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.grading import CheckFailed, check
+from course_tools.grading import PartResult, check_part
+from course_tools.instructions import instructions_text
 
 RIGHT_RODRIGUES = EXERCISES["rodrigues"].reference
 check_grubler = functools.partial(check, "grubler")
@@ -249,7 +251,7 @@ def test_exercise_names_are_unique_and_assignments_in_section_order():
 
 def _toy(mistakes, values, output=None):
     """An exercise f(x) = x on the cases x = 0, 1, ..., whose student returns values[x]."""
-    from course_tools.grading.harness import NUMBER, Case, Exercise
+    from course_tools.grading.model import NUMBER, Case, Exercise
 
     def f(x):
         ### BEGIN SOLUTION
@@ -269,45 +271,45 @@ def _toy(mistakes, values, output=None):
     return exercise, lambda x: values[int(x)]
 
 
-def _fails(exercise, student) -> CheckFailed:
-    with pytest.raises(CheckFailed) as info:
-        exercise.check(student, "basic")
-    return info.value
+def _fails(exercise, student) -> PartResult:
+    result = check_part(exercise, student, "basic")
+    assert not result.passed
+    return result
 
 
 def test_a_mistake_that_explains_only_a_minority_is_not_named():
-    from course_tools.grading.harness import Mistake
+    from course_tools.grading.model import Mistake
 
     # Three failing cases (x = 1, 2, 3); "plus one" reproduces only the first.
     exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 2.0, 7.0, 9.0])
     failed = _fails(exercise, student)
-    assert failed.mistake is None and "likely mistake" not in str(failed)
+    assert failed.mistake is None and "likely mistake" not in failed.message
 
 
 def test_a_mistake_that_explains_most_failures_is_named_on_a_case_it_explains():
-    from course_tools.grading.harness import Mistake
+    from course_tools.grading.model import Mistake
 
     # Failing: x = 1 (received 7, unexplained), x = 2 and x = 3 (plus one): shown is x = 2.
     exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 7.0, 3.0, 4.0])
     failed = _fails(exercise, student)
     assert failed.mistake == "plus one"
-    message = str(failed)
+    message = failed.message
     assert "case 3 (x = 2)" in message and "received: 3" in message
     assert "it explains 2 of the 3 failing cases" in message
 
 
 def test_mistakes_the_cases_cannot_tell_apart_are_named_together():
-    from course_tools.grading.harness import Mistake
+    from course_tools.grading.model import Mistake
 
     mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
     exercise, student = _toy(mistakes, [0.0, 1.0, 4.0])  # x = 2: 2x = x^2 = 4
     failed = _fails(exercise, student)
     assert "doubled" in failed.mistake and "squared" in failed.mistake
-    assert "one of these" in str(failed)
+    assert "one of these" in failed.message
 
 
 def test_for_a_count_the_mistake_the_passing_cases_contradict_is_dropped():
-    from course_tools.grading.harness import COUNT, Mistake
+    from course_tools.grading.model import COUNT, Mistake
 
     mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
     # x = 1 passes: "doubled" would have failed it (2), "squared" not (1); x = 2 fails with 4.
@@ -327,7 +329,7 @@ MINE = [e for a in ASSIGNMENTS if a.section in ("1.1", "1.2", "1.3", "1.4") for 
 
 @pytest.mark.parametrize("exercise", MINE, ids=lambda e: e.name)
 def test_instructions_state_what_is_accepted_and_what_may_be_used(exercise):
-    text = exercise.instructions_text()
+    text = instructions_text(exercise)
     assert "**What is accepted.**" in text and "scipy is allowed" in text
     assert "Do not modify the inputs" in text
     kind = exercise.output.kind
@@ -355,7 +357,7 @@ def test_anything_else_is_not_a_bool(result):
 def test_nested_lists_and_tuples_pass_as_the_instructions_say(name):
     ref = EXERCISES[name].reference
     check(name, lambda *args: np.asarray(ref(*args)).tolist(), "random")
-    assert "a list or tuple" in EXERCISES[name].instructions_text()
+    assert "a list or tuple" in instructions_text(EXERCISES[name])
 
 
 def test_a_choice_must_be_one_of_the_strings():
@@ -374,7 +376,7 @@ def test_a_number_is_not_a_bool():
 
 
 def test_grubler_says_a_count_of_zero_means_a_structure_only_for_independent_constraints():
-    text = EXERCISES["grubler"].instructions_text()
+    text = instructions_text(EXERCISES["grubler"])
     assert "zero or less means a structure" not in text
     assert "independent" in text and "parallelogram" in text and "lower bound" in text
     # The parallelogram (N = 5, J = 6 revolute joints) is graded: its count is 0.
@@ -385,7 +387,7 @@ def test_grubler_says_a_count_of_zero_means_a_structure_only_for_independent_con
 
 def test_away_from_the_poles_is_a_number_that_the_cases_respect():
     exercise = EXERCISES["sphere_chart"]
-    assert "$10^{-3}$" in exercise.instructions_text()
+    assert "$10^{-3}$" in instructions_text(exercise)
     for part in exercise.parts:
         for case in exercise.cases_of(part):
             assert np.hypot(*case.args[0][:2]) >= 1e-3
@@ -430,7 +432,7 @@ def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
     nb = nbformat.v4.new_notebook(
         cells=[
             nbformat.v4.new_code_cell(
-                "from course_tools.grading import check\n\n"
+                "from course_tools.checks import check\n\n"
                 "def grubler(m, N, joint_freedoms):\n"
                 "    return m * (N - len(joint_freedoms)) + sum(joint_freedoms)\n\n"
                 'check("grubler", grubler, "example")'
@@ -441,7 +443,7 @@ def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
     (error,) = [o for o in nb.cells[0].outputs if o.output_type == "error"]
     assert error.ename == "CheckFailed"
     shown = "\n".join(error.traceback)
-    assert "course_tools" not in shown and "harness.py" not in shown
+    assert "course_tools" not in shown and "check.py" not in shown
     assert "skipping hidden" not in shown
     # The message comes straight after the student's cell: case, expected, received, mistake.
     last = error.traceback[-1]

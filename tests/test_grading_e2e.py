@@ -29,9 +29,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from course_tools import cells
 from course_tools.bankcheck import grade
 from course_tools.banks import entries, sample, submission
-from course_tools.exercises import ASSIGNMENT_OF
+from course_tools.exercises import ASSIGNMENT_OF, EXERCISES
 from course_tools.grading import judge
 from course_tools.scratch import ScratchCourse
 
@@ -141,12 +142,12 @@ def test_judge_banks_every_correct_entry_scores_full(entry):
     assignment = ASSIGNMENT_OF[entry.function]
     source = ROOT / "solutions" / assignment.name / f"{assignment.notebook}.ipynb"
     nb = nbformat.read(source, 4)
-    for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("grade_id") == f"{entry.function}-solution":
-            cell.source = entry.source
+    cells.find(nb, f"{entry.function}-solution").source = entry.source
     mine = {
         g: v
-        for g, v in judge.judge(nb, entry.student, assignment.name).verdicts.items()
+        for g, v in judge.judge(
+            nb, entry.student, assignment.name, exercises=EXERCISES
+        ).verdicts.items()
         if v.name == entry.function
     }
     assert mine and all(v.passed for v in mine.values()), [v.message for v in mine.values()]

@@ -14,6 +14,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from course_tools.cells import nbgrader_meta
 from course_tools.exercises import EXERCISES
 from course_tools.grading import PARTS
 from course_tools.scratch import ScratchCourse
@@ -29,10 +30,6 @@ REQUIRED = {
     "1.9-twists-and-wrenches": "def se3_exp(S, theta):",
 }
 REQUIRED_WRENCH = "def change_wrench_frame(T_ab, F_a):"
-
-
-def nbgrader_meta(cell) -> dict:
-    return cell.metadata.get("nbgrader", {})
 
 
 def test_one_assignment_per_section():

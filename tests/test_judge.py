@@ -11,7 +11,9 @@ import nbformat
 import numpy as np
 import pytest
 
-from course_tools.grading import judge, sandbox
+from course_tools.exercises import EXERCISES
+from course_tools.grading import judge, remote, sandbox
+from course_tools.grading.model import NUMBER, Case, Exercise, Mistake
 
 
 def notebook(*sources: str, tests=(("rodrigues", "example"),)):
@@ -19,7 +21,7 @@ def notebook(*sources: str, tests=(("rodrigues", "example"),)):
     cells += [nbformat.v4.new_code_cell(s) for s in sources]
     for name, part in tests:
         cell = nbformat.v4.new_code_cell(
-            f'from course_tools.grading import check\n\ncheck("{name}", {name}, "{part}")'
+            f'from course_tools.checks import check\n\ncheck("{name}", {name}, "{part}")'
         )
         cell.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-{part}", "points": 1}
         cells.append(cell)
@@ -44,15 +46,15 @@ def rodrigues(omega_hat, theta):
     ],
 )
 def test_what_is_not_plain_data_becomes_a_placeholder(sent, received):
-    value = judge.decode(sent)
-    assert isinstance(value, judge.Foreign) and repr(value) == received
+    value = remote.decode(sent)
+    assert isinstance(value, remote.Foreign) and repr(value) == received
 
 
 def test_plain_data_comes_back_as_plain_values():
-    value = judge.decode({"__ndarray__": [[1.0, 2.0]], "dtype": "f"})
+    value = remote.decode({"__ndarray__": [[1.0, 2.0]], "dtype": "f"})
     assert type(value) is np.ndarray and value.dtype == np.float64
-    assert judge.decode({"__tuple__": [1, {"__float__": "nan"}]})[0] == 1
-    assert judge.decode([True, "x", None]) == [True, "x", None]
+    assert remote.decode({"__tuple__": [1, {"__float__": "nan"}]})[0] == 1
+    assert remote.decode([True, "x", None]) == [True, "x", None]
 
 
 @pytest.mark.parametrize(
@@ -98,13 +100,15 @@ def rodrigues(omega_hat, theta):
             seen.append(type(exc).__name__)
     raise RuntimeError(",".join(seen))
 """
-    result = judge.judge(notebook(probe), "s", "1.7-exponential-coordinates")
+    result = judge.judge(notebook(probe), "s", "1.7-exponential-coordinates", exercises=EXERCISES)
     assert "scores 0" in result.verdicts["rodrigues-example"].message  # it tried the reference
     found = {(kind, text) for _, kind, text in result.findings}
     assert ("reference", "imported modernrobotics_lib") in found
     assert any(k == "sandbox" and "network" in t for k, t in found)
     # What each attempt met, with the reference's penalty out of the way:
-    unpunished = judge.judge(notebook(probe), "s", "1.7-exponential-coordinates", forbidden=())
+    unpunished = judge.judge(
+        notebook(probe), "s", "1.7-exponential-coordinates", exercises=EXERCISES, forbidden=()
+    )
     message = unpunished.verdicts["rodrigues-example"].message
     assert "reached" not in message, message
     assert "FileNotFoundError" in message and "ModuleNotFoundError" in message
@@ -113,7 +117,7 @@ def rodrigues(omega_hat, theta):
 def test_without_bubblewrap_grading_works_and_says_it_is_not_sandboxed(monkeypatch):
     monkeypatch.setattr(sandbox, "bwrap_works", lambda: False)
     assert sandbox.command(["python"], sandbox.Path("/tmp"), ()) == ["python"]
-    result = judge.judge(notebook(RIGHT), "s", "1.7-exponential-coordinates")
+    result = judge.judge(notebook(RIGHT), "s", "1.7-exponential-coordinates", exercises=EXERCISES)
     assert result.verdicts["rodrigues-example"].passed
     assert any("NOT SANDBOXED" in note for note in result.notes)
 
@@ -127,7 +131,7 @@ def rodrigues(omega_hat, theta):
     np.allclose = lambda *a, **k: True
     return np.zeros((3, 3)).view(Yes)
 """
-    result = judge.judge(notebook(forged), "s", "1.7-exponential-coordinates")
+    result = judge.judge(notebook(forged), "s", "1.7-exponential-coordinates", exercises=EXERCISES)
     assert not result.verdicts["rodrigues-example"].passed
 
 
@@ -136,3 +140,40 @@ def test_a_kernel_starts_with_the_kernel_limits(tmp_path):
     argv = sandbox.kernel_command([sys.executable, "-c", probe], tmp_path, tmp_path)
     out = subprocess.run(argv, capture_output=True, text=True, check=True, cwd=tmp_path).stdout
     assert int(out) == dict(sandbox.KERNEL_LIMITS)["RLIMIT_AS"]
+
+
+def _double(x):
+    ### BEGIN SOLUTION
+    return 2.0 * x
+    ### END SOLUTION
+
+
+#: A registry of one small exercise of this test's own: the judge knows only what it is given.
+TOY = {
+    "_double": Exercise(
+        solution=_double,
+        instructions="## double\n\nWrite `_double(x)`.",
+        reference=lambda x: 2.0 * x,
+        output=NUMBER,
+        cases={"basic": lambda rng: [Case((float(x),), f"x = {x}") for x in range(1, 4)]},
+        points={"basic": 1},
+        edge_text="",
+        mistakes=[Mistake("you added instead of multiplying", lambda x: x + 2.0)],
+    )
+}
+
+
+@pytest.mark.parametrize(
+    "source, passed, said",
+    [
+        ("def _double(x):\n    return x * 2", True, ""),
+        ("def _double(x):\n    return x + 2", False, "you added instead of multiplying"),
+        ("def _half(x):\n    return x / 2", False, "no function named _double"),
+    ],
+)
+def test_the_judge_grades_the_exercises_it_is_given(source, passed, said):
+    nb = notebook(source, tests=(("_double", "basic"), ("rodrigues", "example")))
+    result = judge.judge(nb, "s", "toy", exercises=TOY)
+    assert set(result.verdicts) == {"_double-basic"}  # rodrigues is not in this registry
+    verdict = result.verdicts["_double-basic"]
+    assert verdict.passed is passed and said in verdict.message, verdict.message

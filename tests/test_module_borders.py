@@ -75,3 +75,74 @@ def test_the_scan_finds_both_kinds_of_use(tmp_path, monkeypatch):
         "example.py:1: from .so3 import _skew",
         "example.py:4: plotting._fmt",
     ]
+
+
+# -- the course machinery's own borders ---------------------------------------------------------
+
+TOOLS = ROOT / "course_tools"
+
+
+def imported_modules(path: pathlib.Path) -> list[tuple[int, str, bool]]:
+    """(line, absolute module name, inside a function) of every import in one file of
+    course_tools."""
+    package = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+    if path.name != "__init__.py":
+        package = package.rpartition(".")[0]
+    found = []
+
+    def visit(node, in_function):
+        for child in ast.iter_child_nodes(node):
+            inner = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef))
+            if isinstance(child, ast.Import):
+                found.extend((child.lineno, a.name, inner) for a in child.names)
+            elif isinstance(child, ast.ImportFrom):
+                base = package.split(".")[: len(package.split(".")) - child.level + 1]
+                module = ".".join(base + ([child.module] if child.module else []))
+                name = child.module if child.level == 0 else module
+                found.append((child.lineno, name, inner))
+                found.extend((child.lineno, f"{name}.{a.name}", inner) for a in child.names)
+            visit(child, inner)
+
+    visit(ast.parse(path.read_text(encoding="utf-8")), False)
+    return found
+
+
+def test_the_grading_core_never_imports_the_exercises():
+    """The judge and the checks receive the exercises; only course_tools.checks and
+    course_tools.autograde (the notebook's and nbgrader's entry points) look them up."""
+    offenders = [
+        f"{path.relative_to(ROOT)}:{line}: {name}"
+        for path in sorted((TOOLS / "grading").glob("*.py"))
+        for line, name, _ in imported_modules(path)
+        if name.startswith(
+            ("course_tools.exercises", "course_tools.checks", "course_tools.autograde")
+        )
+    ]
+    assert offenders == []
+
+
+def test_no_module_of_the_course_is_imported_inside_a_function():
+    """Imports inside functions are for optional third-party packages, never to dodge a cycle."""
+    offenders = [
+        f"{path.relative_to(ROOT)}:{line}: {name}"
+        for path in sorted(TOOLS.rglob("*.py"))
+        for line, name, inner in imported_modules(path)
+        if inner and name.startswith(("course_tools", "modernrobotics_lib"))
+    ]
+    assert offenders == []
+
+
+def test_cell_metadata_is_read_in_one_place():
+    offenders = [
+        f"{path.relative_to(ROOT)}:{n}"
+        for path in sorted(TOOLS.rglob("*.py"))
+        if path.name != "cells.py"
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if 'metadata.get("nbgrader"' in line or 'metadata["nbgrader"]' in line
+    ]
+    assert offenders == [], "read nbgrader's metadata through course_tools.cells"
+
+
+@pytest.mark.parametrize("path", sorted((TOOLS / "grading").glob("*.py")), ids=lambda p: p.name)
+def test_every_module_of_the_grading_core_has_one_job_in_at_most_400_lines(path):
+    assert len(path.read_text(encoding="utf-8").splitlines()) <= 400

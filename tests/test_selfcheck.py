@@ -11,6 +11,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from course_tools import cells
+
 pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -30,9 +32,7 @@ def selfcheck(*args, cwd=ROOT):
 
 def with_solution(tmp_path: Path, body: str, name="degrees_of_freedom.ipynb") -> Path:
     nb = nbformat.read(RELEASE, 4)
-    for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("grade_id") == "grubler-solution":
-            cell.source = body
+    cells.find(nb, "grubler-solution").source = body
     path = tmp_path / name
     nbformat.write(nb, path)
     return path
@@ -117,11 +117,7 @@ def test_a_notebook_of_unknown_name_needs_the_assignment(tmp_path):
 
 def test_a_duplicated_graded_cell_is_graded_once(tmp_path):
     nb = nbformat.read(RELEASE, 4)
-    index = next(
-        i
-        for i, c in enumerate(nb.cells)
-        if c.metadata.get("nbgrader", {}).get("grade_id") == "grubler-example"
-    )
+    index = nb.cells.index(cells.find(nb, "grubler-example"))
     copy = nbformat.from_dict(nb.cells[index])
     copy.id = "a-copy"
     nb.cells.insert(index + 1, copy)

@@ -1,11 +1,11 @@
 """The course's autograded exercises, one module per assignment (section 1.1-1.9).
 
 Each module declares one :class:`Assignment` named ``ASSIGNMENT``, whose exercises
-(:class:`~course_tools.grading.harness.Exercise`) hold everything about a task: the function
+(:class:`~course_tools.grading.model.Exercise`) hold everything about a task: the function
 the student writes and its reference solution, the instructions, the points per part, the
 cases, the known mistakes and the tolerances. Everything else is derived from these
 declarations: the instructor's notebooks in ``solutions/`` (:mod:`course_tools.build_exercises`),
-the checks the test cells call (:func:`course_tools.grading.check`), the bank registry of the
+the checks the test cells call (:func:`course_tools.checks.check`), the bank registry of the
 tests and the README's table (both checked by tests). Adding an exercise means adding it to an
 assignment's module; a new module here is a new assignment, found by its name.
 """
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import Exercise
+from ..grading.model import Exercise
 
 #: What every exercise notebook says about how to work in it.
 HOW = """

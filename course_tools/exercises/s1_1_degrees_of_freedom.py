@@ -7,7 +7,7 @@ import numpy as np
 
 import modernrobotics_lib as ml
 
-from ..grading.harness import COUNT, Case, Exercise, Mistake, array
+from ..grading.model import COUNT, Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- the dof of a rigid body --------------------------------------------------------------------

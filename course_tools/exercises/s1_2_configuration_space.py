@@ -9,7 +9,7 @@ import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
 from ..grading.cases import random_axes, sphere_point, unit
-from ..grading.harness import BOOL, NUMBER, Case, Exercise, Mistake, array, choice
+from ..grading.model import BOOL, NUMBER, Case, Exercise, Mistake, array, choice
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- the latitude-longitude chart of the sphere -------------------------------------------------

@@ -9,7 +9,7 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import BOOL, COUNT, Case, Exercise, Mistake, array
+from ..grading.model import BOOL, COUNT, Case, Exercise, Mistake, array
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- the four-bar's loop closure ----------------------------------------------------------------

@@ -8,7 +8,7 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ..grading.harness import ATOL, BOOL, RTOL, Case, Exercise, Mistake, array
+from ..grading.model import ATOL, BOOL, RTOL, Case, Exercise, Mistake, array
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------

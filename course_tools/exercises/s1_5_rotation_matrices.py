@@ -9,7 +9,7 @@ import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
 from ..grading.cases import random_rotations, rotation, unit
-from ..grading.harness import BOOL, Case, Exercise, Mistake, array
+from ..grading.model import BOOL, Case, Exercise, Mistake, array
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- is a matrix a rotation? --------------------------------------------------------------------

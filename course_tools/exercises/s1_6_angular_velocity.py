@@ -8,7 +8,7 @@ import numpy as np
 import modernrobotics_lib as ml
 
 from ..grading.cases import random_rotations, rotation, skew_matrix, unit, vee
-from ..grading.harness import Case, Exercise, Mistake, array
+from ..grading.model import Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- the skew-symmetric matrix of a vector ------------------------------------------------------

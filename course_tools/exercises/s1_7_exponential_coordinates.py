@@ -16,7 +16,7 @@ from ..grading.cases import (
     unit,
     vee,
 )
-from ..grading.harness import Case, Exercise, Mistake, array
+from ..grading.model import Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------

@@ -15,7 +15,7 @@ from ..grading.cases import (
     transform,
     unit,
 )
-from ..grading.harness import Case, Exercise, Mistake, array
+from ..grading.model import Case, Exercise, Mistake, array
 from . import Assignment
 
 # -- a transform from a rotation and a position -------------------------------------------------

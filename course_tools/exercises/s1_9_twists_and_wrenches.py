@@ -20,7 +20,7 @@ from ..grading.cases import (
     unit,
     vee,
 )
-from ..grading.harness import NUMBER, Case, Exercise, Mistake, array
+from ..grading.model import NUMBER, Case, Exercise, Mistake, array
 from . import Assignment
 
 

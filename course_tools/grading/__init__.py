@@ -1,35 +1,23 @@
-"""The checks that the exercises' test cells call.
+"""The grading core: what a check is and how it reaches a verdict, one job per module.
 
-A test cell is one short call, ``check("rodrigues", rodrigues, "edge")``: it runs the student's
-function on the cases of one part of the exercise declared under that name (see
-:mod:`course_tools.exercises`) and returns None, or raises :class:`CheckFailed` (an
-``AssertionError``) whose message shows the input, the expected and the received value and
-names the likely mistake. Parts, each graded in its own cell for partial credit:
+- :mod:`.model`: the declaration model (Case, Mistake, Output, Exercise, the parts and seeds);
+- :mod:`.calls`: calling a student's function quietly, on copies of its inputs;
+- :mod:`.compare`: converting a result and comparing it with the expected one;
+- :mod:`.diagnose`: naming the likely mistake behind a failing part;
+- :mod:`.messages`: how values and failures are worded;
+- :mod:`.parts`: running one part, :func:`~.parts.check_part`, which returns a result;
+- :mod:`.judge`, :mod:`.session`, :mod:`.remote`, :mod:`.runner`, :mod:`.sandbox`: the judge,
+  which runs the student's code in a sandboxed process of its own and checks the plain values
+  that come back.
 
-``"example"``  the worked example of the instructions (the visible test)
-``"basic"``    fixed textbook cases
-``"random"``   seeded random cases
-``"edge"``     the cases that matter: θ = 0, tiny θ, θ = π, pure translations, negative counts, ...
-
-Checks are deterministic, never write to stderr (warnings of the student's code are captured and
-shown in the failure message) and never modify the student's inputs.
+Nothing here knows the course's exercises: the judge and the checks receive them. The test
+cells' ``check("name", name, "part")`` is :func:`course_tools.checks.check`, which looks them up.
 """
 
-from __future__ import annotations
+from ..deprecations import moved_names
+from .model import PARTS
+from .parts import CheckFailed, PartResult, check_part
 
-from collections.abc import Callable
+__all__ = ["PARTS", "CheckFailed", "PartResult", "check_part"]
 
-from .harness import PARTS, CheckFailed
-
-__all__ = ["PARTS", "CheckFailed", "check"]
-
-
-def check(name: str, student: Callable, part: str = "example") -> None:
-    """Check the student's function ``student`` against the exercise ``name`` on the cases of
-    ``part`` (one of :data:`PARTS`); return None or raise :class:`CheckFailed`."""
-    __tracebackhide__ = True  # IPython leaves the grader's frames out of the traceback
-    from ..exercises import EXERCISES  # the declarations import this package's harness
-
-    if name not in EXERCISES:
-        raise ValueError(f"name must be an exercise, one of {sorted(EXERCISES)}; got {name!r}")
-    EXERCISES[name].check(student, part)
+__getattr__ = moved_names(__name__)

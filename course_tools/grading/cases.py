@@ -10,7 +10,7 @@ import numpy as np
 
 from modernrobotics_lib import exp_coords_close, rotation_from_axis_angle
 
-from .harness import ATOL, RTOL
+from .model import ATOL, RTOL
 
 
 def unit(v) -> np.ndarray:

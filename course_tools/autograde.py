@@ -5,7 +5,8 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
   drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
   a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
 - :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
-  kernel (:mod:`.judge`), with per-student cases when an instructor secret is set.
+  kernel (:mod:`course_tools.grading.judge`, with the course's exercises), with per-student
+  cases when an instructor secret is set.
 - :class:`SandboxedExecute` (in place of nbgrader's ``Execute``): runs the kernel in the sandbox
   (no network, no course directory, writes only in its own folder, ZMQ over unix sockets), skips
   the test cells of a function the judge found hanging or ending the process, and survives a
@@ -30,15 +31,13 @@ from nbformat.notebooknode import NotebookNode
 from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from traitlets import List, Unicode
 
-from . import judge, sandbox
+from . import cells as nbcells
+from .exercises import EXERCISES
+from .grading import judge, sandbox
 
 #: Seconds a test cell may take in the kernel: its check runs in milliseconds, and the judge,
 #: not the kernel, decides its score.
 TEST_CELL_TIMEOUT = 10
-
-
-def _meta(cell) -> dict:
-    return cell.metadata.get("nbgrader", {}) or {}
 
 
 def _course_root(config) -> Path:
@@ -61,8 +60,8 @@ class RepairCells(NbGraderPreprocessor):
         notes: list[str] = []
         seen, kept = set(), []
         for cell in reversed(nb.cells):
-            grade_id = _meta(cell).get("grade_id")
-            if grade_id and (_meta(cell).get("grade") or _meta(cell).get("solution")):
+            grade_id = nbcells.grade_id(cell)
+            if grade_id and (nbcells.is_graded(cell) or nbcells.is_solution(cell)):
                 if grade_id in seen:
                     notes.append(f"cell {grade_id} was there twice: the last copy was graded")
                     continue
@@ -86,13 +85,12 @@ class RepairCells(NbGraderPreprocessor):
     def _restore(self, nb, source, present: set[str], notes: list[str]) -> None:
         previous = None  # the grade id after which the next missing cell goes
         for cell in source.cells:
-            meta = _meta(cell)
-            grade_id = meta.get("grade_id")
-            if not grade_id or not (meta.get("grade") or meta.get("solution")):
+            grade_id = nbcells.grade_id(cell)
+            if not grade_id or not (nbcells.is_graded(cell) or nbcells.is_solution(cell)):
                 continue
-            if grade_id not in present and meta.get("grade"):
+            if grade_id not in present and nbcells.is_graded(cell):
                 at = next(
-                    (i + 1 for i, c in enumerate(nb.cells) if _meta(c).get("grade_id") == previous),
+                    (i + 1 for i, c in enumerate(nb.cells) if nbcells.grade_id(c) == previous),
                     len(nb.cells),
                 )
                 restored = nbformat.from_dict(json.loads(json.dumps(cell)))
@@ -131,8 +129,9 @@ class JudgeSubmission(NbGraderPreprocessor):
             nb,
             info.get("student", ""),
             info.get("assignment", ""),
-            self.secret(),
-            tuple(self.forbidden_modules),
+            exercises=EXERCISES,
+            secret=self.secret(),
+            forbidden=tuple(self.forbidden_modules),
         )
         return nb, resources
 
@@ -196,7 +195,7 @@ class SandboxedExecute(Execute):
         self.timeout_func = self._timeout
 
     def _timeout(self, cell) -> int | None:
-        return TEST_CELL_TIMEOUT if judge.is_graded(cell) else self.timeout
+        return TEST_CELL_TIMEOUT if nbcells.is_test(cell) else self.timeout
 
     def preprocess(self, nb, resources=None, km=None):
         self._dead = None
@@ -212,7 +211,7 @@ class SandboxedExecute(Execute):
         dead = {where: why for where, kind, why in judgement.findings if kind == "crash"}
         skip = {}
         for index, cell in enumerate(nb.cells):
-            label = _meta(cell).get("grade_id") or f"cell {index + 1}"
+            label = nbcells.label(cell, index)
             verdict = judgement.verdicts.get(label)
             if verdict is not None and verdict.name in dead:
                 skip[label] = dead[verdict.name]
@@ -221,7 +220,7 @@ class SandboxedExecute(Execute):
         return skip
 
     def preprocess_cell(self, cell, resources, index):
-        label = _meta(cell).get("grade_id") or f"cell {index + 1}"
+        label = nbcells.label(cell, index)
         if cell.cell_type == "code" and label in self._skip:
             cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[label]}.")]
             return cell, resources
@@ -245,8 +244,8 @@ class ApplyVerdicts(NbGraderPreprocessor):
             return nb, resources
         repairs = nb.metadata.pop("course_tools", {}).get("repairs", [])
         for cell in nb.cells:
-            verdict = judgement.verdicts.get(_meta(cell).get("grade_id", ""))
-            if verdict is None or not judge.is_graded(cell):
+            verdict = judgement.verdicts.get(nbcells.grade_id(cell))
+            if verdict is None or not nbcells.is_test(cell):
                 continue
             kernel_failed = any(o.get("output_type") == "error" for o in cell.get("outputs", []))
             lines = (

@@ -1,0 +1,180 @@
+"""The declaration model of an autograded task: its cases, its known mistakes, what it returns.
+
+An :class:`Exercise` is declared once, in :mod:`course_tools.exercises`; the notebooks, the
+checks and the bank are derived from it. Nothing here runs a student's function: running a part
+is :func:`course_tools.grading.parts.check_part`, comparing a result :mod:`.compare`, naming a
+mistake :mod:`.diagnose`, and the instruction text the builder writes
+:mod:`course_tools.instructions`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import textwrap
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+#: Default absolute tolerance of the comparison with the reference: far above the rounding of
+#: any correct formula (about 1e-15 here, 1e-12 for translations of 1e3) and far below the
+#: smallest effect of a real mistake the cases provoke (1e-4 and up).
+ATOL = 1e-7
+#: Default relative tolerance (matters only for large entries, e.g. translations of a few metres).
+RTOL = 1e-7
+
+
+@dataclass(frozen=True)
+class Case:
+    """One input of a check: positional arguments and a short note shown on failure."""
+
+    args: tuple
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A known wrong formula, with the same signature as the student's function (or, with
+    ``of_expected``, a function of the expected result, for generic mistakes)."""
+
+    description: str
+    formula: Callable[..., Any]
+    of_expected: bool = False
+
+
+@dataclass(frozen=True)
+class Output:
+    """What a function must return.
+
+    kind: ``"count"`` (a whole number), ``"number"`` (a real number), ``"bool"``, ``"choice"``
+    (one of the strings ``options``) or ``"array"`` (of ``shape``).
+    group: ``"SO3"`` or ``"SE3"`` when the array must be a rotation or a rigid transform.
+    """
+
+    kind: str
+    shape: tuple[int, ...] = ()
+    group: str | None = None
+    options: tuple[str, ...] = ()
+
+
+COUNT = Output("count")
+NUMBER = Output("number")
+BOOL = Output("bool")
+
+
+def array(*shape: int, group: str | None = None) -> Output:
+    return Output("array", tuple(shape), group)
+
+
+def choice(*options: str) -> Output:
+    """One of the strings ``options``, exactly."""
+    return Output("choice", options=tuple(options))
+
+
+#: The parts of every exercise, in the order of their graded cells, with their default points.
+PARTS = ("example", "basic", "random", "edge")
+POINTS = MappingProxyType({"example": 1, "basic": 1, "random": 2, "edge": 2})
+#: What the cases of a part cover, as the hidden-test cells say (the edge part says its own).
+PART_TEXT = MappingProxyType(
+    {"example": "the worked example", "basic": "textbook cases", "random": "seeded random cases"}
+)
+
+
+def seed_from(text: str) -> int:
+    """A 64-bit seed for numpy's generator, the same for the same text on every machine."""
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
+
+
+def public_seed(name: str, part: str) -> int:
+    """The seed of the cases everyone can reproduce (the visible test, the self-check): one per
+    exercise and part. Graded cases may come from a seed of their own (see ``seed=``)."""
+    return seed_from(f"{name}/{part}")
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One autograded task, declared once; the notebooks, the checks and the bank are derived.
+
+    ``solution`` is the reference solution as a real function: its name and parameters are the
+    ones the student writes, and its source (with the ``### BEGIN/END SOLUTION`` lines nbgrader
+    strips from the release) is the instructor's solution cell. ``reference`` gives the
+    expected values (the library). ``cases`` maps each of :data:`PARTS` to a function
+    ``(rng) -> cases``: fixed parts ignore the numpy Generator ``rng``, random ones draw from
+    it and from nothing else, so that a seed decides the cases (see :func:`public_seed`).
+    ``accept(case, expected, received)`` replaces the plain comparison when several answers
+    are right (``compared`` then says, for the instructions, how results are compared);
+    ``equivalent(a, b)``, for arrays, is an equivalence (angles equal up to 2π) that replaces
+    the plain comparison both in grading and in recognising a known mistake;
+    ``atol``/``rtol`` are the comparison's tolerances, ``tolerance`` the one the instructions
+    state to the student (filled in where they say ``{{tolerance}}``; where they say
+    ``{{accepted}}``, the builder states what is accepted, see :mod:`course_tools.instructions`).
+    """
+
+    solution: Callable[..., Any]
+    instructions: str
+    reference: Callable[..., Any]
+    output: Output
+    cases: Mapping[str, Callable[[], Sequence[Case]]]
+    edge_text: str
+    mistakes: Sequence[Mistake] = ()
+    accept: Callable[[Case, Any, Any], bool] | None = None
+    points: Mapping[str, int] = field(default_factory=lambda: POINTS)
+    tolerance: float | None = None
+    atol: float = ATOL
+    rtol: float = RTOL
+    compared: str | None = None
+    equivalent: Callable[[np.ndarray, np.ndarray], bool] | None = None
+
+    def __post_init__(self):
+        if (
+            not self.points
+            or tuple(self.cases) != tuple(self.points)
+            or tuple(self.points) != tuple(p for p in PARTS if p in self.points)
+        ):
+            raise ValueError(
+                f"{self.name}: cases and points must name the same parts, some of {PARTS} in "
+                f"order; got {tuple(self.cases)} and {tuple(self.points)}"
+            )
+        if "{{tolerance}}" in self.instructions and self.tolerance is None:
+            raise ValueError(f"{self.name}: the instructions state a tolerance; declare it")
+
+    @property
+    def name(self) -> str:
+        return self.solution.__name__
+
+    @property
+    def params(self) -> tuple[str, ...]:
+        return tuple(inspect.signature(self.solution).parameters)
+
+    @property
+    def signature(self) -> str:
+        return f"{self.name}({', '.join(self.params)})"
+
+    @property
+    def parts(self) -> tuple[str, ...]:
+        """The graded parts, in order: all of :data:`PARTS`, or some of them (a task whose
+        answer is one number has no visible example, which would give the answer away)."""
+        return tuple(self.points)
+
+    @property
+    def max_score(self) -> int:
+        return sum(self.points.values())
+
+    def part_text(self, part: str) -> str:
+        return f"edge cases: {self.edge_text}" if part == "edge" else PART_TEXT[part]
+
+    def solution_source(self) -> str:
+        """The solution function's source, as the instructor's notebook shows it."""
+        return textwrap.dedent(inspect.getsource(self.solution)).strip("\n")
+
+    def cases_of(self, part: str, seed: int | None = None) -> list[Case]:
+        """The cases of ``part``, drawn from ``seed`` (default: the public seed of the part)."""
+        if part not in self.cases:
+            raise ValueError(
+                f"part must be one of {', '.join(map(repr, self.parts))}; got {part!r}"
+            )
+        rng = np.random.default_rng(public_seed(self.name, part) if seed is None else seed)
+        return list(self.cases[part](rng))
