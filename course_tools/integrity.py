@@ -3,7 +3,7 @@
     python -m course_tools.integrity [--assignment NAME] [--course DIR] [--json]
 
 ``nbgrader autograde`` writes one file per student and assignment, ``integrity/<assignment>/
-<student>.json`` in the course directory (see :mod:`course_tools.grading.autograde`); this
+<student>.json`` in the course directory (see :mod:`course_tools.autograde`); this
 prints them as one table: per student and function (or cell), every finding (the reference
 used, the grader touched, a sandbox rule broken, a time-out, a crash) and every repaired cell,
 and whether grading ran sandboxed. Exit status 0 when nothing was found, 1 otherwise, 2 when

@@ -9,12 +9,8 @@ import pytest
 
 import modernrobotics_lib
 
-# The deprecated forwarding modules (grading, selfcheck) warn on import and hold no examples.
-DEPRECATED = {"modernrobotics_lib.grading", "modernrobotics_lib.selfcheck"}
 MODULES = sorted(
-    m.name
-    for m in pkgutil.walk_packages(modernrobotics_lib.__path__, "modernrobotics_lib.")
-    if m.name not in DEPRECATED
+    m.name for m in pkgutil.walk_packages(modernrobotics_lib.__path__, "modernrobotics_lib.")
 )
 
 
