@@ -6,7 +6,7 @@ the student writes and its reference solution, the instructions, the points per 
 cases, the known mistakes and the tolerances. Everything else is derived from these
 declarations: the instructor's notebooks in ``solutions/`` (:mod:`course_tools.build_exercises`),
 the checks the test cells call (:func:`course_tools.checks.check`), the bank registry of the
-tests and the README's table (both checked by tests). Adding an exercise means adding it to an
+tests and the table in docs/exercises.md (both checked by tests). Adding an exercise means adding it to an
 assignment's module; a new module here is a new assignment, found by its name.
 """
 
