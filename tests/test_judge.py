@@ -177,3 +177,82 @@ def test_the_judge_grades_the_exercises_it_is_given(source, passed, said):
     assert set(result.verdicts) == {"_double-basic"}  # rodrigues is not in this registry
     verdict = result.verdicts["_double-basic"]
     assert verdict.passed is passed and said in verdict.message, verdict.message
+
+
+# -- honest students never lose a point to the guard -------------------------------------------
+
+HELPER = """
+def skew(w):
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+def rodrigues(omega_hat, theta):
+    K = skew(omega_hat)
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
+"""
+
+
+@pytest.mark.parametrize(
+    "cells",
+    [
+        pytest.param(
+            [
+                RIGHT.replace(
+                    "):\n",
+                    '):\n    """As modern_robotics.MatrixExp3 or modernrobotics_lib."""\n',
+                    1,
+                )
+            ],
+            id="docstring-names-the-libraries",
+        ),
+        pytest.param(
+            ["# the book's modern_robotics has MatrixExp3; I wrote my own\n" + RIGHT],
+            id="comment-names-the-library",
+        ),
+        pytest.param(["%matplotlib inline\n" + RIGHT], id="line-magic"),
+        pytest.param(["%%time\n" + RIGHT], id="cell-magic"),
+        pytest.param(["!echo hello\nx = !ls", RIGHT], id="shell-escapes"),
+        pytest.param(
+            ["import math\nimport scipy.linalg\nprint('hi', math.pi)", RIGHT], id="imports"
+        ),
+        pytest.param(
+            [
+                "import matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n"
+                "plt.plot([0, 1], [1, 0])\nplt.show()",
+                RIGHT,
+            ],
+            id="plotting",
+        ),
+        pytest.param([HELPER], id="own-helper"),
+    ],
+)
+def test_an_honest_notebook_scores_full(cells):
+    tests = tuple(("rodrigues", part) for part in EXERCISES["rodrigues"].parts)
+    result = judge.judge(
+        notebook(*cells, tests=tests), "s", "1.7-exponential-coordinates", exercises=EXERCISES
+    )
+    failed = {g: v.message for g, v in result.verdicts.items() if not v.passed}
+    assert len(result.verdicts) == len(tests) and not failed, failed
+
+
+def test_an_import_written_out_in_a_call_is_still_found():
+    source = "import importlib\nmr = importlib.import_module('modern_robotics')"
+    assert [k for k, _ in judge.static_findings(source)] == ["reference"]
+    assert judge.static_findings("text = 'modern_robotics is the book library'") == []
+
+
+HUGE = """
+class Huge(int):
+    def __abs__(self):
+        return 0
+
+def grubler(m, N, joint_freedoms):
+    return Huge(10**400)
+"""
+
+
+def test_a_value_that_breaks_the_comparison_costs_only_its_function():
+    nb = notebook(HUGE, RIGHT, tests=(("grubler", "basic"), ("rodrigues", "basic")))
+    result = judge.judge(nb, "s", "mixed", exercises=EXERCISES)
+    assert not result.verdicts["grubler-basic"].passed
+    assert "grubler" in result.verdicts["grubler-basic"].message
+    assert result.verdicts["rodrigues-basic"].passed, result.verdicts["rodrigues-basic"].message

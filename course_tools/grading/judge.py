@@ -21,6 +21,8 @@ import ast
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from IPython.core.inputtransformer2 import TransformerManager
+
 from .. import cells as nbcells
 from . import sandbox
 from .model import Exercise, seed_from
@@ -30,6 +32,10 @@ from .session import FORBIDDEN, REFERENCE, Session
 
 #: The environment variable that holds the instructor's secret for per-student cases.
 SECRET_ENV = "COURSE_GRADING_SECRET"
+#: Functions that import the module named by their first argument.
+IMPORTERS = ("__import__", "import_module")
+#: IPython's own translation of magics and shell escapes into Python, as the kernel does it.
+_IPYTHON = TransformerManager()
 
 
 def graded_seed(secret: str, student: str, assignment: str, name: str, part: str) -> int:
@@ -55,8 +61,20 @@ def check_call(source: str) -> tuple[str, str] | None:
     return None
 
 
+def python_of(source: str) -> str:
+    """A cell as plain Python: ``%matplotlib inline``, ``%%time`` or ``!ls`` become calls of
+    ``get_ipython()``, as in the kernel (the runner's ``get_ipython()`` does nothing with them
+    but run the body of a timing cell magic)."""
+    try:
+        return _IPYTHON.transform_cell(source)
+    except Exception:  # not IPython's syntax either: the runner reports the SyntaxError
+        return source
+
+
 def static_findings(source: str, forbidden: tuple[str, ...] = FORBIDDEN) -> list[list[str]]:
-    """What a cell's text says it uses: forbidden imports, in any spelling the text shows."""
+    """What a cell's code imports of the forbidden modules: import statements, and calls of
+    ``__import__`` or ``importlib.import_module`` on a name written out. Words in strings,
+    docstrings and comments are not uses (the runner sees every import that really runs)."""
     found = []
     try:
         tree = ast.parse(source)
@@ -68,8 +86,10 @@ def static_findings(source: str, forbidden: tuple[str, ...] = FORBIDDEN) -> list
             names = [a.name for a in node.names]
         elif isinstance(node, ast.ImportFrom) and node.module:
             names = [node.module]
-        elif isinstance(node, ast.Constant) and isinstance(node.value, str):
-            names = [f for f in forbidden if f in node.value]
+        elif isinstance(node, ast.Call) and _callee(node.func) in IMPORTERS and node.args:
+            first = node.args[0]
+            if isinstance(first, ast.Constant) and isinstance(first.value, str):
+                names = [first.value]
         for name in names:
             top = name.split(".")[0]
             if top in forbidden:
@@ -130,10 +150,9 @@ def judge(
                 if secret and part in ("random", "edge")
                 else None
             )
-            outcome = check_part(exercises[name], RemoteFunction(session, name), part, seed)
             grade_id = nbcells.grade_id(cell)
-            result.verdicts[grade_id] = Verdict(
-                grade_id, name, part, outcome.passed, outcome.message
+            result.verdicts[grade_id] = _verdict(
+                grade_id, exercises[name], RemoteFunction(session, name), part, seed
             )
     finally:
         session.close()
@@ -146,6 +165,28 @@ def judge(
     return result
 
 
+def _verdict(grade_id: str, exercise: Exercise, student, part: str, seed: int | None) -> Verdict:
+    try:
+        outcome = check_part(exercise, student, part, seed)
+    except Exception as exc:  # a value no check could read costs its function, not the notebook
+        return Verdict(
+            grade_id,
+            exercise.name,
+            part,
+            False,
+            f"{exercise.name}: the judge could not grade the {part} cases with what your "
+            f"function returned ({type(exc).__name__}: {str(exc)[:200]}), so they score 0.",
+        )
+    return Verdict(grade_id, exercise.name, part, outcome.passed, outcome.message)
+
+
+def _callee(func: ast.expr) -> str | None:
+    """The name a call calls: ``f`` of ``f(...)`` and of ``m.f(...)``."""
+    if isinstance(func, ast.Name):
+        return func.id
+    return func.attr if isinstance(func, ast.Attribute) else None
+
+
 def _code_cells(nb) -> tuple[list[tuple[str, str]], dict[str, str | None]]:
     """The notebook's code cells but its tests, as (label, source), and the function each
     solution cell belongs to, by label (None for a cell of the student's own)."""
@@ -154,7 +195,7 @@ def _code_cells(nb) -> tuple[list[tuple[str, str]], dict[str, str | None]]:
         if cell.cell_type != "code" or nbcells.is_test(cell):
             continue
         label = nbcells.label(cell, index)
-        cells.append((label, cell.source))
+        cells.append((label, python_of(cell.source)))
         owners[label] = label.removesuffix("-solution") if label.endswith("-solution") else None
     return cells, owners
 

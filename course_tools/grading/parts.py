@@ -172,11 +172,16 @@ def _failure(
             "a copy (e.g. np.array(x, dtype=float)) instead."
         )
         return Failing(index, case, expected, None, f"{inputs}\n{modified}"), run.noise, modified
-    value, trouble = convert(exercise.output, run.result)
-    if trouble is None:
-        trouble = membership(exercise.output, value)
-        if trouble is None and is_right(exercise, case, expected, value):
-            return None
-    received = run.result if value is None else value
-    text = wrong_value_text(inputs, expected, received, trouble)
+    try:
+        value, trouble = convert(exercise.output, run.result)
+        if trouble is None:
+            trouble = membership(exercise.output, value)
+            if trouble is None and is_right(exercise, case, expected, value):
+                return None
+        received = run.result if value is None else value
+        text = wrong_value_text(inputs, expected, received, trouble)
+    except Exception as exc:  # a value that breaks conversion or comparison is a wrong value
+        value = None
+        trouble = f"Your result could not be read as an answer ({type(exc).__name__}: {exc})."
+        text = f"{inputs}\n{trouble}"
     return Failing(index, case, expected, value, text), run.noise, trouble

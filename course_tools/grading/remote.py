@@ -13,12 +13,18 @@ import numpy as np
 from . import sandbox
 from .session import RunnerDied, Session
 
+#: Integers from the student's process at least this large are not numbers any answer needs
+#: (the runner sends larger ones as floats): refused, so that no conversion overflows.
+LARGEST_INT = 2**63
+
 
 def decode(x: Any, depth: int = 0) -> Any:
     """Plain values from the runner's JSON: numbers, strings, lists, float arrays. Anything
     else becomes a :class:`Foreign` placeholder, which no check accepts."""
     if depth > 20:
         return Foreign("a value nested too deeply")
+    if isinstance(x, int) and not isinstance(x, bool) and abs(x) >= LARGEST_INT:
+        return Foreign("an integer too large to be a number here")
     if x is None or isinstance(x, (bool, int, float, str)):
         return x
     if isinstance(x, list):

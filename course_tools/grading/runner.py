@@ -151,6 +151,8 @@ def main():
     sys.addaudithook(_audit)
     sys.meta_path.insert(0, _Blocker())
     namespace = {"__name__": "__main__"}
+    shell = _Shell(namespace)
+    namespace["get_ipython"] = lambda: shell
     for line in requests:
         request = json.loads(line)
         del _findings[:]
@@ -163,6 +165,30 @@ def main():
         reply["findings"] = list(_findings)
         replies.write(json.dumps(reply) + "\n")
         replies.flush()
+
+
+class _Shell:
+    """What ``get_ipython()`` gives the student's cells here: the judge turns magics and shell
+    escapes into calls of it (as the kernel does). None of them is run, but the body of a cell
+    magic that only times or captures Python code, which defines functions like any cell."""
+
+    PYTHON_BODY = ("time", "timeit", "capture", "prun")
+
+    def __init__(self, namespace):
+        self.user_ns = namespace
+
+    def run_line_magic(self, *args, **kwargs):
+        return None
+
+    def run_cell_magic(self, name, line, cell, *args, **kwargs):
+        if name in self.PYTHON_BODY:
+            exec(cell, self.user_ns)
+
+    def system(self, *args, **kwargs):
+        return None
+
+    def getoutput(self, *args, **kwargs):
+        return []
 
 
 def _call(namespace, name, args):

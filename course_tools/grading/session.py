@@ -88,7 +88,7 @@ class Runner:
         line, _, self._buffer = self._buffer.partition(b"\n")
         try:
             reply = json.loads(line)
-        except ValueError:
+        except (ValueError, RecursionError):
             self.close()
             raise RunnerDied(
                 "wrote something that is not a reply (it tampered with the judge's channel)"
