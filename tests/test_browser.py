@@ -164,10 +164,15 @@ def browser():
         b.close()
 
 
+def _contents() -> dict[str, bytes | None]:
+    return {p: (ROOT / p).read_bytes() if (ROOT / p).is_file() else None for p in OPENED}
+
+
 @pytest.fixture(scope="module")
 def tracked():
-    """git's view of the tracked notebooks the browser opens, before any server runs."""
-    return _git_status()
+    """git's view of the tracked notebooks the browser opens, and their bytes, before any
+    server runs."""
+    return _git_status(), _contents()
 
 
 @pytest.fixture(scope="module")
@@ -476,8 +481,13 @@ def test_the_tracked_notebooks_are_unchanged(page, student, tracked):
     page.goto(student.url("lab"))
     page.locator("#jp-main-dock-panel").wait_for(state="attached")
     wait_until_kernels_idle(student)
-    # Compared with git rather than byte for byte: a colleague may commit meanwhile.
-    assert _git_status() == tracked
+    # Compared with git, and a change of git's view only where the bytes changed too: a colleague
+    # may commit a notebook meanwhile, which changes its status but not the file.
+    status, contents = tracked
+    now = _git_status()
+    changed = {line[3:] for line in set(now.splitlines()) ^ set(status.splitlines())}
+    written = {path for path in changed if _contents().get(path, b"") != contents.get(path)}
+    assert not written, f"written: {sorted(written)}\nbefore:\n{status}\nafter:\n{now}"
     assert {path: _ran_cells(path) for path in OPENED} == {path: [] for path in OPENED}
     copy = json.loads((student.root / EXERCISE).read_text())
     saved = "".join("".join(c["source"]) for c in copy["cells"])
