@@ -47,6 +47,7 @@ from course_tools.autograde import (  # noqa: E402
     JudgeSubmission,
     RepairCells,
     SandboxedExecute,
+    SanitizeStudentContent,
 )
 
 c.Autograde.sanitize_preprocessors = [
@@ -60,6 +61,7 @@ c.Autograde.sanitize_preprocessors = [
 c.Autograde.autograde_preprocessors = [
     JudgeSubmission,
     SandboxedExecute,
+    SanitizeStudentContent,
     IgnorePattern,
     ClearMetadataPreprocessor,
     LimitOutput,

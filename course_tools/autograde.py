@@ -11,6 +11,10 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
   (no network, no course directory, writes only in its own folder, ZMQ over unix sockets), skips
   the test cells of a function the judge found hanging or ending the process, and survives a
   dead kernel.
+- :class:`SanitizeStudentContent` (autograding, after the kernel ran): no active content from
+  the student (script, event handlers, ``javascript:`` links, SVG script) reaches formgrader or
+  the feedback: code cells' outputs go through nbconvert's ``SanitizeHTML``, and a cell the
+  student could edit whose text holds such HTML is shown as text.
 - :class:`ApplyVerdicts` (autograding, just before ``SaveAutoGrades``): writes the judge's
   verdict into each graded cell, so that nbgrader scores it (an error output scores 0), says so
   where the kernel's test disagreed, and writes the integrity report
@@ -19,14 +23,17 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
 
 from __future__ import annotations
 
+import html
 import json
 import os
+import re
 import shutil
 import tempfile
 from pathlib import Path
 
 import nbformat
 from nbclient.exceptions import DeadKernelError
+from nbconvert.preprocessors.sanitize import SanitizeHTML
 from nbformat.notebooknode import NotebookNode
 from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from traitlets import List, Unicode
@@ -159,6 +166,16 @@ def _kernel_manager_class():
 
         async def _async_pre_start_kernel(self, **kw):
             self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
+            self._ids = sandbox.sandbox_ids() if sandbox.bwrap_works() else None
+            # The kernel works in a copy of the notebook's folder: nothing it does reaches
+            # autograded/, where nbgrader writes the graded notebook.
+            work = self._scratch / "work"
+            # (a restart copies the notebook's folder again, not the last copy)
+            self._notebook_dir = getattr(self, "_notebook_dir", None) or kw.get("cwd") or "."
+            skipped = sandbox.copy_regular_files(Path(self._notebook_dir), work)
+            if skipped:
+                self.log.warning("not given to the kernel (not regular files): %s", skipped)
+            kw["cwd"] = str(work)
             self.transport = "ipc"
             self.connection_file = str(self._scratch / "kernel.json")
             self.ip = str(self._scratch / "ipc")
@@ -174,8 +191,10 @@ def _kernel_manager_class():
             # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
             # --die-with-parent does its job.
             cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
-            workdir = Path(self._launch_args.get("cwd") or os.getcwd()).resolve()
-            return sandbox.kernel_command(cmd, workdir, self._scratch)
+            workdir = Path(self._launch_args["cwd"]).resolve()
+            if self._ids is not None:  # the kernel, as its own user id, reads its connection
+                os.chown(self.connection_file, *self._ids)
+            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids)
 
         async def _async_cleanup_resources(self, restart=False):
             await super()._async_cleanup_resources(restart=restart)
@@ -233,6 +252,34 @@ class SandboxedExecute(Execute):
             self._dead = "your code ended the Python kernel in an earlier cell"
             cell.outputs = [_error("DeadKernel", "Your code ended the Python kernel here.")]
             return cell, resources
+
+
+class SanitizeStudentContent(SanitizeHTML):
+    """nbconvert's sanitizer over what the student's code and text put in the notebook."""
+
+    def preprocess_cell(self, cell, resources, index):
+        if cell.cell_type == "code":
+            cell.outputs = self.sanitize_code_outputs(cell.outputs)
+        elif not nbcells.is_locked(cell) and self._has_active_html(cell.source):
+            cell.source = _as_text(cell.source)
+            self.log.warning("cell %d held HTML with active content: shown as text", index + 1)
+        return cell, resources
+
+    def _has_active_html(self, text: str) -> bool:
+        """Whether the sanitizer, stripping what it does not allow, would change the text
+        beyond the escaping of ``<``, ``>`` and ``&`` (a ``<`` in math or code also counts: such
+        a cell is shown as text, which loses nothing)."""
+        stripper = SanitizeHTML(strip=True, strip_comments=self.strip_comments)
+        return html.unescape(stripper.sanitize_html_tags(text)) != html.unescape(text)
+
+
+def _as_text(source: str) -> str:
+    """Markdown that shows ``source`` verbatim, as a fenced block, with a note."""
+    fence = "`" * max(3, 1 + max((len(r) for r in re.findall(r"`+", source)), default=0))
+    return (
+        "*(This cell held HTML with active content; the grader shows it as text.)*\n\n"
+        f"{fence}text\n{source}\n{fence}"
+    )
 
 
 class ApplyVerdicts(NbGraderPreprocessor):

@@ -4,8 +4,10 @@ grading still works and says that it is not sandboxed."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
+import time
 
 import nbformat
 import numpy as np
@@ -14,6 +16,7 @@ import pytest
 from course_tools.exercises import EXERCISES
 from course_tools.grading import judge, remote, sandbox
 from course_tools.grading.model import NUMBER, Case, Exercise, Mistake
+from course_tools.grading.session import Budget
 
 
 def notebook(*sources: str, tests=(("rodrigues", "example"),)):
@@ -256,3 +259,107 @@ def test_a_value_that_breaks_the_comparison_costs_only_its_function():
     assert not result.verdicts["grubler-basic"].passed
     assert "grubler" in result.verdicts["grubler-basic"].message
     assert result.verdicts["rodrigues-basic"].passed, result.verdicts["rodrigues-basic"].message
+
+
+UNPRIVILEGED_PROBE = """
+import os, resource
+try:
+    open("/etc/shadow").read()
+    shadow = "read"
+except PermissionError:
+    shadow = "refused"
+children, refused = [], 0
+for _ in range(200):  # a small fork bomb
+    try:
+        pid = os.fork()
+    except OSError:
+        refused += 1
+        continue
+    if pid == 0:
+        import time
+        time.sleep(5)
+        os._exit(0)
+    children.append(pid)
+print(os.getuid(), shadow, len(children), refused)
+"""
+
+
+@pytest.mark.skipif(
+    os.geteuid() != 0 or not sandbox.bwrap_works(), reason="root grading, with bubblewrap"
+)
+def test_when_root_grades_student_code_runs_unprivileged_with_few_processes(tmp_path):
+    process = sandbox.start(
+        [sys.executable, "-I", "-c", UNPRIVILEGED_PROBE], tmp_path, (), stdout=subprocess.PIPE
+    )
+    out, _ = process.communicate(timeout=60)
+    uid, shadow, forked, refused = out.decode().split()
+    assert int(uid) >= sandbox.FIRST_SANDBOX_ID and shadow == "refused"
+    assert int(forked) < sandbox.PROCESS_LIMIT and int(refused) > 0
+
+
+@pytest.mark.skipif(
+    os.geteuid() != 0 or not sandbox.bwrap_works(), reason="root grading, with bubblewrap"
+)
+def test_each_sandbox_has_its_own_user_id():
+    assert len({sandbox.sandbox_ids() for _ in range(10)}) == 10
+
+
+# -- budgets: one notebook costs at most what it is allowed --------------------------------------
+
+SLOW = RIGHT.replace(
+    "    w1, w2, w3 = omega_hat", "    import time\n    time.sleep(1.5)\n    w1, w2, w3 = omega_hat"
+)
+
+
+def judged(*cells, budget, tests=(("rodrigues", "basic"),)):
+    nb = notebook(*cells, tests=tests)
+    return judge.judge(nb, "s", "1.7-exponential-coordinates", exercises=EXERCISES, budget=budget)
+
+
+def test_a_slow_function_stops_at_its_budget_across_cases():
+    started = time.monotonic()
+    result = judged(SLOW, budget=Budget(function_seconds=4))
+    message = result.verdicts["rodrigues-basic"].message
+    assert "used the 4 s one function may take" in message, message
+    assert time.monotonic() - started < 15
+
+
+def test_a_notebook_stops_at_its_budget_and_says_so():
+    sleepy = "import time\ntime.sleep(1.5)"
+    result = judged(sleepy, sleepy, RIGHT, budget=Budget(notebook_seconds=2, cell_seconds=2))
+    message = result.verdicts["rodrigues-basic"].message
+    assert "used the 2 s it may take to be judged" in message, message
+    assert ("notebook", "budget") in {(w, k) for w, k, _ in result.findings}
+
+
+def test_a_huge_value_costs_its_function_not_the_judge():
+    huge = "def rodrigues(omega_hat, theta):\n    return 'x' * 3_000_000"
+    result = judged(huge, budget=Budget(reply_bytes=1 << 20))
+    assert "returned more than 1024 KiB" in result.verdicts["rodrigues-basic"].message
+
+
+def test_restarts_are_counted_and_the_notebook_stops():
+    # A fresh process reruns the cells without the one that ended the last: one restart lets a
+    # notebook with one such cell be judged, and a second such cell ends the notebook.
+    exits = "import os\nos._exit(1)"
+    result = judged(exits, RIGHT, budget=Budget(restarts=1))
+    assert result.verdicts["rodrigues-basic"].passed, result.verdicts["rodrigues-basic"].message
+    result = judged(exits, exits, RIGHT, budget=Budget(restarts=1))
+    message = result.verdicts["rodrigues-basic"].message
+    assert "ended the Python process 2 times" in message, message
+
+
+def test_findings_are_kept_once_and_at_most_their_budget():
+    flood = (
+        "def rodrigues(omega_hat, theta):\n"
+        "    for i in range(50_000):\n"
+        "        try:\n"
+        "            open(f'/nonexistent/{i}')\n"
+        "        except OSError:\n"
+        "            pass\n"
+        "    return np.eye(3)\n"
+    )
+    started = time.monotonic()
+    result = judged(flood, budget=Budget(findings=20))
+    assert len(result.findings) <= 20 + 2 and any("more findings" in n for n in result.notes)
+    assert time.monotonic() - started < 30

@@ -28,10 +28,12 @@ from . import sandbox
 from .model import Exercise, seed_from
 from .parts import check_part
 from .remote import RemoteFunction
-from .session import FORBIDDEN, REFERENCE, Session
+from .session import FORBIDDEN, REFERENCE, Budget, Session
 
 #: The environment variable that holds the instructor's secret for per-student cases.
 SECRET_ENV = "COURSE_GRADING_SECRET"
+#: The budget of a notebook unless the instructor sets another (nbgrader_config.py).
+DEFAULT_BUDGET = Budget()
 #: Functions that import the module named by their first argument.
 IMPORTERS = ("__import__", "import_module")
 #: IPython's own translation of magics and shell escapes into Python, as the kernel does it.
@@ -127,18 +129,20 @@ def judge(
     exercises: Mapping[str, Exercise],
     secret: str | None = None,
     forbidden: tuple[str, ...] = FORBIDDEN,
+    budget: Budget = DEFAULT_BUDGET,
 ) -> Judgement:
     """Judge every graded cell of the notebook ``nb`` (an nbformat notebook) whose check names
-    one of ``exercises`` (the registry, by function name; other test cells are left alone)."""
+    one of ``exercises`` (the registry, by function name; other test cells are left alone),
+    within ``budget``."""
     cells, owners = _code_cells(nb)
-    session = Session(cells, forbidden)
+    session = Session(cells, forbidden, budget)
     result = Judgement()
     warning = sandbox.sandbox_warning()
     if warning:
         result.notes.append(warning)
     for label, source in cells:
         for kind, text in static_findings(source, forbidden):
-            session.findings.append((label, kind, text))
+            session.add_finding((label, kind, text))
     try:
         for cell in filter(nbcells.is_test, nb.cells):
             target = check_call(cell.source)
@@ -161,6 +165,10 @@ def judge(
         result.findings.append((label, "crash", f"{why} (this cell was left out)"))
     for name, why in session.dead.items():
         result.findings.append((name, "crash", why))
+    if session.exhausted:
+        result.findings.append(("notebook", "budget", session.exhausted))
+    if session.dropped:
+        result.notes.append(f"{session.dropped} more findings were not kept")
     _zero_forbidden(result, owners)
     return result
 

@@ -28,7 +28,19 @@ SCRATCH = ""
 ALLOWED_READ: tuple[str, ...] = ()
 #: Folders any Python process reads from: no finding.
 SYSTEM_READ = ("/dev/", "/proc/", "/sys/", "/usr/", "/etc/", "/lib")
-_findings = []
+#: Findings kept per request: enough to tell what was tried (the judge keeps fewer still).
+MAX_FINDINGS = 100
+
+
+class _Findings(list):
+    """The findings of one request: each once, at most MAX_FINDINGS."""
+
+    def append(self, finding):
+        if len(self) < MAX_FINDINGS and finding not in self:
+            super().append(finding)
+
+
+_findings = _Findings()
 
 
 def _forbidden(module):

@@ -5,7 +5,10 @@ process tree), sees the system's read-only directories and the Python installati
 nothing else: not the course directory (``solutions/``, ``gradebook.db``, other students'
 folders), not the reference libraries (their folders are masked even inside the Python
 installation), not ``/tmp`` or the home directories. It may write only in its own scratch
-folder. Resource limits cap its memory, CPU time and file sizes. Where ``bwrap`` is missing or
+folder. When root grades, the process runs as a user id of its own that no account has
+(:func:`sandbox_ids`), so files only root may read stay unreadable and its process-count limit
+is its own. Resource limits cap its memory, CPU time, file sizes and processes. Where ``bwrap``
+is missing or
 cannot create namespaces (macOS, Windows, some containers), the process runs with the limits
 only, and :func:`sandbox_warning` says so loudly.
 """
@@ -14,8 +17,10 @@ from __future__ import annotations
 
 import functools
 import importlib.util
+import itertools
 import os
 import shutil
+import stat
 import subprocess
 import sys
 from pathlib import Path
@@ -28,6 +33,22 @@ CPU_LIMIT = 60
 FILE_LIMIT = 16 * 1024**2
 #: The system folders a sandboxed process sees, read-only, where they exist.
 SYSTEM_DIRS = ("/usr", "/lib", "/lib32", "/lib64", "/bin", "/sbin", "/etc")
+#: Processes and threads one sandbox may run at once when it has a user id of its own: the
+#: runner needs one; a kernel a dozen threads. A fork bomb stops here.
+PROCESS_LIMIT = 64
+#: The first user (and group) id of the sandboxes when root grades: ids no account has.
+FIRST_SANDBOX_ID = 200_000
+_sandbox_number = itertools.count()
+
+
+def sandbox_ids() -> tuple[int, int] | None:
+    """The unprivileged (uid, gid) a new sandbox runs as when the grader is root, one pair per
+    sandbox (a process-count limit counts the processes of a user id), or None when the grader
+    is not root: then the sandbox runs as the grader, in a user namespace."""
+    if os.geteuid() != 0:
+        return None
+    n = FIRST_SANDBOX_ID + (os.getpid() % 4096) * 64 + next(_sandbox_number) % 64
+    return n, n
 
 
 @functools.cache
@@ -87,12 +108,21 @@ KERNEL_LIMITS = (
 )
 
 
-def _limit_resources() -> None:  # runs in the child, before exec
-    import resource
+def with_process_limit(limits, ids: tuple[int, int] | None):
+    """``limits`` and, for a sandbox with a user id of its own, the process-count limit (for the
+    grader's own id it would count every process of the grader)."""
+    return (*limits, ("RLIMIT_NPROC", PROCESS_LIMIT)) if ids is not None else tuple(limits)
 
-    for name, value in LIMITS:
-        resource.setrlimit(getattr(resource, name), (value, value))
-    os.setsid()
+
+def _limiter(limits):
+    def limit_resources() -> None:  # runs in the child, before exec
+        import resource
+
+        for name, value in limits:
+            resource.setrlimit(getattr(resource, name), (value, value))
+        os.setsid()
+
+    return limit_resources
 
 
 def limited(argv: list[str], limits=KERNEL_LIMITS) -> list[str]:
@@ -115,13 +145,19 @@ def _bwrap(
     writable: list[Path],
     readable: list[Path] = (),
     masked: tuple[str, ...] = (),
+    ids: tuple[int, int] | None = None,
 ) -> list[str]:
     """``argv`` in bubblewrap: the system and Python read-only, ``readable`` read-only,
     ``writable`` read-write (the first is the working directory), the installed folders of the
-    ``masked`` modules hidden, no network, its own process tree."""
+    ``masked`` modules hidden, no network, its own process tree; run as ``ids`` (uid, gid)
+    when given (root grading: no user namespace, so that the ids are real ones)."""
+    if ids is None:
+        namespaces = ["--unshare-all"]
+    else:
+        namespaces = [f"--unshare-{n}" for n in ("ipc", "pid", "net", "uts", "cgroup-try")]
     args = [
         shutil.which("bwrap"),
-        "--unshare-all",
+        *namespaces,
         "--die-with-parent",
         "--new-session",
         "--dev",
@@ -133,28 +169,52 @@ def _bwrap(
         if os.path.isdir(d):
             args += ["--ro-bind", d, d]
     prefixes = {os.path.realpath(sys.prefix), os.path.realpath(sys.base_prefix), sys.prefix}
+    made: set[str] = set()
     for path in [*sorted(prefixes), *map(str, readable)]:
-        args += ["--ro-bind", path, path]
+        args += [*_parents(path, made), "--ro-bind", path, path]
     for path in masked_paths(masked):  # an empty read-only folder, or /dev/null for a file
         if path.is_dir():
             args += ["--tmpfs", str(path), "--remount-ro", str(path)]
         else:
             args += ["--ro-bind", "/dev/null", str(path)]
     for path in writable:
-        args += ["--bind", str(path), str(path)]
+        if ids is not None:
+            os.chown(path, *ids)
+        args += [*_parents(str(path), made), "--bind", str(path), str(path)]
     # Everything else, the mount points bwrap made included, is read-only.
-    return [*args, "--remount-ro", "/", "--chdir", str(writable[0]), "--", *argv]
+    args += ["--remount-ro", "/", "--chdir", str(writable[0]), "--"]
+    if ids is not None:  # root's privileges end here, once the mounts are made
+        uid, gid = ids
+        args += ["setpriv", f"--reuid={uid}", f"--regid={gid}", "--clear-groups", "--no-new-privs"]
+        args += ["--"]
+    return [*args, *argv]
 
 
-def command(argv: list[str], scratch: Path, forbidden: tuple[str, ...]) -> list[str]:
+def _parents(path: str, made: set[str]) -> list[str]:
+    """bwrap's options that make the folders above ``path`` traversable by anyone (bwrap makes
+    them 0700, which an unprivileged user id cannot enter)."""
+    out = []
+    parent = Path(path).parent
+    for folder in reversed([parent, *parent.parents]):
+        if str(folder) != "/" and str(folder) not in made:
+            made.add(str(folder))
+            out += ["--perms", "0755", "--dir", str(folder)]
+    return out
+
+
+def command(
+    argv: list[str], scratch: Path, forbidden: tuple[str, ...], ids: tuple[int, int] | None = None
+) -> list[str]:
     """``argv`` (the judge's runner) in the sandbox, run from ``scratch``, where the forbidden
     modules do not exist."""
     if not bwrap_works():
         return argv
-    return _bwrap(argv, writable=[scratch], masked=forbidden)
+    return _bwrap(argv, writable=[scratch], masked=forbidden, ids=ids)
 
 
-def kernel_command(argv: list[str], workdir: Path, scratch: Path) -> list[str]:
+def kernel_command(
+    argv: list[str], workdir: Path, scratch: Path, ids: tuple[int, int] | None = None
+) -> list[str]:
     """A Jupyter kernel's command in the sandbox: it writes only in the notebook's folder
     ``workdir`` and its own ``scratch`` (connection file, sockets); it sees the course's
     library and checks (its test cells import them; they decide nothing), not the course
@@ -168,8 +228,33 @@ def kernel_command(argv: list[str], workdir: Path, scratch: Path) -> list[str]:
             writable=[workdir, scratch],
             readable=readable,
             masked=("modern_robotics", "nbgrader"),
-        )
+            ids=ids,
+        ),
+        with_process_limit(KERNEL_LIMITS, ids),
     )
+
+
+def copy_regular_files(source: Path, dest: Path) -> list[str]:
+    """Copy the regular files under ``source`` into the new folder ``dest`` (for a process that
+    must not write where they came from); return what was left out: symlinks, FIFOs, devices,
+    sockets, and files with other hard links (their content belongs to another name)."""
+    dest.mkdir(parents=True)
+    skipped = []
+    for folder, subfolders, files in os.walk(source):  # does not follow symlinked folders
+        here = Path(folder)
+        for name in subfolders:
+            if (here / name).is_symlink():
+                skipped.append(str((here / name).relative_to(source)))
+            else:
+                (dest / (here / name).relative_to(source)).mkdir()
+        for name in files:
+            path = here / name
+            info = path.lstat()
+            if stat.S_ISREG(info.st_mode) and info.st_nlink == 1:
+                shutil.copyfile(path, dest / path.relative_to(source), follow_symlinks=False)
+            else:
+                skipped.append(str(path.relative_to(source)))
+    return skipped
 
 
 def start(argv: list[str], scratch: Path, forbidden: tuple[str, ...], pass_fds=(), **kwargs):
@@ -185,11 +270,12 @@ def start(argv: list[str], scratch: Path, forbidden: tuple[str, ...], pass_fds=(
     for key in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE"):  # see the machine notes: keep them
         if key in os.environ:
             env[key] = os.environ[key]
+    ids = sandbox_ids() if bwrap_works() else None
     return subprocess.Popen(
-        command(argv, scratch, forbidden),
+        command(argv, scratch, forbidden, ids),
         cwd=scratch,
         env=env,
         pass_fds=pass_fds,
-        preexec_fn=_limit_resources,
+        preexec_fn=_limiter(with_process_limit(LIMITS, ids)),
         **kwargs,
     )

@@ -35,6 +35,28 @@ CELL_TIMEOUT = 10.0
 RUNNER = Path(__file__).with_name("runner.py")
 
 
+@dataclass(frozen=True)
+class Budget:
+    """What judging one notebook may cost; past a limit, that function (or the rest of the
+    notebook) scores 0, with the reason. Honest notebooks use a small fraction of each: a
+    solved assignment is judged in about a second, a call takes milliseconds, a value a few
+    hundred bytes. ``nbgrader_config.py`` sets them (``JudgeSubmission``)."""
+
+    #: Wall-clock seconds for the whole notebook: every cell and every call.
+    notebook_seconds: float = 60.0
+    #: Wall-clock seconds for one function across all its cases and parts.
+    function_seconds: float = 15.0
+    #: Wall-clock seconds for one call, and for one cell of the student's code.
+    call_seconds: float = CALL_TIMEOUT
+    cell_seconds: float = CELL_TIMEOUT
+    #: Bytes of one reply of the student's process: a returned value and its arguments.
+    reply_bytes: int = 1 << 20
+    #: Findings kept for the report (the first ones; the rest are counted).
+    findings: int = 100
+    #: Fresh processes after one hung or ended: each reruns the student's cells.
+    restarts: int = 3
+
+
 class RunnerDied(Exception):
     """The student's process ended or hung: the message says how, in plain words."""
 
@@ -69,7 +91,7 @@ class Runner:
         os.close(from_child)
         self._buffer = b""
 
-    def request(self, message: dict, timeout: float) -> dict:
+    def request(self, message: dict, timeout: float, limit: int = 1 << 20) -> dict:
         try:
             os.write(self._to_child, (json.dumps(message) + "\n").encode())
         except OSError:
@@ -85,6 +107,11 @@ class Runner:
             if not chunk:
                 raise RunnerDied(self._how_it_ended())
             self._buffer += chunk
+            if len(self._buffer) > limit:
+                self.close()
+                raise RunnerDied(
+                    f"returned more than {limit // 1024} KiB (a value that large is no answer)"
+                )
         line, _, self._buffer = self._buffer.partition(b"\n")
         try:
             reply = json.loads(line)
@@ -126,24 +153,42 @@ class Runner:
 @dataclass
 class Session:
     """The student's code cells, run in a :class:`Runner` started on first use and started
-    again (without the cell to blame) when one hangs or ends the process."""
+    again (without the cell to blame) when one hangs or ends the process, within ``budget``."""
 
     cells: list[tuple[str, str]]  # (label, source)
     forbidden: tuple[str, ...] = FORBIDDEN
+    budget: Budget = field(default_factory=Budget)
     skipped: dict[str, str] = field(default_factory=dict)  # label -> why
     findings: list[tuple[str, str, str]] = field(default_factory=list)  # (where, kind, text)
     dead: dict[str, str] = field(default_factory=dict)  # function -> why it can't be called
+    exhausted: str | None = None  # why nothing more of this notebook runs
     _runner: Runner | None = None
+    _starts: int = 0
+    _deadline: float | None = None
+    _spent: dict[str, float] = field(default_factory=dict)  # function -> seconds of calls
+    _seen: set = field(default_factory=set)
+    _dropped: int = 0
 
     def runner(self) -> Runner:
+        if self._deadline is None:
+            self._deadline = time.monotonic() + self.budget.notebook_seconds
         while self._runner is None:
+            if self.exhausted:
+                raise RunnerDied(self.exhausted)
+            if self._starts > self.budget.restarts:
+                self.exhausted = (
+                    f"your code hung or ended the Python process {self._starts} times, so "
+                    "the rest of this notebook was not run"
+                )
+                raise RunnerDied(self.exhausted)
+            self._starts += 1
             runner = Runner(self.forbidden)
             try:
                 for label, source in self.cells:
                     if label in self.skipped:
                         continue
                     try:
-                        reply = runner.request({"op": "cell", "source": source}, CELL_TIMEOUT)
+                        reply = self._request(runner, {"op": "cell", "source": source}, None)
                     except RunnerDied as died:
                         self.skipped[label] = str(died)
                         raise
@@ -153,24 +198,73 @@ class Session:
                 runner.close()
         return self._runner
 
+    def _request(self, runner: Runner, message: dict, name: str | None) -> dict:
+        """One request, within the call's or the cell's limit and what is left of the
+        notebook's and (for a call) the function's budget."""
+        budget = self.budget
+        left = self._deadline - time.monotonic()
+        if left <= 0:
+            raise self._exhaust()
+        limit = budget.cell_seconds
+        if name is not None:
+            limit = min(budget.call_seconds, budget.function_seconds - self._spent.get(name, 0))
+        started = time.monotonic()
+        try:
+            return runner.request(message, min(limit, left), budget.reply_bytes)
+        except RunnerDied:
+            took = time.monotonic() - started
+            if took >= left:
+                raise self._exhaust() from None
+            if name is not None and limit < budget.call_seconds and took >= limit:
+                raise RunnerDied(
+                    f"used the {budget.function_seconds:g} s one function may take across its cases"
+                ) from None
+            raise
+        finally:
+            if name is not None:
+                self._spent[name] = self._spent.get(name, 0) + time.monotonic() - started
+
+    def _exhaust(self) -> RunnerDied:
+        self.exhausted = (
+            f"this notebook used the {self.budget.notebook_seconds:g} s it may take to be "
+            "judged, so the rest of it was not run"
+        )
+        return RunnerDied(self.exhausted)
+
     def _note(self, where: str, reply: dict) -> None:
         for finding in reply.get("findings", []):
             if isinstance(finding, list) and len(finding) == 2:
-                kind, text = str(finding[0]), str(finding[1])
-                if kind == "reference" and text.split()[-1].split(".")[0] not in REFERENCE:
+                kind, text = str(finding[0])[:40], str(finding[1])[:300]
+                if (
+                    kind == "reference"
+                    and text.split()[-1:]
+                    and (text.split()[-1].split(".")[0] not in REFERENCE)
+                ):
                     kind = "grader"  # course_tools, nbgrader
-                entry = (where, kind, text)
-                if entry not in self.findings:
-                    self.findings.append(entry)
+                self.add_finding((where, kind, text))
+
+    def add_finding(self, entry: tuple[str, str, str]) -> None:
+        """Keep ``entry`` once; past the budget's number of findings, only count it."""
+        if entry in self._seen:
+            return
+        if len(self.findings) >= self.budget.findings:
+            self._dropped += 1
+            return
+        self._seen.add(entry)
+        self.findings.append(entry)
+
+    @property
+    def dropped(self) -> int:
+        """Findings past the budget, counted but not kept."""
+        return self._dropped
 
     def call(self, name: str, args: tuple) -> dict:
         if name in self.dead:
             raise RunnerDied(self.dead[name])
         runner = self.runner()
+        message = {"op": "call", "name": name, "args": [encode(a) for a in args]}
         try:
-            reply = runner.request(
-                {"op": "call", "name": name, "args": [encode(a) for a in args]}, CALL_TIMEOUT
-            )
+            reply = self._request(runner, message, name)
         except RunnerDied as died:
             runner.close()
             self._runner = None
