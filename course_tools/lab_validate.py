@@ -8,7 +8,9 @@ says "Success! Your notebook passes all the tests." although the hidden tests ma
   ``validate_assignment`` extension, which the course's Jupyter configurations switch off).
   Validate first makes nbgrader's own static checks (a test cell edited or changed in type),
   then grades the saved notebook with the self-check, hidden tests included, as the grader will
-  (:func:`course_tools.selfcheck.selfcheck`). The button's dialog then lists each test cell that
+  (``python -m course_tools.selfcheck --json``, one process per Validate: grading changes the
+  working directory and the environment of its process, and runs nbgrader's converters, which
+  have no place inside the Jupyter server). The button's dialog then lists each test cell that
   lost points, with its points and the failure message; its "Success!" appears only at full
   marks on the hidden tests too.
 - The command line. :func:`install_honest_cli`, called from ``nbgrader_config.py``, makes
@@ -22,14 +24,15 @@ import asyncio
 import html
 import io
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import nbformat
 from nbgrader import utils
 
 from . import cells as nbcells
-from .scratch import GradingError, find_course_root
-from .selfcheck import selfcheck
+from .scratch import CellResult, GradingError, NotebookResult, find_course_root
 
 NBGRADER_SUCCESS = "Success! Your notebook passes all the tests.\n"
 SELF_CHECK_HINT = (
@@ -43,6 +46,31 @@ SELF_CHECK_HINT = (
 
 def _points(score: float, max_score: float) -> str:
     return f"{score:g} / {max_score:g} point{'' if max_score == 1 else 's'}"
+
+
+def selfcheck_process(notebook: Path, course_root: Path) -> NotebookResult:
+    """The self-check of ``notebook``, run as ``python -m course_tools.selfcheck --json``."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "course_tools.selfcheck", "--json", "--course", str(course_root)]
+        + [str(notebook)],
+        cwd=course_root,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if proc.returncode not in (0, 1):
+        prefix = "selfcheck: cannot grade this notebook: "
+        said = proc.stderr.strip()
+        said = said[said.find(prefix) + len(prefix) :] if prefix in said else said[-3000:]
+        raise GradingError(said or f"the self-check stopped (exit status {proc.returncode})")
+    try:
+        data = json.loads(proc.stdout)
+        cells = [CellResult(**c) for c in data.pop("cells")]
+        return NotebookResult(**data, cells=cells)
+    except (ValueError, TypeError, KeyError) as exc:
+        raise GradingError(
+            f"the self-check's answer is unreadable ({exc}): {proc.stdout[-500:]}"
+        ) from None
 
 
 def validate(notebook: Path, course_root: Path) -> dict:
@@ -93,7 +121,7 @@ def validate(notebook: Path, course_root: Path) -> dict:
             "value": {"changed": [{"source": c.source.strip()} for c in changed]},
         }
     try:
-        result = selfcheck(notebook, course_root=course_root)
+        result = selfcheck_process(notebook, course_root)
     except GradingError as exc:
         return {"success": False, "value": f"The self-check could not grade {notebook.name}: {exc}"}
     if result.score == result.max_score:

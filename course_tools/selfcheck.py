@@ -2,11 +2,14 @@
 
     python -m course_tools.selfcheck path/to/rodrigues_work.ipynb [--assignment NAME]
 
-The scratch course directory is a temporary copy of the course's nbgrader_config.py and
-solutions/ (the source notebooks, which hold the hidden tests): ``nbgrader generate_assignment``
-fills its gradebook, the notebook is dropped in as the submission of a student ``selfcheck``,
-``nbgrader autograde`` grades it, and the points per test cell and the failure messages are
-printed. Nothing outside the temporary directory is written: an instructor's gradebook.db,
+The scratch course is a copy of the course's nbgrader_config.py and solutions/ (the source
+notebooks, which hold the hidden tests) with a gradebook into which nbgrader's
+GenerateAssignment put the assignment. It is made once per version of the course, in
+``~/.cache/robot-motion-course/selfcheck/`` (:class:`course_tools.scratch.CachedCourse`). Each
+check copies its gradebook into a fresh temporary folder, drops the notebook in as the
+submission of a student ``selfcheck``, grades it with nbgrader's Autograde (the course's
+preprocessors: the judge, the sandboxed kernel) in this process, and prints the points per test
+cell and the failure messages. Nothing else is written: an instructor's gradebook.db,
 submitted/ and autograded/ are never touched, and the notebook itself is only read.
 
 Exit status: 0 full marks, 1 fewer points, 2 the notebook could not be graded. Needs nbgrader
@@ -15,15 +18,28 @@ Exit status: 0 full marks, 1 fewer points, 2 the notebook could not be graded. N
 
 from __future__ import annotations
 
-import argparse
-import sys
-import tempfile
-from pathlib import Path
+# First, before anything imports jsonschema: rfc3987_syntax would compile its grammars (1.5 s).
+from . import fast_imports
 
-import nbformat
+fast_imports.install()
 
-from .grading.sandbox import sandbox_warning
-from .scratch import GradingError, NotebookResult, ScratchCourse, find_course_root
+import argparse  # noqa: E402
+import json  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+from dataclasses import asdict  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import nbformat  # noqa: E402
+
+from .grading.sandbox import sandbox_warning  # noqa: E402
+from .scratch import (  # noqa: E402
+    CachedCourse,
+    GradingError,
+    NotebookResult,
+    ScratchCourse,
+    find_course_root,
+)
 
 STUDENT = "selfcheck"
 
@@ -41,8 +57,20 @@ def identify(course_root: Path, notebook: Path) -> str:
 
 
 def selfcheck(
-    notebook: Path, assignment: str | None = None, course_root: Path | None = None
+    notebook: Path,
+    assignment: str | None = None,
+    course_root: Path | None = None,
+    *,
+    cache: Path | None = None,
+    pipeline: str = "cached",
 ) -> NotebookResult:
+    """Grade ``notebook`` as the grader will; raise GradingError if it cannot be graded.
+
+    ``pipeline="cached"`` (the default) grades in this process in the cached course (``cache``:
+    default :func:`course_tools.scratch.default_cache`); ``"subprocess"`` is the pipeline of
+    0.1.x, kept for the benchmark's comparison: a new scratch course, ``nbgrader
+    generate_assignment`` and ``nbgrader autograde`` as commands (16-21 s).
+    """
     notebook = Path(notebook).resolve()
     if not notebook.is_file():
         raise GradingError(f"no such notebook: {notebook}")
@@ -55,6 +83,10 @@ def selfcheck(
     if not (root / "solutions" / assignment).is_dir():
         known = ", ".join(sorted(p.name for p in (root / "solutions").iterdir() if p.is_dir()))
         raise GradingError(f"unknown assignment {assignment!r}; known: {known}")
+    if pipeline == "cached":
+        return CachedCourse(root, cache).grade(assignment, notebook, STUDENT)
+    if pipeline != "subprocess":
+        raise ValueError(f"unknown pipeline {pipeline!r}")
     with tempfile.TemporaryDirectory(prefix="selfcheck-") as tmp:
         course = ScratchCourse(root, Path(tmp))
         course.generate(assignment)
@@ -81,17 +113,39 @@ def main(argv: list[str] | None = None) -> int:
         help="the course directory (default: the nearest "
         "directory above the current one with nbgrader_config.py)",
     )
+    parser.add_argument(
+        "--cache",
+        type=Path,
+        help="where the graded copy of the course is kept (default: "
+        "$ROBOT_MOTION_SELFCHECK_CACHE, else ~/.cache/robot-motion-course/selfcheck)",
+    )
+    parser.add_argument(
+        "--json",
+        action="store_true",
+        help="print the result as JSON (the Validate button reads it) instead of the report",
+    )
+    parser.add_argument(
+        "--pipeline",
+        choices=["cached", "subprocess"],
+        default="cached",
+        help=argparse.SUPPRESS,  # "subprocess": the 0.1.x pipeline, for the benchmark
+    )
     args = parser.parse_args(argv)
     try:
-        result = selfcheck(args.notebook, args.assignment, args.course)
+        result = selfcheck(
+            args.notebook, args.assignment, args.course, cache=args.cache, pipeline=args.pipeline
+        )
     except GradingError as exc:
         print(f"selfcheck: cannot grade this notebook: {exc}", file=sys.stderr)
         return 2
-    print(result.report())
+    full = result.score == result.max_score
+    print(json.dumps(asdict(result)) if args.json else result.report())
     warning = sandbox_warning()
     if warning:  # grading worked, but the student's code ran without the sandbox
         print(f"selfcheck: {warning}", file=sys.stderr)
-    if result.score == result.max_score:
+    if args.json:
+        return 0 if full else 1
+    if full:
         print("Full marks: the visible and the hidden tests pass.")
         return 0
     print(
