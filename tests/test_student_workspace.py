@@ -13,6 +13,7 @@ import shutil
 import sqlite3
 import subprocess
 import sys
+from html import escape as html_escape
 from pathlib import Path
 
 import nbformat
@@ -158,6 +159,26 @@ def test_nbgrader_validate_says_only_the_visible_tests_ran(tmp_path):
 def test_validate_explains_a_notebook_without_tests():
     reply = lab_validate.validate(ROOT / "course" / "index.ipynb", ROOT)
     assert reply["success"] is False and "no tests" in reply["value"]
+
+
+@pytest.mark.slow
+def test_validate_lists_the_cells_that_lost_points_from_one_selfcheck_process(tmp_path):
+    reply = lab_validate.validate(RELEASE, ROOT)
+    assert reply["success"] is True
+    failed = reply["value"]["failed"]
+    edge = next(f for f in failed if "-> grubler-edge:" in f["source"])
+    assert edge["source"].endswith(
+        "-> grubler-edge: 0 / 2 points (self-check with the hidden tests: 0 / 23 points for "
+        "the notebook)"
+    )
+    assert "NotImplementedError" in edge["raw_error"] and edge["error"] == html_escape(
+        edge["raw_error"]
+    )
+    renamed = tmp_path / "renamed.ipynb"
+    shutil.copyfile(RELEASE, renamed)
+    reply = lab_validate.validate(renamed, ROOT)
+    assert reply["success"] is False
+    assert reply["value"].startswith("The self-check could not grade renamed.ipynb: cannot tell")
 
 
 def test_feedback_pages_carry_no_paths_of_the_grading_machine():
