@@ -27,7 +27,8 @@ c.ExecutePreprocessor.timeout = 30
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}
 
 # Verdicts student code cannot reach (course_tools/autograde.py): graded cells are
-# judged outside the kernel, in a sandboxed process, and the kernel itself runs sandboxed.
+# judged outside the kernel, in a sandboxed process, and the kernel itself runs sandboxed
+# (course_tools/kernel.py); what the student's code and text show is sanitised.
 # Both lists replace nbgrader's defaults, so every default kept is listed.
 from nbconvert.preprocessors import ClearMetadataPreprocessor  # noqa: E402
 from nbgrader.preprocessors import (  # noqa: E402
@@ -46,9 +47,9 @@ from course_tools.autograde import (  # noqa: E402
     ApplyVerdicts,
     JudgeSubmission,
     RepairCells,
-    SandboxedExecute,
     SanitizeStudentContent,
 )
+from course_tools.kernel import SandboxedExecute  # noqa: E402
 
 c.Autograde.sanitize_preprocessors = [
     RepairCells,
@@ -70,6 +71,19 @@ c.Autograde.autograde_preprocessors = [
     AssignLatePenalties,
     CheckCellMetadata,
 ]
+# What one notebook may cost (docs/judge.md, "Budgets"): past a limit, that function (or the
+# rest of the notebook) scores 0 with the reason, and the class goes on. The defaults:
+# c.JudgeSubmission.notebook_seconds = 60    # judging the whole notebook
+# c.JudgeSubmission.function_seconds = 15    # one function, across all its cases
+# c.JudgeSubmission.call_seconds = 3         # one call of a student's function
+# c.JudgeSubmission.cell_seconds = 10        # one cell of the student's code, in the judge
+# c.JudgeSubmission.reply_bytes = 1048576    # one returned value
+# c.JudgeSubmission.max_findings = 100       # findings kept for the integrity report
+# c.JudgeSubmission.restarts = 3             # fresh processes after a hang or an exit
+# c.SandboxedExecute.notebook_seconds = 120  # the kernel's run of the whole notebook
+# c.SandboxedExecute.cell_output_bytes = 65536          # output one cell keeps
+# c.SandboxedExecute.notebook_output_bytes = 2097152    # output the notebook keeps
+
 # Per-student graded cases: the instructor's secret, outside the repository. The environment
 # variable COURSE_GRADING_SECRET wins over this file; with neither, the public cases are used.
 c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"

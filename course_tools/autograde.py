@@ -7,10 +7,10 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
 - :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
   kernel (:mod:`course_tools.grading.judge`, with the course's exercises), with per-student
   cases when an instructor secret is set.
-- :class:`SandboxedExecute` (in place of nbgrader's ``Execute``): runs the kernel in the sandbox
-  (no network, no course directory, writes only in its own folder, ZMQ over unix sockets), skips
-  the test cells of a function the judge found hanging or ending the process, and survives a
-  dead kernel.
+- :class:`~course_tools.kernel.SandboxedExecute` (in place of nbgrader's ``Execute``, in
+  :mod:`course_tools.kernel`): runs the kernel in the sandbox (no network, no course directory,
+  writes only in a copy of the notebook's folder, ZMQ over unix sockets), skips the test cells
+  of a function the judge found hanging or ending the process, and survives a dead kernel.
 - :class:`SanitizeStudentContent` (autograding, after the kernel ran): no active content from
   the student (script, event handlers, ``javascript:`` links, SVG script) reaches formgrader or
   the feedback: code cells' outputs go through nbconvert's ``SanitizeHTML``, and a cell the
@@ -28,23 +28,26 @@ import json
 import os
 import re
 import shutil
-import tempfile
+import stat
 from pathlib import Path
 
 import nbformat
-from nbclient.exceptions import DeadKernelError
 from nbconvert.preprocessors.sanitize import SanitizeHTML
 from nbformat.notebooknode import NotebookNode
-from nbgrader.preprocessors import Execute, NbGraderPreprocessor
-from traitlets import List, Unicode
+from nbgrader.coursedir import CourseDirectory
+from nbgrader.preprocessors import NbGraderPreprocessor
+from traitlets import Float, Integer, List, Unicode
 
 from . import cells as nbcells
 from .exercises import EXERCISES
 from .grading import judge, sandbox
+from .grading.session import Budget
 
-#: Seconds a test cell may take in the kernel: its check runs in milliseconds, and the judge,
-#: not the kernel, decides its score.
-TEST_CELL_TIMEOUT = 10
+
+def _plain(path: Path) -> bool:
+    """A regular file with no other name, or a folder."""
+    info = path.lstat()
+    return stat.S_ISDIR(info.st_mode) or (stat.S_ISREG(info.st_mode) and info.st_nlink == 1)
 
 
 def _course_root(config) -> Path:
@@ -119,6 +122,31 @@ class JudgeSubmission(NbGraderPreprocessor):
     forbidden_modules = List(
         list(judge.FORBIDDEN), help="Modules graded code may not use (add 'scipy' to forbid it)."
     ).tag(config=True)
+    # The budget of one notebook's judging (course_tools.grading.session.Budget says why).
+    notebook_seconds = Float(Budget.notebook_seconds, help="Seconds to judge a notebook.").tag(
+        config=True
+    )
+    function_seconds = Float(
+        Budget.function_seconds, help="Seconds for one function across all its cases."
+    ).tag(config=True)
+    call_seconds = Float(Budget.call_seconds, help="Seconds for one call.").tag(config=True)
+    cell_seconds = Float(Budget.cell_seconds, help="Seconds for one cell.").tag(config=True)
+    reply_bytes = Integer(Budget.reply_bytes, help="Bytes of one returned value.").tag(config=True)
+    max_findings = Integer(Budget.findings, help="Findings kept per notebook.").tag(config=True)
+    restarts = Integer(Budget.restarts, help="Fresh processes after a hang or an exit.").tag(
+        config=True
+    )
+
+    def budget(self) -> Budget:
+        return Budget(
+            notebook_seconds=self.notebook_seconds,
+            function_seconds=self.function_seconds,
+            call_seconds=self.call_seconds,
+            cell_seconds=self.cell_seconds,
+            reply_bytes=self.reply_bytes,
+            findings=self.max_findings,
+            restarts=self.restarts,
+        )
 
     def secret(self) -> str | None:
         if os.environ.get(judge.SECRET_ENV):
@@ -139,119 +167,9 @@ class JudgeSubmission(NbGraderPreprocessor):
             exercises=EXERCISES,
             secret=self.secret(),
             forbidden=tuple(self.forbidden_modules),
+            budget=self.budget(),
         )
         return nb, resources
-
-
-#: The variables of the grader's environment a sandboxed kernel gets (not the secret).
-KERNEL_ENV = (
-    "PATH",
-    "LANG",
-    "LC_ALL",
-    "LC_CTYPE",
-    "TERM",
-    "JPY_SESSION_NAME",
-    "OPENBLAS_CORETYPE",
-    "OPENBLAS_L2_SIZE",
-    "PYDEVD_DISABLE_FILE_VALIDATION",
-)
-
-
-def _kernel_manager_class():
-    from jupyter_client.manager import AsyncKernelManager
-
-    class SandboxedKernelManager(AsyncKernelManager):
-        """A kernel in the sandbox, talking ZMQ over unix sockets in a folder of its own (a new
-        network namespace cannot reach the grader's loopback ports)."""
-
-        async def _async_pre_start_kernel(self, **kw):
-            self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
-            self._ids = sandbox.sandbox_ids() if sandbox.bwrap_works() else None
-            # The kernel works in a copy of the notebook's folder: nothing it does reaches
-            # autograded/, where nbgrader writes the graded notebook.
-            work = self._scratch / "work"
-            # (a restart copies the notebook's folder again, not the last copy)
-            self._notebook_dir = getattr(self, "_notebook_dir", None) or kw.get("cwd") or "."
-            skipped = sandbox.copy_regular_files(Path(self._notebook_dir), work)
-            if skipped:
-                self.log.warning("not given to the kernel (not regular files): %s", skipped)
-            kw["cwd"] = str(work)
-            self.transport = "ipc"
-            self.connection_file = str(self._scratch / "kernel.json")
-            self.ip = str(self._scratch / "ipc")
-            env = kw.get("env") or dict(os.environ)
-            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {
-                "HOME": str(self._scratch),
-                "TMPDIR": str(self._scratch),
-            }
-            return await super()._async_pre_start_kernel(**kw)
-
-        def format_kernel_cmd(self, extra_arguments=None):
-            # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
-            # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
-            # --die-with-parent does its job.
-            cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
-            workdir = Path(self._launch_args["cwd"]).resolve()
-            if self._ids is not None:  # the kernel, as its own user id, reads its connection
-                os.chown(self.connection_file, *self._ids)
-            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids)
-
-        async def _async_cleanup_resources(self, restart=False):
-            await super()._async_cleanup_resources(restart=restart)
-            shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
-
-    return SandboxedKernelManager
-
-
-class SandboxedExecute(Execute):
-    """nbgrader's Execute with the kernel in the sandbox; test cells of functions the judge
-    found hanging or ending the process are not run; a dead kernel ends execution, not the
-    grading of the notebook."""
-
-    def __init__(self, *args, **kwargs):
-        kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
-        super().__init__(*args, **kwargs)
-        self.timeout_func = self._timeout
-
-    def _timeout(self, cell) -> int | None:
-        return TEST_CELL_TIMEOUT if nbcells.is_test(cell) else self.timeout
-
-    def preprocess(self, nb, resources=None, km=None):
-        self._dead = None
-        self._skip = self._cells_to_skip(nb, resources or {})
-        return super().preprocess(nb, resources, km)
-
-    @staticmethod
-    def _cells_to_skip(nb, resources) -> dict[str, str]:
-        judgement = resources.get("judge")
-        if judgement is None:
-            return {}
-        # A finding's "where" is a function, a cell's grade id, or "cell N" (see judge.judge).
-        dead = {where: why for where, kind, why in judgement.findings if kind == "crash"}
-        skip = {}
-        for index, cell in enumerate(nb.cells):
-            label = nbcells.label(cell, index)
-            verdict = judgement.verdicts.get(label)
-            if verdict is not None and verdict.name in dead:
-                skip[label] = dead[verdict.name]
-            elif label in dead:  # a cell that hangs or ends the process
-                skip[label] = dead[label]
-        return skip
-
-    def preprocess_cell(self, cell, resources, index):
-        label = nbcells.label(cell, index)
-        if cell.cell_type == "code" and label in self._skip:
-            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[label]}.")]
-            return cell, resources
-        if cell.cell_type == "code" and self._dead:
-            cell.outputs = [_error("NotRun", f"Not run: {self._dead}.")]
-            return cell, resources
-        try:
-            return super().preprocess_cell(cell, resources, index)
-        except DeadKernelError:
-            self._dead = "your code ended the Python kernel in an earlier cell"
-            cell.outputs = [_error("DeadKernel", "Your code ended the Python kernel here.")]
-            return cell, resources
 
 
 class SanitizeStudentContent(SanitizeHTML):
@@ -310,10 +228,34 @@ class ApplyVerdicts(NbGraderPreprocessor):
                 if verdict.passed
                 else [_error("CheckFailed", "\n".join(lines))]
             )
-        for note in judgement.notes + repairs:
+        refused = self._refuse_special_files(resources)
+        for note in judgement.notes + repairs + refused:
             self.log.warning(note)
-        self._write_report(judgement, resources, repairs)
+        self._write_report(judgement, resources, repairs + refused)
         return nb, resources
+
+    def _refuse_special_files(self, resources) -> list[str]:
+        """Remove from autograded/ what nbgrader copied there from anything but a regular file
+        of the submission (a symlink to a file of the grader's, a hard link, a device): only
+        regular files of the student's own go on to autograded/ and feedback/."""
+        info = resources.get("nbgrader", {})
+        coursedir = CourseDirectory(config=self.config)
+        student, assignment = info.get("student", ""), info.get("assignment", "")
+        submitted = Path(coursedir.format_path(coursedir.submitted_directory, student, assignment))
+        graded = Path(coursedir.format_path(coursedir.autograded_directory, student, assignment))
+        refused = []
+        for path in sorted(graded.rglob("*")) if graded.is_dir() else []:
+            relative = path.relative_to(graded)
+            original = submitted / relative
+            if not (path.exists() or path.is_symlink()):
+                continue  # under a folder refused already
+            if original.is_symlink() or (original.exists() and not _plain(original)):
+                if path.suffix == ".ipynb":  # nbgrader writes it after this; it is flagged
+                    refused.append(f"{relative} is not a regular file of the submission")
+                    continue
+                shutil.rmtree(path) if path.is_dir() and not path.is_symlink() else path.unlink()
+                refused.append(f"{relative} was not a regular file of the submission: refused")
+        return refused
 
     @staticmethod
     def _disagreement(verdict, kernel_failed: bool) -> str:

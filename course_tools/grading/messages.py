@@ -51,7 +51,7 @@ def format_value(x: Any, indent: int = 10) -> str:
     if isinstance(x, (bool, np.bool_)):
         return str(bool(x))
     if isinstance(x, str):
-        return repr(x)
+        return short(x)
     if isinstance(x, (Integral, np.integer)):
         return str(int(x))
     if isinstance(x, (float, np.floating)):

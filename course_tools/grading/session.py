@@ -196,6 +196,9 @@ class Session:
                 self._runner = runner
             except RunnerDied:
                 runner.close()
+            except BaseException:  # whatever went wrong, no runner outlives its session
+                runner.close()
+                raise
         return self._runner
 
     def _request(self, runner: Runner, message: dict, name: str | None) -> dict:

@@ -1,0 +1,207 @@
+"""The student's kernel as nbgrader's autograder runs it: in the sandbox, as its own user id
+when root grades, in a copy of the notebook's folder, within a wall-time budget for the notebook
+and a size budget for its outputs (:class:`SandboxedExecute`, in place of nbgrader's
+``Execute`` in ``nbgrader_config.py``). The kernel's cells decide nothing: the judge's verdicts
+do (:mod:`course_tools.autograde`)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+import nbformat
+from jupyter_client.manager import AsyncKernelManager
+from nbclient.exceptions import CellTimeoutError, DeadKernelError
+from nbformat.notebooknode import NotebookNode
+from nbgrader.preprocessors import Execute
+from traitlets import Float, Integer
+
+from . import cells as nbcells
+from .grading import sandbox
+
+#: Seconds a test cell may take in the kernel: its check runs in milliseconds, and the judge,
+#: not the kernel, decides its score.
+TEST_CELL_TIMEOUT = 10
+
+
+def _error(ename: str, text: str) -> NotebookNode:
+    return nbformat.v4.new_output("error", ename=ename, evalue=text, traceback=[text])
+
+
+def _stream(text: str) -> NotebookNode:
+    return nbformat.v4.new_output("stream", name="stdout", text=text)
+
+
+#: The variables of the grader's environment a sandboxed kernel gets (not the secret).
+KERNEL_ENV = (
+    "PATH",
+    "LANG",
+    "LC_ALL",
+    "LC_CTYPE",
+    "TERM",
+    "JPY_SESSION_NAME",
+    "OPENBLAS_CORETYPE",
+    "OPENBLAS_L2_SIZE",
+    "PYDEVD_DISABLE_FILE_VALIDATION",
+)
+
+
+def _kernel_manager_class():
+    class SandboxedKernelManager(AsyncKernelManager):
+        """A kernel in the sandbox, talking ZMQ over unix sockets in a folder of its own (a new
+        network namespace cannot reach the grader's loopback ports)."""
+
+        async def _async_pre_start_kernel(self, **kw):
+            self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
+            self._ids = sandbox.sandbox_ids() if sandbox.bwrap_works() else None
+            # The kernel works in a copy of the notebook's folder: nothing it does reaches
+            # autograded/, where nbgrader writes the graded notebook.
+            work = self._scratch / "work"
+            # (a restart copies the notebook's folder again, not the last copy)
+            self._notebook_dir = getattr(self, "_notebook_dir", None) or kw.get("cwd") or "."
+            skipped = sandbox.copy_regular_files(Path(self._notebook_dir), work)
+            if skipped:
+                self.log.warning("not given to the kernel (not regular files): %s", skipped)
+            kw["cwd"] = str(work)
+            self.transport = "ipc"
+            self.connection_file = str(self._scratch / "kernel.json")
+            self.ip = str(self._scratch / "ipc")
+            env = kw.get("env") or dict(os.environ)
+            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {
+                "HOME": str(self._scratch),
+                "TMPDIR": str(self._scratch),
+            }
+            return await super()._async_pre_start_kernel(**kw)
+
+        def format_kernel_cmd(self, extra_arguments=None):
+            # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
+            # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
+            # --die-with-parent does its job.
+            cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
+            workdir = Path(self._launch_args["cwd"]).resolve()
+            if self._ids is not None:  # the kernel, as its own user id, reads its connection
+                os.chown(self.connection_file, *self._ids)
+            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids)
+
+        async def _async_cleanup_resources(self, restart=False):
+            await super()._async_cleanup_resources(restart=restart)
+            shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
+
+    return SandboxedKernelManager
+
+
+class SandboxedExecute(Execute):
+    """nbgrader's Execute with the kernel in the sandbox; test cells of functions the judge
+    found hanging or ending the process are not run; a dead kernel ends execution, not the
+    grading of the notebook; the notebook has a wall-time budget and its outputs a size
+    budget (past it, a cell's outputs end with a note)."""
+
+    notebook_seconds = Float(
+        120.0, help="Seconds the kernel may take for the whole notebook; the rest is not run."
+    ).tag(config=True)
+    cell_output_bytes = Integer(
+        64 * 1024, help="Bytes of output one cell keeps (text, HTML, images)."
+    ).tag(config=True)
+    notebook_output_bytes = Integer(
+        2 * 1024**2, help="Bytes of output the whole notebook keeps."
+    ).tag(config=True)
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
+        super().__init__(*args, **kwargs)
+        self.timeout_func = self._timeout
+
+    def _timeout(self, cell) -> int | None:
+        return TEST_CELL_TIMEOUT if nbcells.is_test(cell) else self.timeout
+
+    def preprocess(self, nb, resources=None, km=None):
+        self._dead = None
+        self._started = time.monotonic()
+        self._output_bytes: dict[int, int] = {}
+        self._skip = self._cells_to_skip(nb, resources or {})
+        return super().preprocess(nb, resources, km)
+
+    def output(self, outs, msg, display_id, cell_index):
+        """Keep an output while the cell's and the notebook's output budgets last; an error
+        is always kept (it decides a cell's score), its text cut to the cell's budget."""
+        if msg.get("msg_type") == "error":
+            out = super().output(outs, msg, display_id, cell_index)
+            if out is not None:
+                out.evalue = out.evalue[: self.cell_output_bytes]
+                out.traceback = _cut(out.traceback, self.cell_output_bytes)
+            return out
+        size = _size(msg.get("content", {}))
+        used = self._output_bytes.get(cell_index, 0)
+        total = sum(self._output_bytes.values())
+        if used + size > self.cell_output_bytes or total + size > self.notebook_output_bytes:
+            if used <= self.cell_output_bytes:  # the note, once per cell
+                self._output_bytes[cell_index] = self.cell_output_bytes + 1
+                outs.append(
+                    _stream(
+                        f"[output cut: a cell keeps {self.cell_output_bytes // 1024} KiB and "
+                        f"a notebook {self.notebook_output_bytes // 1024} KiB of output]\n"
+                    )
+                )
+            return None
+        self._output_bytes[cell_index] = used + size
+        return super().output(outs, msg, display_id, cell_index)
+
+    @staticmethod
+    def _cells_to_skip(nb, resources) -> dict[str, str]:
+        judgement = resources.get("judge")
+        if judgement is None:
+            return {}
+        # A finding's "where" is a function, a cell's grade id, or "cell N" (see judge.judge).
+        dead = {where: why for where, kind, why in judgement.findings if kind == "crash"}
+        skip = {}
+        for index, cell in enumerate(nb.cells):
+            label = nbcells.label(cell, index)
+            verdict = judgement.verdicts.get(label)
+            if verdict is not None and verdict.name in dead:
+                skip[label] = dead[verdict.name]
+            elif label in dead:  # a cell that hangs or ends the process
+                skip[label] = dead[label]
+        return skip
+
+    def preprocess_cell(self, cell, resources, index):
+        label = nbcells.label(cell, index)
+        if cell.cell_type == "code" and time.monotonic() - self._started > self.notebook_seconds:
+            self._dead = f"the notebook used the {self.notebook_seconds:g} s it may take to run"
+        if cell.cell_type == "code" and label in self._skip:
+            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[label]}.")]
+            return cell, resources
+        if cell.cell_type == "code" and self._dead:
+            cell.outputs = [_error("NotRun", f"Not run: {self._dead}.")]
+            return cell, resources
+        try:
+            return super().preprocess_cell(cell, resources, index)
+        except DeadKernelError:
+            self._dead = "your code ended the Python kernel in an earlier cell"
+            cell.outputs = [_error("DeadKernel", "Your code ended the Python kernel here.")]
+            return cell, resources
+        except CellTimeoutError:  # the kernel is still busy with it: nothing more can run
+            self._dead = "an earlier cell did not finish in time"
+            cell.outputs = [_error("CellTimeoutError", "This cell did not finish in time.")]
+            return cell, resources
+
+
+def _size(content: dict) -> int:
+    """Bytes of an output message's text or data."""
+    if "text" in content:
+        return len(str(content["text"]))
+    return sum(len(str(v)) for v in (content.get("data") or {}).values())
+
+
+def _cut(lines: list[str], limit: int) -> list[str]:
+    """The first lines of a traceback that fit in ``limit`` characters."""
+    kept, used = [], 0
+    for line in lines:
+        if used + len(line) > limit:
+            kept.append("[traceback cut]")
+            break
+        kept.append(line)
+        used += len(line)
+    return kept

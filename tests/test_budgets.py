@@ -1,0 +1,78 @@
+"""The kernel's side of a notebook's budget, with a real sandboxed kernel: the kernel works in a
+copy of the notebook's folder (nothing it writes reaches the folder nbgrader writes into), its
+outputs keep at most their budget, with a note, and a notebook that runs past its wall-time
+budget stops; and the budgets nbgrader_config.py states are the ones in force."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from course_tools.autograde import JudgeSubmission
+from course_tools.grading.session import Budget
+from course_tools.kernel import SandboxedExecute
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run(folder: Path, *sources: str, **traits) -> nbformat.NotebookNode:
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in sources])
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
+    executor = SandboxedExecute(kernel_name="python3", **traits)
+    nb, _ = executor.preprocess(nb, {"metadata": {"path": str(folder)}})
+    return nb
+
+
+def text_of(cell) -> str:
+    return "".join(o.get("text", "") + o.get("evalue", "") for o in cell.outputs)
+
+
+def test_the_kernel_writes_only_in_a_copy_of_the_notebook_folder(tmp_path):
+    (tmp_path / "data.csv").write_text("1,2\n")
+    (tmp_path / "link").symlink_to("/etc/passwd")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    nb = run(
+        tmp_path,
+        "import os\nprint(open('data.csv').read().strip(), os.path.exists('link'))",
+        "open('planted.txt', 'w').write('x')\nos.symlink('/etc/passwd', 'notebook.ipynb')",
+    )
+    assert text_of(nb.cells[0]).strip() == "1,2 False"  # the regular file, not the symlink
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_outputs_keep_their_budget_and_say_so(tmp_path):
+    nb = run(tmp_path, "print('x' * 1_000_000)\nprint('y' * 10)", "print('ok')")
+    first = text_of(nb.cells[0])
+    assert len(first) < 70_000 and "[output cut" in first
+    assert text_of(nb.cells[1]).strip() == "ok"
+
+
+def test_a_notebook_past_its_wall_time_stops(tmp_path):
+    sleep = "import time\ntime.sleep(2)"
+    nb = run(tmp_path, sleep, sleep, sleep, "print('late')", notebook_seconds=3)
+    assert "late" not in text_of(nb.cells[-1])
+    assert "used the 3 s it may take to run" in text_of(nb.cells[-1])
+
+
+def stated_defaults() -> dict[str, str]:
+    text = (ROOT / "nbgrader_config.py").read_text(encoding="utf-8")
+    return dict(re.findall(r"^# c\.(\w+\.\w+) = (\S+)", text, re.M))
+
+
+@pytest.mark.parametrize("setting", sorted(stated_defaults()))
+def test_nbgrader_config_states_the_defaults_in_force(setting):
+    owner, name = setting.split(".")
+    cls = {"JudgeSubmission": JudgeSubmission, "SandboxedExecute": SandboxedExecute}[owner]
+    assert float(stated_defaults()[setting]) == float(getattr(cls, name).default_value)
+
+
+def test_the_judge_budget_and_its_settings_agree():
+    budget = JudgeSubmission().budget()
+    assert budget == Budget(), "JudgeSubmission's defaults are Budget's"
