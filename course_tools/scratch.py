@@ -378,12 +378,18 @@ class CachedCourse:
         self._prune()
 
     def _prune(self) -> None:
+        """Remove other versions of the course unused for KEEP_DAYS, and copies left half-built
+        an hour ago (by a check that was killed)."""
         now = time.time()
         for other in self.cache.iterdir():
-            stamp = other / ".last-used"
-            if other == self.root or not stamp.exists():
+            if other == self.root or not other.is_dir():
                 continue
-            if now - stamp.stat().st_mtime > self.KEEP_DAYS * 86400:
+            stamp = other / ".last-used"
+            if other.name.startswith("building-"):
+                stale = now - other.stat().st_mtime > 3600
+            else:
+                stale = stamp.exists() and now - stamp.stat().st_mtime > self.KEEP_DAYS * 86400
+            if stale:
                 shutil.rmtree(other, ignore_errors=True)
 
     def ensure(self, assignment: str) -> None:
@@ -403,7 +409,13 @@ class CachedCourse:
             coursedir.assignment_id = assignment
             app = GenerateAssignment(coursedir=coursedir, config=config)
             app.force = True
-            _convert(app, f"generating {assignment}")
+            try:
+                _convert(app, f"generating {assignment}")
+            except GradingError as exc:
+                raise GradingError(
+                    f"{exc}\n(the self-check's copy of the course is {self.root}: if this "
+                    "persists, delete that folder and check again)"
+                ) from None
             done.touch()
 
     def notebook_name(self, assignment: str) -> str:

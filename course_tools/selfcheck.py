@@ -27,6 +27,7 @@ import argparse  # noqa: E402
 import json  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
+import traceback  # noqa: E402
 from dataclasses import asdict  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -84,7 +85,14 @@ def selfcheck(
         known = ", ".join(sorted(p.name for p in (root / "solutions").iterdir() if p.is_dir()))
         raise GradingError(f"unknown assignment {assignment!r}; known: {known}")
     if pipeline == "cached":
-        return CachedCourse(root, cache).grade(assignment, notebook, STUDENT)
+        course = CachedCourse(root, cache)
+        try:
+            return course.grade(assignment, notebook, STUDENT)
+        except OSError as exc:  # e.g. a cache folder that cannot be written
+            raise GradingError(
+                f"{exc} (the self-check keeps its copy of the course in {course.cache}; "
+                "choose another folder with --cache DIR or ROBOT_MOTION_SELFCHECK_CACHE)"
+            ) from None
     if pipeline != "subprocess":
         raise ValueError(f"unknown pipeline {pipeline!r}")
     with tempfile.TemporaryDirectory(prefix="selfcheck-") as tmp:
@@ -137,6 +145,12 @@ def main(argv: list[str] | None = None) -> int:
         )
     except GradingError as exc:
         print(f"selfcheck: cannot grade this notebook: {exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bug, not fewer points: exit 2, not Python's 1
+        traceback.print_exc()
+        print(
+            f"selfcheck: cannot grade this notebook: {type(exc).__name__}: {exc}", file=sys.stderr
+        )
         return 2
     full = result.score == result.max_score
     print(json.dumps(asdict(result)) if args.json else result.report())

@@ -269,3 +269,11 @@ def test_importing_the_selfcheck_builds_no_grammar():
         [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True
     )
     assert proc.stdout.split() == ["False", "True", "True"]
+
+
+def test_an_unusable_cache_folder_is_a_clear_error_not_fewer_points(tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    proc = selfcheck(RELEASE, "--cache", blocker / "cache")
+    assert proc.returncode == 2
+    assert "cannot grade" in proc.stderr and "--cache DIR" in proc.stderr
