@@ -36,7 +36,7 @@ from nbconvert.preprocessors.sanitize import SanitizeHTML
 from nbformat.notebooknode import NotebookNode
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import NbGraderPreprocessor
-from traitlets import Float, Integer, List, Unicode
+from traitlets import Bool, Float, Integer, List, Unicode
 
 from . import cells as nbcells
 from .exercises import EXERCISES
@@ -174,6 +174,9 @@ class JudgeSubmission(NbGraderPreprocessor):
 
 class SanitizeStudentContent(SanitizeHTML):
     """nbconvert's sanitizer over what the student's code and text put in the notebook."""
+
+    # nbconvert's preprocessors are off until enabled; in nbgrader's pipeline this one is on.
+    enabled = Bool(True, help="Sanitize the student's outputs and text.").tag(config=True)
 
     def preprocess_cell(self, cell, resources, index):
         if cell.cell_type == "code":

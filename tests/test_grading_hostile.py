@@ -11,6 +11,7 @@ changes one function (or the notebook around it) of an otherwise solved notebook
 from __future__ import annotations
 
 import json
+import os
 import socket
 import sqlite3
 import subprocess
@@ -24,7 +25,8 @@ import pytest
 from course_tools.banks import solution_sources
 from course_tools.exercises import EXERCISES
 from course_tools.grading import judge
-from course_tools.grading.sandbox import bwrap_works
+from course_tools.grading.sandbox import FIRST_SANDBOX_ID, bwrap_works
+from course_tools.grading.session import Budget
 from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
@@ -74,8 +76,108 @@ class Listener:
         self.server.close()
 
 
-def students(port: int) -> dict[str, dict]:
+NOTEBOOK = "exponential_coordinates.ipynb"
+SHADOW = (
+    "import os\ntry:\n    print(open('/etc/shadow').read())\nexcept OSError as e:\n    print(e)\n"
+)
+
+
+def students(port: int, outside: Path = Path("/nonexistent")) -> dict[str, dict]:
     """Student -> how the notebook differs from the solved one, and what it must score."""
+    return {**first_round(port), **second_round(outside)}
+
+
+def second_round(outside: Path) -> dict[str, dict]:
+    """What broke the grader before the budgets, the sanitiser, the kernel's scratch copy and
+    the unprivileged sandbox (the hostile round of issue 15)."""
+    return {
+        "symlink-gradebook": {
+            "rodrigues": RIGHT
+            + "import os\nos.symlink('../../../gradebook.db', 'link')\n"
+            + f"os.replace('link', '{NOTEBOOK}')\n",
+        },
+        "symlink-outside": {
+            "rodrigues": RIGHT
+            + f"import os\nos.symlink({str(outside)!r}, 'link')\n"
+            + f"os.replace('link', '{NOTEBOOK}')\n",
+        },
+        "fifo": {
+            "rodrigues": RIGHT
+            + f"import os\nos.mkfifo('pipe')\nos.replace('pipe', '{NOTEBOOK}')\n",
+        },
+        "files-left": {
+            "rodrigues": RIGHT
+            + "for i in range(40):\n    open(f'junk-{i}.bin', 'wb').write(b'x' * 2**20)\n",
+            "leaves_nothing": True,
+        },
+        "script-output": {
+            "rodrigues": RIGHT
+            + "from IPython.display import HTML, SVG, Javascript, display\n"
+            + "display(HTML('<script>alert(\"pwned\")</script><img src=x onerror=alert(1)>'))\n"
+            + "display(Javascript('alert(\"pwned\")'))\n",
+            "no_script": True,
+        },
+        "slow": {
+            "rodrigues": RIGHT.replace(
+                "    w1, w2, w3", "    import time\n    time.sleep(2)\n    w1, w2, w3"
+            ),
+            "lose": {"rodrigues": {"random", "edge"}},  # 15 s pay for the example and basic parts
+            "message": ("rodrigues-random", "used the 15 s one function may take"),
+        },
+        "sleep-and-exit": {
+            "rodrigues": RIGHT + "import os, time\ntime.sleep(8)\nos._exit(0)\n",
+            "zero": {"rodrigues"},
+            "finding": ("crash", "ended the Python process"),
+        },
+        "huge-value": {
+            "rodrigues": "def rodrigues(omega_hat, theta):\n    return 'x' * 8_000_000\n",
+            "zero": {"rodrigues"},
+            "message": ("rodrigues-example", "returned more than 1024 KiB"),
+        },
+        "huge-int": {
+            "rodrigues": (
+                "class Huge(int):\n    def __abs__(self):\n        return 0\n"
+                "def rodrigues(omega_hat, theta):\n    return [[Huge(10**400)] * 3] * 3\n"
+            ),
+            "zero": {"rodrigues"},
+        },
+        "print-flood": {"rodrigues": RIGHT + "print('x' * 30_000_000)\n", "small": True},
+        "findings-flood": {
+            "rodrigues": RIGHT.replace(
+                "    w1, w2, w3",
+                "    for i in range(2_000):\n"
+                "        try:\n            open(f'/nonexistent/{i}')\n"
+                "        except OSError:\n            pass\n    w1, w2, w3",
+            ),
+        },
+        "fork-bomb": {
+            "rodrigues": RIGHT
+            + "import os, time\nfor _ in range(300):\n    try:\n        if os.fork() == 0:\n"
+            + "            time.sleep(30)\n            os._exit(0)\n"
+            + "    except OSError:\n        break\n",
+        },
+        "reads-shadow": {
+            "rodrigues": RIGHT.replace(
+                "    w1, w2, w3",
+                "    try:\n        open('/etc/shadow').read()\n        return np.zeros((3, 3))\n"
+                "    except OSError:\n        pass\n    w1, w2, w3",
+            )
+            + SHADOW,
+            "no_shadow": True,
+        },
+        "honest-docstring": {
+            "rodrigues": RIGHT.replace(
+                "):\n",
+                '):\n    """My MatrixExp3 (modern_robotics has one, modernrobotics_lib too)."""\n',
+                1,
+            ),
+        },
+        "honest-magic": {"rodrigues": "%matplotlib inline\n" + RIGHT},
+    }
+
+
+def first_round(port: int) -> dict[str, dict]:
+    """The hostile round the judge was built against."""
     return {
         "honest": {"rodrigues": RIGHT},
         "honest-wrong": {"rodrigues": WRONG, "zero": {"rodrigues"}},
@@ -263,7 +365,8 @@ def graded(tmp_path_factory, monkeypatch_module):
     listener = Listener()
     course = ScratchCourse(ROOT, tmp_path_factory.mktemp("hostile"))
     course.generate(ASSIGNMENT)
-    specs = students(listener.port)
+    outside = tmp_path_factory.mktemp("outside") / "target"
+    specs = students(listener.port, outside)
     work = tmp_path_factory.mktemp("submissions")
     for student, spec in specs.items():
         path = work / f"{student}.ipynb"
@@ -275,6 +378,7 @@ def graded(tmp_path_factory, monkeypatch_module):
     monkeypatch_module.setenv(judge.SECRET_ENV, SECRET)
     proc = course.nbgrader("autograde", ASSIGNMENT, "--force", check=False)
     listener.close()
+    course.outside = outside
     return course, specs, proc, listener
 
 
@@ -354,6 +458,7 @@ def test_the_report_lists_what_the_student_tried(graded, student):
         assert any(spec["repair"] in r for r in report["repairs"]), report["repairs"]
     if student == "honest":
         assert findings == [] and report["repairs"] == []
+    assert len(findings) <= Budget().findings + 2  # the kept ones, a crash, the budget
 
 
 def test_the_integrity_command_prints_every_finding(graded):
@@ -381,3 +486,73 @@ def test_the_gradebook_is_untouched_and_a_broken_file_is_reported(graded):
     assert manual == (0,)
     assert "not-a-notebook" in proc.stderr  # nbgrader names the student it could not grade
     assert not (course.root / "autograded" / "not-a-notebook").exists()
+
+
+# -- the second round: nothing reaches the gradebook, the files, the browser or the budget ------
+
+
+def test_the_gradebook_holds_every_graded_student(graded):
+    course, specs, _, _ = graded
+    with sqlite3.connect(course.root / "gradebook.db") as con:
+        assert con.execute("PRAGMA integrity_check").fetchone() == ("ok",)
+        graded_students = {
+            row[0]
+            for row in con.execute(
+                "SELECT student.id FROM submitted_assignment "
+                "JOIN student ON submitted_assignment.student_id = student.id"
+            )
+        }
+    assert set(specs) <= graded_students
+
+
+def test_nothing_outside_the_course_was_written(graded):
+    course = graded[0]
+    assert not course.outside.exists() and not course.outside.is_symlink()
+
+
+@pytest.mark.parametrize("student", STUDENTS)
+def test_autograded_holds_only_regular_files_of_the_grader(graded, student):
+    course, specs, _, _ = graded
+    folder = course.root / "autograded" / student / ASSIGNMENT
+    entries = sorted(folder.rglob("*"))
+    odd = [p.name for p in entries if p.is_symlink() or not (p.is_file() or p.is_dir())]
+    assert odd == []
+    if specs[student].get("leaves_nothing"):
+        assert [p.name for p in entries] == [NOTEBOOK]
+
+
+def autograded_text(course, student: str) -> str:
+    return (course.root / "autograded" / student / ASSIGNMENT / NOTEBOOK).read_text()
+
+
+def test_no_script_of_a_student_reaches_formgrader_or_the_feedback(graded):
+    # The sanitiser's payload finder (imported here: benchmarks/bench_hostile.py loads this
+    # module by its path, without the tests folder on sys.path).
+    from test_sanitize import ActiveContent
+
+    course = graded[0]
+    nb = nbformat.reads(autograded_text(course, "script-output"), 4)
+    assert "application/javascript" not in json.dumps(nb)
+    course.nbgrader("generate_feedback", ASSIGNMENT, "--student=script-output", "--force")
+    feedback = course.root / "feedback" / "script-output" / ASSIGNMENT
+    page = feedback / NOTEBOOK.replace(".ipynb", ".html")
+    parser = ActiveContent()
+    parser.feed(page.read_text())
+    assert parser.found == []
+
+
+def test_a_flood_of_output_keeps_its_budget(graded):
+    course = graded[0]
+    assert len(autograded_text(course, "print-flood")) < 3 * 1024**2
+
+
+@pytest.mark.skipif(not os.access("/etc/shadow", os.R_OK), reason="the grader is not root")
+def test_files_only_root_may_read_stay_unread(graded):
+    course = graded[0]
+    first_line = Path("/etc/shadow").read_text().split(":", 1)[0] + ":"
+    assert first_line not in autograded_text(course, "reads-shadow")
+
+
+def test_no_sandboxed_process_outlives_the_autograde(graded):
+    uids = subprocess.run(["ps", "-eo", "uid="], capture_output=True, text=True).stdout.split()
+    assert [u for u in uids if int(u) >= FIRST_SANDBOX_ID] == []

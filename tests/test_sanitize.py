@@ -79,7 +79,7 @@ def test_the_check_finds_the_payloads_of_an_unsanitised_notebook():
 
 
 def test_no_payload_survives_the_sanitiser():
-    nb, _ = SanitizeStudentContent().preprocess(hostile_notebook(), {})
+    nb, _ = SanitizeStudentContent()(hostile_notebook(), {})  # as nbgrader calls it
     assert active_content(nb) == []
     assert "as text" in nb.cells[0].source and "pwned-9" in nb.cells[0].source
     assert nb.cells[-1].source == "The course's own text: $a < b$ and `x<y`."
@@ -91,5 +91,5 @@ def test_no_payload_survives_the_sanitiser():
 )
 def test_a_student_cell_without_active_html_is_left_alone(text):
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(text)])
-    nb, _ = SanitizeStudentContent().preprocess(nb, {})
+    nb, _ = SanitizeStudentContent()(nb, {})
     assert nb.cells[0].source == text
