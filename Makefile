@@ -49,6 +49,8 @@ bench: $(STAMP)
 bench-grading: $(STAMP)
 	$(BIN)/python benchmarks/bench_grading.py
 	$(BIN)/python benchmarks/bench_judge.py
+	$(BIN)/python benchmarks/bench_selfcheck.py
+	$(BIN)/python benchmarks/bench_hostile.py
 
 # Self-check for self-study: grade your copy of an exercise against the hidden tests. Fewer
 # points is an ordinary answer, not a failure of make (python -m course_tools.selfcheck exits 1
@@ -59,7 +61,7 @@ check: $(STAMP)
 	  if [ $$status -ne 1 ]; then exit $$status; fi
 
 # Everyone: build the course website into _build/site from the course notebooks (executed) and
-# the released exercises, offline (README, "The course website"); open _build/site/index.html.
+# the released exercises, offline (docs/site.md); open _build/site/index.html.
 site: $(STAMP)
 	$(BIN)/python site/build.py
 

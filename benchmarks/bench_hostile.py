@@ -4,19 +4,19 @@ on a scratch copy of the course.
 
     .venv/bin/python benchmarks/bench_hostile.py
 
-Prints the whole class's seconds, each notebook's seconds (from nbgrader's own log, between the
-lines where it starts one student and the next), the worst notebook against the judge's budget,
+Prints the whole class's seconds, each notebook's seconds (from the moment nbgrader's log starts
+one student to the moment it starts the next), the worst notebook against the judge's budget,
 and nbgrader's peak memory (the largest resident set of nbgrader's process and what it waited
 for, from the kernel's accounting). A budget to read, not a timed assertion.
 """
 
 from __future__ import annotations
 
-import datetime
 import importlib.util
 import os
 import re
 import resource
+import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -27,7 +27,8 @@ from course_tools.grading.session import Budget
 from course_tools.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
-STARTS = re.compile(r"^(\S+ \S+) .*Autograding (?:notebook )?\S*/submitted/([^/]+)/", re.M)
+#: nbgrader's log line that starts a student's notebook.
+STARTS = re.compile(r"Sanitizing \S*/submitted/([^/]+)/")
 
 
 def hostile_class():
@@ -39,16 +40,26 @@ def hostile_class():
     return module
 
 
-def per_notebook(log: str, ended: datetime.datetime) -> dict[str, float]:
-    """Seconds per student, from the time nbgrader starts one to the time it starts the next."""
-    starts = [
-        (datetime.datetime.strptime(stamp, "%Y-%m-%d %H:%M:%S,%f"), student)
-        for stamp, student in STARTS.findall(log)
-    ]
-    times = {}
-    for (start, student), (after, _) in zip(starts, [*starts[1:], (ended, "")]):
-        times[student] = times.get(student, 0.0) + (after - start).total_seconds()
-    return times
+def autograde_timed(course: ScratchCourse, assignment: str) -> tuple[float, dict, float]:
+    """One ``nbgrader autograde`` of the class: its seconds, each student's (from the moment
+    nbgrader's log starts that student to the moment it starts the next) and the peak resident
+    memory of nbgrader and what it waited for (MiB)."""
+    argv, env = course.nbgrader_command("autograde", assignment, "--force")
+    started = time.monotonic()
+    marks = []
+    with subprocess.Popen(
+        argv, cwd=course.root, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
+    ) as proc:
+        for line in proc.stderr:
+            found = STARTS.search(line)
+            if found:
+                marks.append((time.monotonic(), found.group(1)))
+    ended = time.monotonic()
+    times: dict[str, float] = {}
+    for (start, student), (after, _) in zip(marks, [*marks[1:], (ended, "")]):
+        times[student] = times.get(student, 0.0) + after - start
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # KiB -> MiB
+    return ended - started, times, peak
 
 
 def main() -> None:
@@ -63,17 +74,7 @@ def main() -> None:
             nbformat.write(hostile.notebook_for(course, spec), path)
             course.submit(student, hostile.ASSIGNMENT, path)
         os.environ[hostile.judge.SECRET_ENV] = hostile.SECRET
-        started = time.monotonic()
-        proc = course.nbgrader(
-            "autograde",
-            hostile.ASSIGNMENT,
-            "--force",
-            "--AutogradeApp.log_format=%(asctime)s %(message)s",
-            check=False,
-        )
-        whole = time.monotonic() - started
-        times = per_notebook(proc.stderr, datetime.datetime.now())
-        peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # KiB -> MiB
+        whole, times, peak = autograde_timed(course, hostile.ASSIGNMENT)
         written_outside = outside.exists() or outside.is_symlink()
     budget = Budget()
     print(f"hostile class: {len(specs)} notebooks in one autograde, {whole:.1f} s in all")

@@ -112,8 +112,8 @@ class ScratchCourse:
 
     # -- nbgrader's command line ----------------------------------------------------------------
 
-    def nbgrader(self, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-        """Run ``nbgrader ARGS`` in the scratch course; raise GradingError if it fails."""
+    def nbgrader_command(self, *args: str) -> tuple[list[str], dict[str, str]]:
+        """The command line and environment of ``nbgrader ARGS`` in the scratch course."""
         bindir = str(Path(sys.executable).parent)
         env = dict(os.environ)
         # nbgrader calls `alembic` by name when it creates a gradebook: it must be on PATH.
@@ -124,13 +124,13 @@ class ScratchCourse:
             f"--CourseDirectory.root={self.root}",
             f"--CourseDirectory.db_url=sqlite:///{self.root / 'gradebook.db'}",
         ]
+        return [os.path.join(bindir, "nbgrader"), *args, *pinned], env
+
+    def nbgrader(self, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+        """Run ``nbgrader ARGS`` in the scratch course; raise GradingError if it fails."""
+        argv, env = self.nbgrader_command(*args)
         proc = subprocess.run(
-            [os.path.join(bindir, "nbgrader"), *args, *pinned],
-            cwd=self.root,
-            env=env,
-            capture_output=True,
-            text=True,
-            check=False,
+            argv, cwd=self.root, env=env, capture_output=True, text=True, check=False
         )
         if check and proc.returncode != 0:
             raise GradingError(
