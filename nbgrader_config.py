@@ -97,9 +97,11 @@ c.GenerateFeedback.preprocessors = [
     "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
     "course_tools.feedback.OfflineFeedback",
 ]
-# nbgrader's feedback page with the local MathJax (template in course_tools/templates/).
-c.HTMLExporter.template_name = offline_feedback.TEMPLATE
-c.HTMLExporter.extra_template_basedirs = [
+# nbgrader's feedback page with the local MathJax (template in course_tools/templates/), for
+# generate_feedback's exporter only: formgrader's pages keep their own templates.
+c.GenerateFeedback.exporter_class = offline_feedback.OfflineFeedbackExporter
+c.OfflineFeedbackExporter.template_name = offline_feedback.TEMPLATE
+c.OfflineFeedbackExporter.extra_template_basedirs = [
     offline_feedback.NBGRADER_TEMPLATES,
     str(offline_feedback.TEMPLATES),
 ]

@@ -18,6 +18,7 @@ import shutil
 import sys
 from pathlib import Path
 
+from nbconvert.exporters import HTMLExporter
 from nbconvert.preprocessors import Preprocessor
 from traitlets import Bool
 
@@ -84,3 +85,9 @@ class OfflineFeedback(Preprocessor):
                 elif out.output_type == "stream":
                     out.text = scrub(out.text)
         return nb, resources
+
+
+class OfflineFeedbackExporter(HTMLExporter):
+    """The exporter of ``generate_feedback`` alone (``c.GenerateFeedback.exporter_class``): its
+    template and template folders are set for this class in ``nbgrader_config.py``, so that
+    formgrader's own pages, which export with nbconvert's ``HTMLExporter``, keep theirs."""

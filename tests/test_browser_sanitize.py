@@ -11,15 +11,14 @@ the page's own scripts records each write, so the test names what ran. A page co
 once it has loaded, shows the notebook's title, a harmless output and the student's Markdown
 cell, and a ``javascript:`` link of the test's own, clicked after the student's, has run.
 
-formgrader's grading page needs a workaround: the course's ``c.HTMLExporter`` settings (for the
-feedback's template) make it a 500, so they are dropped from the scratch courses' configuration
-once their feedback is made (see ``without_html_exporter_settings``). Chromium is Debian's
-package, driven headless (see tests/test_browser.py); deselect with ``-m "not slow"``.
+formgrader's grading page is served with the course's own configuration (its feedback template
+is set for generate_feedback's exporter only, so formgrader keeps its own and the page is no
+500). Chromium is Debian's package, driven headless (see tests/test_browser.py); deselect with
+``-m "not slow"``.
 """
 
 from __future__ import annotations
 
-import ast
 import contextlib
 import json
 import os
@@ -290,35 +289,12 @@ def instructor_lab(course: ScratchCourse, tmp: Path):
             proc.wait()
 
 
-def without_html_exporter_settings(course: ScratchCourse) -> list[str]:
-    """Drop the ``c.HTMLExporter.*`` settings from the course's nbgrader_config.py; return them.
-
-    WORKAROUND, for formgrader only: nbgrader_config.py sets the HTMLExporter's template for
-    the feedback (course_tools/feedback.py), and formgrader's exporter reads the same config, so
-    its grading page is a 500 (TemplateNotFound: bootstrap.min.css; the bug is filed as "A
-    class on a shared server"). The feedback pages above are made with the course's own
-    configuration, before this runs; remove this once the bug is fixed.
-    """
-    config = course.root / "nbgrader_config.py"
-    text = config.read_text()
-    lines = text.splitlines(keepends=True)
-    dropped = []
-    for node in reversed(ast.parse(text).body):
-        target = node.targets[0] if isinstance(node, ast.Assign) else None
-        if ast.unparse(target or node).startswith("c.HTMLExporter."):
-            dropped.append(ast.unparse(target))
-            del lines[node.lineno - 1 : node.end_lineno]
-    config.write_text("".join(lines))
-    return dropped
-
-
 @contextlib.contextmanager
 def grading_page(course: ScratchCourse, tmp: Path):
     """formgrader's manual grading page of the student's notebook in ``course``, served by the
     instructor's JupyterLab; yields its URL and the server's log."""
     from nbgrader.api import Gradebook
 
-    without_html_exporter_settings(course)
     with Gradebook(f"sqlite:///{course.root / 'gradebook.db'}") as gb:
         submission = gb.find_submission_notebook(
             course.notebook_name(ASSIGNMENT), ASSIGNMENT, STUDENT
