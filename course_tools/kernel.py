@@ -21,6 +21,7 @@ from traitlets import Float, Integer
 
 from . import cells as nbcells
 from .grading import sandbox
+from .grading.cgroup import MemoryGroup
 
 #: Seconds a test cell may take in the kernel: its check runs in milliseconds, and the judge,
 #: not the kernel, decides its score.
@@ -84,11 +85,16 @@ def _kernel_manager_class():
             workdir = Path(self._launch_args["cwd"]).resolve()
             if self._ids is not None:  # the kernel, as its own user id, reads its connection
                 os.chown(self.connection_file, *self._ids)
-            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids)
+            if getattr(self, "_group", None) is None:  # the memory of the kernel's whole tree
+                self._group = MemoryGroup.create(2 * sandbox.MEMORY_LIMIT)
+            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids, self._group)
 
         async def _async_cleanup_resources(self, restart=False):
             await super()._async_cleanup_resources(restart=restart)
             shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
+            if getattr(self, "_group", None) is not None and not restart:
+                self._group.remove()
+                self._group = None
 
     return SandboxedKernelManager
 

@@ -5,7 +5,7 @@
 The scratch course is a copy of the course's nbgrader_config.py and solutions/ (the source
 notebooks, which hold the hidden tests) with a gradebook into which nbgrader's
 GenerateAssignment put the assignment. It is made once per version of the course, in
-``~/.cache/robot-motion-course/selfcheck/`` (:class:`course_tools.scratch.CachedCourse`). Each
+``~/.cache/robot-motion-course/selfcheck/`` (:class:`course_tools.cached_course.CachedCourse`). Each
 check copies its gradebook into a fresh temporary folder, drops the notebook in as the
 submission of a student ``selfcheck``, grades it with nbgrader's Autograde (the course's
 preprocessors: the judge, the sandboxed kernel) in this process, and prints the points per test
@@ -33,9 +33,9 @@ from pathlib import Path  # noqa: E402
 
 import nbformat  # noqa: E402
 
+from .cached_course import CachedCourse  # noqa: E402
 from .grading.sandbox import sandbox_warning  # noqa: E402
 from .scratch import (  # noqa: E402
-    CachedCourse,
     GradingError,
     NotebookResult,
     ScratchCourse,
@@ -68,7 +68,7 @@ def selfcheck(
     """Grade ``notebook`` as the grader will; raise GradingError if it cannot be graded.
 
     ``pipeline="cached"`` (the default) grades in this process in the cached course (``cache``:
-    default :func:`course_tools.scratch.default_cache`); ``"subprocess"`` is the pipeline of
+    default :func:`course_tools.cached_course.default_cache`); ``"subprocess"`` is the pipeline of
     0.1.x, kept for the benchmark's comparison: a new scratch course, ``nbgrader
     generate_assignment`` and ``nbgrader autograde`` as commands (16-21 s).
     """

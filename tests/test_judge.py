@@ -15,6 +15,7 @@ import pytest
 
 from course_tools.exercises import EXERCISES
 from course_tools.grading import judge, remote, sandbox
+from course_tools.grading.cgroup import MemoryGroup
 from course_tools.grading.model import NUMBER, Case, Exercise, Mistake
 from course_tools.grading.session import Budget
 
@@ -363,3 +364,41 @@ def test_findings_are_kept_once_and_at_most_their_budget():
     result = judged(flood, budget=Budget(findings=20))
     assert len(result.findings) <= 20 + 2 and any("more findings" in n for n in result.notes)
     assert time.monotonic() - started < 30
+
+
+TREE = """
+import os
+children = []
+for _ in range(3):  # each far under the per-process limit, together over the group's
+    pid = os.fork()
+    if pid == 0:
+        hoard = bytearray(150 * 1024**2)
+        os._exit(0)
+    children.append(pid)
+print(sum(os.WIFSIGNALED(os.waitpid(pid, 0)[1]) for pid in children))
+"""
+NO_GROUPS = MemoryGroup.create(1 << 30) is None
+
+
+@pytest.mark.skipif(NO_GROUPS, reason="no control groups can be made here")
+def test_the_memory_of_a_process_tree_is_bounded_by_its_group(tmp_path):
+    group = MemoryGroup.create(300 * 1024**2)
+    process = sandbox.start(
+        [sys.executable, "-I", "-c", TREE], tmp_path, (), group=group, stdout=subprocess.PIPE
+    )
+    out, _ = process.communicate(timeout=60)
+    assert int(out) >= 1  # a child past the tree's limit was killed
+    group.remove()
+    assert not group.folder.exists()
+
+
+@pytest.mark.skipif(NO_GROUPS, reason="no control groups can be made here")
+def test_every_judged_process_has_a_memory_group_of_its_own_that_goes_with_it():
+    from course_tools.grading.session import FORBIDDEN, Runner
+
+    runner = Runner(FORBIDDEN)
+    try:
+        assert str(runner.process.pid) in runner.group.procs.read_text().split()
+    finally:
+        runner.close()
+    assert not runner.group.folder.exists()

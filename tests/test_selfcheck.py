@@ -136,7 +136,7 @@ SOLVED_1_1 = ROOT / "solutions" / "1.1-degrees-of-freedom" / "degrees_of_freedom
 def test_a_check_leaves_the_process_as_it_found_it_and_the_cache_without_submissions(tmp_path):
     import os
 
-    from course_tools.scratch import CachedCourse, course_key
+    from course_tools.cached_course import CachedCourse, course_key
     from course_tools.selfcheck import selfcheck as check
 
     cache, cwd = tmp_path / "cache", os.getcwd()
@@ -159,7 +159,7 @@ def test_a_check_leaves_the_process_as_it_found_it_and_the_cache_without_submiss
 def test_the_cache_key_follows_the_solutions_and_the_configuration(tmp_path):
     import shutil
 
-    from course_tools.scratch import course_key
+    from course_tools.cached_course import course_key
 
     copy = tmp_path / "course"
     shutil.copytree(ROOT / "solutions", copy / "solutions")

@@ -25,7 +25,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-#: Memory a graded process may map: numpy and a notebook's arrays fit in far less.
+#: Memory a graded process may map: numpy and a notebook's arrays fit in far less. It also
+#: bounds the memory of a judged process's whole tree where control groups can be made
+#: (:mod:`.cgroup`); a kernel's tree gets twice as much.
 MEMORY_LIMIT = 2 * 1024**3
 #: CPU seconds a graded process may use in all (each call also has a wall-clock limit).
 CPU_LIMIT = 60
@@ -114,10 +116,15 @@ def with_process_limit(limits, ids: tuple[int, int] | None):
     return (*limits, ("RLIMIT_NPROC", PROCESS_LIMIT)) if ids is not None else tuple(limits)
 
 
-def _limiter(limits):
+def _limiter(limits, group=None):
+    procs = str(group.procs) if group is not None else None
+
     def limit_resources() -> None:  # runs in the child, before exec
         import resource
 
+        if procs is not None:  # join the tree's memory group before any child starts
+            with open(procs, "w") as f:
+                f.write(str(os.getpid()))
         for name, value in limits:
             resource.setrlimit(getattr(resource, name), (value, value))
         os.setsid()
@@ -125,14 +132,15 @@ def _limiter(limits):
     return limit_resources
 
 
-def limited(argv: list[str], limits=KERNEL_LIMITS) -> list[str]:
-    """``argv`` started by a small Python that first sets the resource ``limits``: for processes
-    that others start (a Jupyter kernel), where no preexec hook can be given."""
+def limited(argv: list[str], limits=KERNEL_LIMITS, group=None) -> list[str]:
+    """``argv`` started by a small Python that first sets the resource ``limits`` (and joins the
+    memory ``group``, a :class:`~.cgroup.MemoryGroup`): for processes that others start (a
+    Jupyter kernel), where no preexec hook can be given."""
     if os.name != "posix":
         return argv
+    join = f"open({str(group.procs)!r}, 'w').write(str(os.getpid()))\n" if group is not None else ""
     code = (
-        "import os, resource, sys\n"
-        f"for name, value in {list(limits)!r}:\n"
+        "import os, resource, sys\n" + join + f"for name, value in {list(limits)!r}:\n"
         "    resource.setrlimit(getattr(resource, name), (value, value))\n"
         "os.execvp(sys.argv[1], sys.argv[1:])"
     )
@@ -213,14 +221,18 @@ def command(
 
 
 def kernel_command(
-    argv: list[str], workdir: Path, scratch: Path, ids: tuple[int, int] | None = None
+    argv: list[str],
+    workdir: Path,
+    scratch: Path,
+    ids: tuple[int, int] | None = None,
+    group=None,
 ) -> list[str]:
     """A Jupyter kernel's command in the sandbox: it writes only in the notebook's folder
     ``workdir`` and its own ``scratch`` (connection file, sockets); it sees the course's
     library and checks (its test cells import them; they decide nothing), not the course
     directory, the book's library or nbgrader."""
     if not bwrap_works():
-        return limited(argv)
+        return limited(argv, group=group)
     readable = masked_paths(("course_tools", "modernrobotics_lib"))
     return limited(
         _bwrap(
@@ -231,6 +243,7 @@ def kernel_command(
             ids=ids,
         ),
         with_process_limit(KERNEL_LIMITS, ids),
+        group,
     )
 
 
@@ -257,7 +270,9 @@ def copy_regular_files(source: Path, dest: Path) -> list[str]:
     return skipped
 
 
-def start(argv: list[str], scratch: Path, forbidden: tuple[str, ...], pass_fds=(), **kwargs):
+def start(
+    argv: list[str], scratch: Path, forbidden: tuple[str, ...], pass_fds=(), group=None, **kwargs
+):
     """Start ``argv`` in the sandbox with the resource limits; a ``subprocess.Popen``."""
     env = {
         "PATH": "/usr/bin:/bin",
@@ -276,6 +291,6 @@ def start(argv: list[str], scratch: Path, forbidden: tuple[str, ...], pass_fds=(
         cwd=scratch,
         env=env,
         pass_fds=pass_fds,
-        preexec_fn=_limiter(with_process_limit(LIMITS, ids)),
+        preexec_fn=_limiter(with_process_limit(LIMITS, ids), group),
         **kwargs,
     )

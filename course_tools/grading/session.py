@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import sandbox
+from .cgroup import MemoryGroup
 from .runner import encode
 
 #: Modules a solution may not use: the course's reference, the book's library, the grader.
@@ -78,11 +79,13 @@ class Runner:
             ",".join(forbidden),
         ]
         quiet = subprocess.DEVNULL
+        self.group = MemoryGroup.create(sandbox.MEMORY_LIMIT)  # the whole tree's memory
         self.process = sandbox.start(
             argv,
             self.scratch,
             forbidden,
             pass_fds=(to_child, from_child),
+            group=self.group,
             stdin=quiet,
             stdout=quiet,
             stderr=quiet,
@@ -148,6 +151,8 @@ class Runner:
                 os.close(fd)
         self._to_child = self._from_child = -1
         shutil.rmtree(self.scratch, ignore_errors=True)
+        if self.group is not None:
+            self.group.remove()
 
 
 @dataclass
