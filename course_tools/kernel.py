@@ -50,53 +50,53 @@ KERNEL_ENV = (
 )
 
 
-def _kernel_manager_class():
-    class SandboxedKernelManager(AsyncKernelManager):
-        """A kernel in the sandbox, talking ZMQ over unix sockets in a folder of its own (a new
-        network namespace cannot reach the grader's loopback ports)."""
+class SandboxedKernelManager(AsyncKernelManager):
+    """A kernel in the sandbox, talking ZMQ over unix sockets in a folder of its own (a new
+    network namespace cannot reach the grader's loopback ports)."""
 
-        async def _async_pre_start_kernel(self, **kw):
-            self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
-            self._ids = sandbox.sandbox_ids() if sandbox.bwrap_works() else None
-            # The kernel works in a copy of the notebook's folder: nothing it does reaches
-            # autograded/, where nbgrader writes the graded notebook.
-            work = self._scratch / "work"
-            # (a restart copies the notebook's folder again, not the last copy)
-            self._notebook_dir = getattr(self, "_notebook_dir", None) or kw.get("cwd") or "."
-            skipped = sandbox.copy_regular_files(Path(self._notebook_dir), work)
-            if skipped:
-                self.log.warning("not given to the kernel (not regular files): %s", skipped)
-            kw["cwd"] = str(work)
-            self.transport = "ipc"
-            self.connection_file = str(self._scratch / "kernel.json")
-            self.ip = str(self._scratch / "ipc")
-            env = kw.get("env") or dict(os.environ)
-            kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {
-                "HOME": str(self._scratch),
-                "TMPDIR": str(self._scratch),
-            }
-            return await super()._async_pre_start_kernel(**kw)
+    _notebook_dir: str | None = None  # the folder the kernel works in a copy of
+    _group: MemoryGroup | None = None  # the memory group of the kernel's process tree
 
-        def format_kernel_cmd(self, extra_arguments=None):
-            # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
-            # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
-            # --die-with-parent does its job.
-            cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
-            workdir = Path(self._launch_args["cwd"]).resolve()
-            if self._ids is not None:  # the kernel, as its own user id, reads its connection
-                os.chown(self.connection_file, *self._ids)
-            if getattr(self, "_group", None) is None:  # the memory of the kernel's whole tree
-                self._group = MemoryGroup.create(2 * sandbox.MEMORY_LIMIT)
-            return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids, self._group)
+    async def _async_pre_start_kernel(self, **kw):
+        self._scratch = Path(tempfile.mkdtemp(prefix="kernel-"))
+        self._ids = sandbox.sandbox_ids() if sandbox.bwrap_works() else None
+        # The kernel works in a copy of the notebook's folder: nothing it does reaches
+        # autograded/, where nbgrader writes the graded notebook.
+        work = self._scratch / "work"
+        # (a restart copies the notebook's folder again, not the last copy)
+        self._notebook_dir = self._notebook_dir or kw.get("cwd") or "."
+        skipped = sandbox.copy_regular_files(Path(self._notebook_dir), work)
+        if skipped:
+            self.log.warning("not given to the kernel (not regular files): %s", skipped)
+        kw["cwd"] = str(work)
+        self.transport = "ipc"
+        self.connection_file = str(self._scratch / "kernel.json")
+        self.ip = str(self._scratch / "ipc")
+        env = kw.get("env") or dict(os.environ)
+        kw["env"] = {k: env[k] for k in KERNEL_ENV if k in env} | {
+            "HOME": str(self._scratch),
+            "TMPDIR": str(self._scratch),
+        }
+        return await super()._async_pre_start_kernel(**kw)
 
-        async def _async_cleanup_resources(self, restart=False):
-            await super()._async_cleanup_resources(restart=restart)
-            shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
-            if getattr(self, "_group", None) is not None and not restart:
-                self._group.remove()
-                self._group = None
+    def format_kernel_cmd(self, extra_arguments=None):
+        # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
+        # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
+        # --die-with-parent does its job.
+        cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
+        workdir = Path(self._launch_args["cwd"]).resolve()
+        if self._ids is not None:  # the kernel, as its own user id, reads its connection
+            os.chown(self.connection_file, *self._ids)
+        if self._group is None:  # the memory of the kernel's whole tree
+            self._group = MemoryGroup.create(2 * sandbox.MEMORY_LIMIT)
+        return sandbox.kernel_command(cmd, workdir, self._scratch, self._ids, self._group)
 
-    return SandboxedKernelManager
+    async def _async_cleanup_resources(self, restart=False):
+        await super()._async_cleanup_resources(restart=restart)
+        shutil.rmtree(getattr(self, "_scratch", ""), ignore_errors=True)
+        if self._group is not None and not restart:
+            self._group.remove()
+            self._group = None
 
 
 class SandboxedExecute(Execute):
@@ -116,7 +116,7 @@ class SandboxedExecute(Execute):
     ).tag(config=True)
 
     def __init__(self, *args, **kwargs):
-        kwargs.setdefault("kernel_manager_class", _kernel_manager_class())
+        kwargs.setdefault("kernel_manager_class", SandboxedKernelManager)
         super().__init__(*args, **kwargs)
         self.timeout_func = self._timeout
 
