@@ -27,8 +27,8 @@ time left), a line per student otherwise; then a summary. Exit code 0 when every
 grade was graded, 1 when some failed (listed with the reason), 2 when nothing could start.
 
 Test hook: ``ROBOT_MOTION_GRADE_KILL_AFTER=N`` makes each worker SIGKILL itself in the middle of
-the autograde of its (N+1)-th student (after nbgrader has created the submission and the
-autograded folder, before anything is scored).
+the autograde of its (N+1)-th student (after nbgrader's ``init_assignment`` has made the
+submission and its grade rows in the gradebook, before anything is scored).
 """
 
 from __future__ import annotations
@@ -119,7 +119,7 @@ class _Lock:
         if self.depth == 0:
             import fcntl
 
-            handle = open(self.path, "a")
+            handle = open(self.path, "a")  # noqa: SIM115 (held until release)
             fcntl.flock(handle, fcntl.LOCK_EX)
             self.handle = handle
         self.depth += 1
@@ -362,7 +362,7 @@ def grade_class(
     workers = []
     try:
         for _ in range(jobs):
-            log = tempfile.TemporaryFile()
+            log = tempfile.TemporaryFile()  # noqa: SIM115 (closed in the finally)
             w = _Worker(_spawn(root, assignment, log), log)
             workers.append(w)
             sel.register(w.proc.stdout, selectors.EVENT_READ, w)
