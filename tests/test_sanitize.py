@@ -78,6 +78,8 @@ def test_the_check_finds_the_payloads_of_an_unsanitised_notebook():
     assert len(found) >= 8, found
 
 
+# A JavaScript-only output has no data left once sanitised: nbconvert says it cannot show it.
+@pytest.mark.filterwarnings("ignore:Your element with mimetype:UserWarning")
 def test_no_payload_survives_the_sanitiser():
     nb, _ = SanitizeStudentContent()(hostile_notebook(), {})  # as nbgrader calls it
     assert active_content(nb) == []
