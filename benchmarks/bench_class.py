@@ -72,7 +72,9 @@ def main(argv: list[str] | None = None) -> int:
             outcomes[jobs] = outcome
             per_notebook[jobs] = outcome["seconds"] / size
             print(
-                f"{jobs} worker(s): {outcome['seconds']:.1f} s for {size} notebooks",
+                f"{jobs} worker(s): {outcome['seconds']:.1f} s for {size} notebooks; the "
+                f"gradebook's lock held {outcome['lock_held']:.1f} s, waited for "
+                f"{outcome['lock_wait']:.1f} s (workers' totals)",
                 flush=True,
             )
         one, many = (points(c, size) for c in courses.values())

@@ -114,13 +114,18 @@ class _Lock:
 
     def __init__(self, path: Path):
         self.path, self.depth, self.handle = path, 0, None
+        self.waited = self.held = 0.0  # seconds spent waiting for it, and holding it
+        self._since = 0.0
 
     def acquire(self) -> None:
         if self.depth == 0:
             import fcntl
 
             handle = open(self.path, "a")  # noqa: SIM115 (held until release)
+            start = time.perf_counter()
             fcntl.flock(handle, fcntl.LOCK_EX)
+            self._since = time.perf_counter()
+            self.waited += self._since - start
             self.handle = handle
         self.depth += 1
 
@@ -131,6 +136,7 @@ class _Lock:
         if self.depth == 0:
             import fcntl
 
+            self.held += time.perf_counter() - self._since
             fcntl.flock(self.handle, fcntl.LOCK_UN)
             self.handle.close()
             self.handle = None
@@ -238,6 +244,7 @@ def worker(root: Path, assignment: str) -> int:
             continue
         kill = kill_after is not None and count >= int(kill_after)
         start = time.perf_counter()
+        waited, held = lock.waited, lock.held
         reply = {"student": student}
         try:
             reply.update(grade_one(root, assignment, student, kill), ok=True)
@@ -246,6 +253,7 @@ def worker(root: Path, assignment: str) -> int:
         finally:
             lock.reset()  # a Gradebook nbgrader forgot to close must not block the others
         reply["seconds"] = time.perf_counter() - start
+        reply["lock_wait"], reply["lock_held"] = lock.waited - waited, lock.held - held
         count += 1
         out.write(json.dumps(reply) + "\n")
         out.flush()
@@ -348,6 +356,7 @@ def grade_class(
     todo = [s for s in students if s not in already]
     jobs = max(1, min(jobs, len(todo)))
     outcome = {"graded": [], "failed": {}, "skipped": len(already), "jobs": jobs, "seconds": 0.0}
+    outcome["lock_wait"] = outcome["lock_held"] = 0.0  # the workers' totals, in seconds
     stream.write(
         f"{assignment}: {len(students)} submissions collected, {len(already)} already graded, "
         f"{len(todo)} to grade with {jobs} worker{'s' if jobs > 1 else ''}\n"
@@ -387,6 +396,8 @@ def grade_class(
                 while b"\n" in w.buffer:
                     line, w.buffer = w.buffer.split(b"\n", 1)
                     reply = json.loads(line)
+                    outcome["lock_wait"] += reply.get("lock_wait", 0.0)
+                    outcome["lock_held"] += reply.get("lock_held", 0.0)
                     if reply.get("ok"):
                         outcome["graded"].append(reply["student"])
                     else:
@@ -434,6 +445,11 @@ def summary(outcome: dict) -> str:
         + (f" ({outcome['seconds'] / graded:.2f} s per notebook)" if graded else "")
         + f" with {outcome['jobs']} worker(s); {outcome['skipped']} already graded before"
     ]
+    if graded:
+        lines.append(
+            f"the gradebook's lock: held {outcome['lock_held']:.1f} s, waited for "
+            f"{outcome['lock_wait']:.1f} s, in total over the workers"
+        )
     if failed:
         lines.append(f"{len(failed)} failed:")
         lines.extend(f"  {s}: {reason.splitlines()[0]}" for s, reason in sorted(failed.items()))
@@ -461,6 +477,9 @@ def main(argv: list[str] | None = None) -> int:
     except GradingError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # the workers got the same signal; what they finished is kept
+        print("\ninterrupted: run the same command again to grade what is missing", file=sys.stderr)
+        return 130
     print(summary(outcome), file=sys.stderr)
     return 1 if outcome["failed"] else 0
 
