@@ -35,7 +35,9 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import io
 import json
+import logging
 import os
 import selectors
 import signal
@@ -46,7 +48,15 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .scratch import GradingError, find_course_root, notebook_name_of, quiet_sqlalchemy
+from .cached_course import load_course_config
+from .scratch import (
+    GradingError,
+    explain_log,
+    find_course_root,
+    notebook_name_of,
+    quiet_sqlalchemy,
+    read_result,
+)
 
 KILL_AFTER = "ROBOT_MOTION_GRADE_KILL_AFTER"
 LOCK_NAME = "gradebook.db.lock"
@@ -207,9 +217,6 @@ def grade_one(root: Path, assignment: str, student: str, kill: bool = False) -> 
     from nbgrader.converters import Autograde
     from nbgrader.coursedir import CourseDirectory
 
-    from .cached_course import _convert, load_course_config
-    from .scratch import read_result
-
     config = load_course_config(root, root, root / "gradebook.db")
     coursedir = CourseDirectory(config=config)
     coursedir.assignment_id, coursedir.student_id = assignment, student
@@ -224,9 +231,37 @@ def grade_one(root: Path, assignment: str, student: str, kill: bool = False) -> 
             os.kill(os.getpid(), signal.SIGKILL)
 
         app.init_assignment = init_then_die
-    _convert(app, f"nbgrader autograde {assignment} --student={student}")
+    run_converter(app, f"nbgrader autograde {assignment} --student={student}")
     result = read_result(root, assignment, notebook_name_of(root, assignment), student)
     return {"score": result.score, "max_score": result.max_score}
+
+
+def run_converter(app, what: str) -> None:
+    """``app.start()`` with nbgrader's log (traitlets' logger) captured for the error message,
+    and the working directory and ``NBGRADER_EXECUTION`` put back afterwards."""
+    cwd, execution = os.getcwd(), os.environ.get("NBGRADER_EXECUTION")
+    log = io.StringIO()
+    handler = logging.StreamHandler(log)
+    handler.setFormatter(logging.Formatter("[%(levelname)s] %(message)s"))
+    logger = logging.getLogger("traitlets")
+    level, propagate = logger.level, logger.propagate
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    logger.propagate = False
+    try:
+        with quiet_sqlalchemy():
+            app.start()
+    except Exception as exc:  # nbgrader's NbGraderException and anything else it lets out
+        raise GradingError(f"{what} failed: {exc}\n{explain_log(log.getvalue())}") from None
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
+        logger.propagate = propagate
+        os.chdir(cwd)
+        if execution is None:
+            os.environ.pop("NBGRADER_EXECUTION", None)
+        else:
+            os.environ["NBGRADER_EXECUTION"] = execution
 
 
 def worker(root: Path, assignment: str) -> int:
