@@ -335,7 +335,7 @@ class Progress:
             if reply.get("ok"):
                 what = f"graded, {reply['score']:g}/{reply['max_score']:g} points"
             else:
-                what = "FAILED: " + reply["error"].splitlines()[0]
+                what = "FAILED: " + brief(reply["error"])
             self.stream.write(
                 f"[{self.done}/{self.total}] {student}: {what} ({reply['seconds']:.1f} s)\n"
             )
@@ -473,6 +473,16 @@ def _hand_out(w: _Worker, queue: list[str]) -> None:
             w.proc.stdin.close()
 
 
+GENERIC = ("Please see the", "There was an error processing", "Traceback (most recent")
+
+
+def brief(error: str) -> str:
+    """The telling line of a failure: nbgrader's first lines are generic, the cause comes last."""
+    lines = [line.strip() for line in error.splitlines() if line.strip()]
+    telling = [line for line in lines[1:] if not any(g in line for g in GENERIC)]
+    return (telling[-1] if telling else lines[0] if lines else "unknown error")[:300]
+
+
 def summary(outcome: dict) -> str:
     graded, failed = len(outcome["graded"]), outcome["failed"]
     lines = [
@@ -487,9 +497,17 @@ def summary(outcome: dict) -> str:
         )
     if failed:
         lines.append(f"{len(failed)} failed:")
-        lines.extend(f"  {s}: {reason.splitlines()[0]}" for s, reason in sorted(failed.items()))
+        lines.extend(f"  {s}: {brief(reason)}" for s, reason in sorted(failed.items()))
         lines.append("run the same command again to grade what is missing")
     return "\n".join(lines)
+
+
+def cores() -> int:
+    """The cores this process may run on (its CPU affinity where the system has one)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except AttributeError:  # macOS, Windows
+        return os.cpu_count() or 1
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -498,7 +516,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("assignment")
     parser.add_argument(
-        "--jobs", "-j", type=int, default=os.cpu_count() or 1, help="workers (default: cores)"
+        "--jobs", "-j", type=int, default=cores(), help="workers (default: the cores usable)"
     )
     parser.add_argument("--force", action="store_true", help="grade again who is graded")
     parser.add_argument("--course", type=Path, help="the course root (default: found from cwd)")
