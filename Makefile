@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: lab instructor test test-fast system-packages bench bench-grading check course exercises format clean site
+.PHONY: lab instructor grade test test-fast system-packages bench bench-grading check course exercises format clean site
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,13 @@ lab: $(STAMP)
 # venv's bin on PATH (nbgrader runs alembic by name) and gradebook.db created before it starts.
 instructor: $(STAMP)
 	$(BIN)/python -m course_tools.workspace instructor
+
+# Instructors: autograde every collected submission of one assignment with JOBS workers
+# (default: the cores); run it again to grade what a killed run left (docs/instructor-guide.md).
+#   make grade A=1.7-exponential-coordinates JOBS=2
+grade: $(STAMP)
+	$(if $(A),,$(error usage: make grade A=ASSIGNMENT [JOBS=N]))
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m course_tools.grade $(A) $(if $(JOBS),--jobs $(JOBS))
 
 # The Debian packages of the tests, as package:command: bubblewrap, the grader's sandbox
 # (tests/test_grading_hostile.py, tests/test_judge.py), and chromium, which the browser tests drive
@@ -51,6 +58,7 @@ bench-grading: $(STAMP)
 	$(BIN)/python benchmarks/bench_judge.py
 	$(BIN)/python benchmarks/bench_selfcheck.py
 	$(BIN)/python benchmarks/bench_hostile.py
+	$(BIN)/python benchmarks/bench_class.py
 
 # Self-check for self-study: grade your copy of an exercise against the hidden tests. Fewer
 # points is an ordinary answer, not a failure of make (python -m course_tools.selfcheck exits 1

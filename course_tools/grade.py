@@ -8,13 +8,8 @@ and the course's ``nbgrader_config.py`` (judge, sandboxed kernel): no nbgrader s
 student. The students are handed out from one queue (a worker gets the next student when it
 reports the last), so a slow notebook does not hold up a shard.
 
-The gradebook (SQLite) is shared. Every ``nbgrader.api.Gradebook`` a worker opens holds a file
-lock (``gradebook.db.lock`` beside the gradebook, fcntl) until it is closed: nbgrader opens one
-for each short step that reads or writes it (``init_assignment``, OverwriteCells,
-OverwriteKernelspec, SaveAutoGrades, AssignLatePenalties, reading the result), never across the
-kernel's or the judge's execution, so those stay parallel while the writes are serialised
-(concurrent SQLite writers otherwise fail with "database is locked" past the busy timeout, and
-nbgrader then drops that student's grading).
+The gradebook (SQLite) is shared: the workers take turns at it (:mod:`.gradebook_lock`) while
+their kernels and judges run in parallel.
 
 A student counts as graded when ``autograded/<student>/<assignment>/<notebook>.ipynb`` exists
 and the gradebook has that student's submission with an automatic score for every grade cell.
@@ -49,6 +44,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .cached_course import load_course_config
+from .gradebook_lock import gradebook_lock, serialise_gradebook
 from .scratch import (
     GradingError,
     explain_log,
@@ -59,7 +55,6 @@ from .scratch import (
 )
 
 KILL_AFTER = "ROBOT_MOTION_GRADE_KILL_AFTER"
-LOCK_NAME = "gradebook.db.lock"
 
 
 # -- what there is to grade -----------------------------------------------------------------------
@@ -114,99 +109,6 @@ def check_assignment(root: Path, assignment: str) -> None:
                 f"the gradebook has no assignment {assignment!r}: run "
                 f"nbgrader generate_assignment {assignment}"
             ) from None
-
-
-# -- the gradebook's lock -----------------------------------------------------------------------
-
-
-class _Lock:
-    """A re-entrant (within the process) exclusive fcntl lock on a file."""
-
-    def __init__(self, path: Path):
-        self.path, self.depth, self.handle = path, 0, None
-        self.waited = self.held = 0.0  # seconds spent waiting for it, and holding it
-        self._since = 0.0
-
-    def acquire(self) -> None:
-        if self.depth == 0:
-            import fcntl
-
-            handle = open(self.path, "a")  # noqa: SIM115 (held until release)
-            start = time.perf_counter()
-            fcntl.flock(handle, fcntl.LOCK_EX)
-            self._since = time.perf_counter()
-            self.waited += self._since - start
-            self.handle = handle
-        self.depth += 1
-
-    def release(self) -> None:
-        if self.depth == 0:
-            return
-        self.depth -= 1
-        if self.depth == 0:
-            import fcntl
-
-            self.held += time.perf_counter() - self._since
-            fcntl.flock(self.handle, fcntl.LOCK_UN)
-            self.handle.close()
-            self.handle = None
-
-    def reset(self) -> None:
-        while self.depth:
-            self.release()
-
-
-_LOCKS: dict[Path, _Lock] = {}
-
-
-def _lock_for(root: Path) -> _Lock:
-    path = Path(root) / LOCK_NAME
-    return _LOCKS.setdefault(path, _Lock(path))
-
-
-@contextlib.contextmanager
-def gradebook_lock(root: Path):
-    lock = _lock_for(root)
-    lock.acquire()
-    try:
-        yield
-    finally:
-        lock.release()
-
-
-def serialise_gradebook(root: Path) -> _Lock:
-    """Make every ``nbgrader.api.Gradebook`` of this process hold the course's gradebook lock
-    from its creation to its ``close`` (nbgrader's modules all use the one class)."""
-    from nbgrader import api
-
-    lock = _lock_for(root)
-    if getattr(api.Gradebook, "_course_tools_locked", False):
-        return lock
-    init, close = api.Gradebook.__init__, api.Gradebook.close
-
-    def locked_init(self, *args, **kwargs):
-        lock.acquire()
-        self._course_tools_lock = lock
-        try:
-            init(self, *args, **kwargs)
-        except BaseException:
-            self._course_tools_lock = None
-            lock.release()
-            raise
-
-    def locked_close(self):
-        try:
-            close(self)
-        finally:
-            held = getattr(self, "_course_tools_lock", None)
-            if held is not None:
-                self._course_tools_lock = None
-                held.release()
-
-    api.Gradebook.__init__ = locked_init
-    api.Gradebook.close = locked_close
-    api.Gradebook._course_tools_locked = True
-    return lock
 
 
 # -- a worker ------------------------------------------------------------------------------------
