@@ -155,12 +155,7 @@ def validate_rows(repeat: int, tmp: Path) -> dict[str, float]:
             print(f"  Validate {label}: {rows[label]:.2f} s", flush=True)
         return rows
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        workspace.stop(proc)
 
 
 # -- import time -------------------------------------------------------------------------------

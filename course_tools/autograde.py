@@ -23,6 +23,7 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
 
 from __future__ import annotations
 
+import functools
 import html
 import json
 import os
@@ -190,8 +191,12 @@ class SanitizeStudentContent(SanitizeHTML):
         """Whether the sanitizer, stripping what it does not allow, would change the text
         beyond the escaping of ``<``, ``>`` and ``&`` (a ``<`` in math or code also counts: such
         a cell is shown as text, which loses nothing)."""
-        stripper = SanitizeHTML(strip=True, strip_comments=self.strip_comments)
-        return html.unescape(stripper.sanitize_html_tags(text)) != html.unescape(text)
+        return html.unescape(self._stripper.sanitize_html_tags(text)) != html.unescape(text)
+
+    @functools.cached_property
+    def _stripper(self) -> SanitizeHTML:
+        """The same sanitizer, removing instead of escaping what it does not allow."""
+        return SanitizeHTML(strip=True, strip_comments=self.strip_comments)
 
 
 def _as_text(source: str) -> str:

@@ -141,7 +141,9 @@ def _converter_run():
                 os.environ[key] = value
 
 
-def _convert(converter, what: str) -> None:
+def run_converter(converter, what: str) -> None:
+    """``converter.start()`` in this process, with what it changes put back; a failure is a
+    GradingError that carries nbgrader's log."""
     with _converter_run() as log:
         try:
             converter.start()
@@ -222,7 +224,7 @@ class CachedCourse:
             app = GenerateAssignment(coursedir=coursedir, config=config)
             app.force = True
             try:
-                _convert(app, f"generating {assignment}")
+                run_converter(app, f"generating {assignment}")
             except GradingError as exc:
                 raise GradingError(
                     f"{exc}\n(the self-check's copy of the course is {self.root}: if this "
@@ -260,5 +262,5 @@ class CachedCourse:
             app = Autograde(coursedir=coursedir, config=config)
             app.force = True
             app.create_student = True
-            _convert(app, f"nbgrader autograde {assignment}")
+            run_converter(app, f"nbgrader autograde {assignment}")
             return read_result(tmp, assignment, nb_name, student)

@@ -30,9 +30,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import io
 import json
-import logging
 import os
 import selectors
 import signal
@@ -43,11 +41,10 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .cached_course import load_course_config
+from .cached_course import load_course_config, run_converter
 from .gradebook_lock import gradebook_lock, serialise_gradebook
 from .scratch import (
     GradingError,
-    explain_log,
     find_course_root,
     notebook_name_of,
     quiet_sqlalchemy,
@@ -136,34 +133,6 @@ def grade_one(root: Path, assignment: str, student: str, kill: bool = False) -> 
     run_converter(app, f"nbgrader autograde {assignment} --student={student}")
     result = read_result(root, assignment, notebook_name_of(root, assignment), student)
     return {"score": result.score, "max_score": result.max_score}
-
-
-def run_converter(app, what: str) -> None:
-    """``app.start()`` with nbgrader's log (traitlets' logger) captured for the error message,
-    and the working directory and ``NBGRADER_EXECUTION`` put back afterwards."""
-    cwd, execution = os.getcwd(), os.environ.get("NBGRADER_EXECUTION")
-    log = io.StringIO()
-    handler = logging.StreamHandler(log)
-    handler.setFormatter(logging.Formatter("[%(levelname)s] %(message)s"))
-    logger = logging.getLogger("traitlets")
-    level, propagate = logger.level, logger.propagate
-    logger.addHandler(handler)
-    logger.setLevel(logging.INFO)
-    logger.propagate = False
-    try:
-        with quiet_sqlalchemy():
-            app.start()
-    except Exception as exc:  # nbgrader's NbGraderException and anything else it lets out
-        raise GradingError(f"{what} failed: {exc}\n{explain_log(log.getvalue())}") from None
-    finally:
-        logger.removeHandler(handler)
-        logger.setLevel(level)
-        logger.propagate = propagate
-        os.chdir(cwd)
-        if execution is None:
-            os.environ.pop("NBGRADER_EXECUTION", None)
-        else:
-            os.environ["NBGRADER_EXECUTION"] = execution
 
 
 def worker(root: Path, assignment: str) -> int:

@@ -28,6 +28,7 @@ import json
 import os
 import shutil
 import sqlite3
+import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -158,6 +159,17 @@ class Server:
     argv: list[str]
     env: dict[str, str]
     cwd: Path
+
+
+def stop(proc: subprocess.Popen, timeout: float = 20) -> None:
+    """End a server started from :func:`server` (the tests and benchmarks start them):
+    terminate it, and kill it if it is still there after ``timeout`` seconds."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def server(

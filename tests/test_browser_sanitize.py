@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import contextlib
 import json
-import os
 import re
 import secrets
 import shutil
@@ -42,8 +41,6 @@ from course_tools.scratch import ScratchCourse
 pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-LAUNCH_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"]
 ASSIGNMENT = "1.7-exponential-coordinates"
 STUDENT = "mallory"
 TITLE = "1.7 Exponential coordinates of rotation"  # the notebook's first heading
@@ -145,23 +142,6 @@ def courses(tmp_path_factory):
     with ThreadPoolExecutor(2) as pool:
         jobs = [pool.submit(grade, c, c.root.parent) for c in (course, control)]
         return tuple(job.result() for job in jobs)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    if not Path(CHROMIUM).exists():
-        pytest.fail(
-            f"no Chromium at {CHROMIUM}: install Debian's package with "
-            "`apt-get install -y chromium` (.ci/run does), or set CHROMIUM to its path"
-        )
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        pytest.fail('playwright is missing: pip install -e ".[dev]"')
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=LAUNCH_ARGS)
-        yield b
-        b.close()
 
 
 def feedback_page(course: ScratchCourse) -> Path:
@@ -281,12 +261,7 @@ def instructor_lab(course: ScratchCourse, tmp: Path):
                 time.sleep(0.5)
         yield base, token, log_path
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        workspace.stop(proc)
 
 
 @contextlib.contextmanager
