@@ -33,7 +33,6 @@ c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedE
 from nbconvert.preprocessors import ClearMetadataPreprocessor  # noqa: E402
 from nbgrader.preprocessors import (  # noqa: E402
     AssignLatePenalties,
-    CheckCellMetadata,
     ClearOutput,
     DeduplicateIds,
     IgnorePattern,
@@ -50,6 +49,7 @@ from course_tools.autograde import (  # noqa: E402
     SanitizeStudentContent,
 )
 from course_tools.kernel import SandboxedExecute  # noqa: E402
+from course_tools.metadata_check import CheckCellMetadata  # noqa: E402  (nbgrader's, faster)
 
 c.Autograde.sanitize_preprocessors = [
     RepairCells,
