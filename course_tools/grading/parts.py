@@ -161,17 +161,22 @@ def _failure(
 ) -> tuple[Failing, str, str | None] | None:
     """None if the student's result on ``case`` is right, else the failing case, the noise of
     the call (warnings, stderr) and what was wrong with the result itself."""
-    inputs = inputs_text(exercise, case)
     run = call_quietly(student, case.args, exercise.params)
+
+    def with_inputs(detail: str) -> str:
+        # Only for a failure: formatting the arrays costs more than most calls (case.args are
+        # as drawn: call_quietly works on copies).
+        return f"{inputs_text(exercise, case)}\n{detail}"
+
     if run.error is not None:
         described = describe_error(run.error)
-        return Failing(index, case, expected, None, f"{inputs}\n{described}"), run.noise, described
+        return Failing(index, case, expected, None, with_inputs(described)), run.noise, described
     if run.modified:
         modified = (
             f"Your function modified its input {', '.join(run.modified)} in place; work on "
             "a copy (e.g. np.array(x, dtype=float)) instead."
         )
-        return Failing(index, case, expected, None, f"{inputs}\n{modified}"), run.noise, modified
+        return Failing(index, case, expected, None, with_inputs(modified)), run.noise, modified
     try:
         value, trouble = convert(exercise.output, run.result)
         if trouble is None:
@@ -179,9 +184,9 @@ def _failure(
             if trouble is None and is_right(exercise, case, expected, value):
                 return None
         received = run.result if value is None else value
-        text = wrong_value_text(inputs, expected, received, trouble)
+        text = wrong_value_text(inputs_text(exercise, case), expected, received, trouble)
     except Exception as exc:  # a value that breaks conversion or comparison is a wrong value
         value = None
         trouble = f"Your result could not be read as an answer ({type(exc).__name__}: {exc})."
-        text = f"{inputs}\n{trouble}"
+        text = with_inputs(trouble)
     return Failing(index, case, expected, value, text), run.noise, trouble
