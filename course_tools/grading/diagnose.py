@@ -9,6 +9,7 @@ explains the case shown. Values are compared with the exercise's one
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -23,13 +24,18 @@ from .model import Case, Exercise, Mistake
 @dataclass
 class Failing:
     """One failing case of a part: its index, the case, the expected and the received value
-    (None when there was no value to compare: an exception, a wrong type), and its text."""
+    (None when there was no value to compare: an exception, a wrong type), and how to write
+    its text (:attr:`text`, written once, when a message shows this case)."""
 
     index: int
     case: Case
     expected: Any
     value: Any
-    text: str
+    describe: Callable[[], str]
+
+    @functools.cached_property
+    def text(self) -> str:
+        return self.describe()
 
 
 def generic_mistakes(exercise: Exercise) -> list[Mistake]:

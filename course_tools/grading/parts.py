@@ -160,13 +160,14 @@ def _failure(
     exercise: Exercise, student: Callable, index: int, case: Case, expected: Any
 ) -> tuple[Failing, str, str | None] | None:
     """None if the student's result on ``case`` is right, else the failing case, the noise of
-    the call (warnings, stderr) and what was wrong with the result itself."""
-    run = call_quietly(student, case.args, exercise.params)
+    the call (warnings, stderr) and what was wrong with the result itself.
 
-    def with_inputs(detail: str) -> str:
-        # Only for a failure: formatting the arrays costs more than most calls (case.args are
-        # as drawn: call_quietly works on copies).
-        return f"{inputs_text(exercise, case)}\n{detail}"
+    The failing case's text is written only if a message shows it: formatting the inputs and
+    values costs more than most calls, and a blank notebook fails every case."""
+    run = call_quietly(student, case.args, exercise.params)  # on copies: case.args stay as drawn
+
+    def with_inputs(detail: str) -> Callable[[], str]:
+        return lambda: f"{inputs_text(exercise, case)}\n{detail}"
 
     if run.error is not None:
         described = describe_error(run.error)
@@ -183,10 +184,19 @@ def _failure(
             trouble = membership(exercise.output, value)
             if trouble is None and is_right(exercise, case, expected, value):
                 return None
-        received = run.result if value is None else value
-        text = wrong_value_text(inputs_text(exercise, case), expected, received, trouble)
     except Exception as exc:  # a value that breaks conversion or comparison is a wrong value
-        value = None
-        trouble = f"Your result could not be read as an answer ({type(exc).__name__}: {exc})."
-        text = with_inputs(trouble)
-    return Failing(index, case, expected, value, text), run.noise, trouble
+        unreadable = _unreadable(exc)
+        return Failing(index, case, expected, None, with_inputs(unreadable)), run.noise, unreadable
+    received = run.result if value is None else value
+
+    def wrong_value() -> str:
+        try:
+            return wrong_value_text(inputs_text(exercise, case), expected, received, trouble)
+        except Exception as exc:  # a value that cannot even be shown
+            return with_inputs(_unreadable(exc))()
+
+    return Failing(index, case, expected, value, wrong_value), run.noise, trouble
+
+
+def _unreadable(exc: Exception) -> str:
+    return f"Your result could not be read as an answer ({type(exc).__name__}: {exc})."
