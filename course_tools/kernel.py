@@ -82,8 +82,13 @@ class SandboxedKernelManager(AsyncKernelManager):
     def format_kernel_cmd(self, extra_arguments=None):
         # In its own process tree the kernel's parent looks like init (pid 1), which ipykernel
         # takes for "my parent died"; a parent handle of 1 turns that poll off, and bwrap's
-        # --die-with-parent does its job.
-        cmd = [*super().format_kernel_cmd(extra_arguments), "--IPKernelApp.parent_handle=1"]
+        # --die-with-parent does its job. A graded run keeps no input history (IPython writes
+        # it to an SQLite file in a thread, cell by cell).
+        cmd = [
+            *super().format_kernel_cmd(extra_arguments),
+            "--IPKernelApp.parent_handle=1",
+            "--HistoryManager.enabled=False",
+        ]
         workdir = Path(self._launch_args["cwd"]).resolve()
         if self._ids is not None:  # the kernel, as its own user id, reads its connection
             os.chown(self.connection_file, *self._ids)
@@ -128,6 +133,7 @@ class SandboxedExecute(Execute):
         self._started = time.monotonic()
         self._output_bytes: dict[int, int] = {}
         self._skip = self._cells_to_skip(nb, resources or {})
+        self._passed = self._judge_passed(resources or {})
         return super().preprocess(nb, resources, km)
 
     def output(self, outs, msg, display_id, cell_index):
@@ -172,8 +178,22 @@ class SandboxedExecute(Execute):
                 skip[label] = dead[label]
         return skip
 
+    @staticmethod
+    def _judge_passed(resources) -> set[str]:
+        """The test cells the judge passed: not run in the kernel. Their output is the judge's
+        pass (ApplyVerdicts); what the kernel adds is the note where a test the judge failed
+        passes in the student's notebook, so only those are run (a solved notebook's hidden
+        tests were a third of its grading time)."""
+        judgement = resources.get("judge")
+        if judgement is None:
+            return set()
+        return {grade_id for grade_id, verdict in judgement.verdicts.items() if verdict.passed}
+
     def preprocess_cell(self, cell, resources, index):
         label = nbcells.label(cell, index)
+        if cell.cell_type == "code" and nbcells.is_test(cell) and label in self._passed:
+            cell.outputs = []
+            return cell, resources
         if cell.cell_type == "code" and time.monotonic() - self._started > self.notebook_seconds:
             self._dead = f"the notebook used the {self.notebook_seconds:g} s it may take to run"
         if cell.cell_type == "code" and label in self._skip:

@@ -230,7 +230,8 @@ def kernel_command(
     """A Jupyter kernel's command in the sandbox: it writes only in the notebook's folder
     ``workdir`` and its own ``scratch`` (connection file, sockets); it sees the course's
     library and checks (its test cells import them; they decide nothing), not the course
-    directory, the book's library or nbgrader."""
+    directory, the book's library or nbgrader. Nor debugpy: a graded run has no debugger,
+    and ipykernel, which imports it when it is there, starts 0.15 s sooner without it."""
     if not bwrap_works():
         return limited(argv, group=group)
     readable = masked_paths(("course_tools", "modernrobotics_lib"))
@@ -239,7 +240,7 @@ def kernel_command(
             argv,
             writable=[workdir, scratch],
             readable=readable,
-            masked=("modern_robotics", "nbgrader"),
+            masked=("modern_robotics", "nbgrader", "debugpy"),
             ids=ids,
         ),
         with_process_limit(KERNEL_LIMITS, ids),
