@@ -439,6 +439,7 @@ def test_formgrader_lists_the_nine_assignments(browser, instructor):
     # Create Assignment in the right sidebar; the Nbgrader menu without the exchange's views.
     assert pg.locator(".lm-TabBar-tab[title='Nbgrader Create Assignment']").count() == 1
     pg.locator(".lm-MenuBar-itemLabel", has_text="Nbgrader").click()
+    pg.locator(".lm-Menu-itemLabel", has_text="Formgrader").first.wait_for()  # the menu is open
     items = pg.locator(".lm-Menu-item:not(.lm-mod-hidden) .lm-Menu-itemLabel").all_text_contents()
     assert "Formgrader" in items and "Create assignment" in items, items
     assert "Assignment List" not in items and "Course List" not in items, items

@@ -96,6 +96,8 @@ class User:
         self.page.screenshot(path=str(SHOTS / f"hub-{name}.png"))
 
     def menu(self, menu: str, item: str) -> None:
+        # A menu still open (or closing) would take the click on the menu bar for a close.
+        self.page.locator(".lm-Menu").first.wait_for(state="hidden")
         self.page.locator(".lm-MenuBar-itemLabel", has_text=menu).click()
         self.page.locator(".lm-Menu-itemLabel").get_by_text(item, exact=True).click()
 
@@ -260,6 +262,7 @@ def test_a_class_from_release_to_feedback(browser, klass):
         menus = alice.page.locator(".lm-MenuBar-itemLabel").all_inner_texts()
         assert "Nbgrader" in menus
         alice.page.locator(".lm-MenuBar-itemLabel", has_text="Nbgrader").click()
+        alice.page.locator(".lm-Menu-itemLabel").get_by_text("Assignment List").wait_for()
         items = alice.page.locator(".lm-Menu-itemLabel").all_inner_texts()
         assert "Assignment List" in items and "Formgrader" not in items, items
         alice.page.keyboard.press("Escape")
