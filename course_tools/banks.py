@@ -19,6 +19,7 @@ bank is derived from the declarations in :mod:`course_tools.exercises`.
 from __future__ import annotations
 
 import importlib.util
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -104,6 +105,19 @@ def sample(every: list[Entry], also: set[str] = frozenset()) -> list[Entry]:
     return [e for e in every if e.student in picked]
 
 
+def side_by_side(chosen: Sequence[Entry]) -> list[list[Entry]]:
+    """``chosen`` in as few groups as :func:`combined_submission` takes (one assignment, one
+    entry per function): per assignment, the k-th entry of each function in its k-th group."""
+    per_function: dict[tuple[str, str], list[Entry]] = {}
+    for entry in chosen:
+        per_function.setdefault((entry.assignment, entry.function), []).append(entry)
+    groups: dict[tuple[str, int], list[Entry]] = {}
+    for (assignment, _), listed in per_function.items():
+        for k, entry in enumerate(listed):
+            groups.setdefault((assignment, k), []).append(entry)
+    return list(groups.values())
+
+
 def solution_sources(nb) -> dict[str, str]:
     """grade_id -> source of the solution cells of a notebook."""
     return {nbcells.grade_id(c): c.source for c in nb.cells if nbcells.is_solution(c)}
@@ -113,18 +127,28 @@ def submission(course, entry: Entry, dest: Path) -> Path:
     """Write, in the folder ``dest``, the student release of ``entry``'s assignment (taken from
     the ScratchCourse ``course``) with the entry in its function's solution cell and the
     instructor's solution in every other solution cell; return the notebook's path."""
-    name = course.notebook_name(entry.assignment)
-    release = nbformat.read(course.root / "exercises" / entry.assignment / f"{name}.ipynb", 4)
+    return combined_submission(course, [entry], dest, entry.student)
+
+
+def combined_submission(course, chosen: Sequence[Entry], dest: Path, student: str) -> Path:
+    """As :func:`submission`, with several entries of one assignment, each of another function,
+    in their solution cells: ``dest/<student>.ipynb``."""
+    (assignment,) = {e.assignment for e in chosen}
+    by_cell = {f"{e.function}-solution": e.source for e in chosen}
+    if len(by_cell) != len(chosen):
+        raise ValueError(f"two entries for one function in {[e.student for e in chosen]}")
+    name = course.notebook_name(assignment)
+    release = nbformat.read(course.root / "exercises" / assignment / f"{name}.ipynb", 4)
     solved = solution_sources(
-        nbformat.read(course.root / "solutions" / entry.assignment / f"{name}.ipynb", 4)
+        nbformat.read(course.root / "solutions" / assignment / f"{name}.ipynb", 4)
     )
-    target = f"{entry.function}-solution"
-    if target not in solved:
-        raise KeyError(f"no solution cell {target} in {entry.assignment}")
+    missing = sorted(set(by_cell) - set(solved))
+    if missing:
+        raise KeyError(f"no solution cell {', '.join(missing)} in {assignment}")
     for cell in release.cells:
         if nbcells.is_solution(cell):
             grade_id = nbcells.grade_id(cell)
-            cell.source = entry.source if grade_id == target else solved[grade_id]
-    path = Path(dest) / f"{entry.student}.ipynb"
+            cell.source = by_cell.get(grade_id, solved[grade_id])
+    path = Path(dest) / f"{student}.ipynb"
     nbformat.write(release, path)
     return path

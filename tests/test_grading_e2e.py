@@ -6,13 +6,17 @@ split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
-- one student per sampled bank entry (tests/banks, course_tools.banks.sample): the release with
-  that function's solution cell replaced by the entry (the other functions of the notebook solved)
-  -> less than full on the function's cells with the named mistake in a failure message (wrong
-  entries), full marks (correct alternatives), and per part the points the checks give when
-  run in place (test_grading_banks.py runs every entry that way).
+- one student per sampled wrong bank entry (tests/banks, course_tools.banks.sample): the
+  release with that function's solution cell replaced by the entry (the other functions of the
+  notebook solved) -> less than full on the function's cells, with the named mistake in a
+  failure message;
+- student `right-alternatives`: the release with the sampled correct entry of every function
+  side by side -> full marks;
+- and for each, per part, the points the checks give when run in place (test_grading_banks.py
+  runs every entry that way).
 
-Every correct entry also goes through the judge alone (no nbgrader, no kernel).
+Every correct entry also goes through the judge alone (no nbgrader, no kernel), side by side
+with correct entries of the notebook's other functions.
 
 `nbgrader export` must then write a grades.csv with the expected totals. Scores are read from the
 gradebook, never from an exit code (`nbgrader validate` exits 0 even when tests fail).
@@ -31,7 +35,7 @@ import pytest
 
 from course_tools import cells
 from course_tools.bankcheck import grade
-from course_tools.banks import entries, sample, submission
+from course_tools.banks import combined_submission, entries, sample, side_by_side, submission
 from course_tools.exercises import ASSIGNMENT_OF, EXERCISES
 from course_tools.grading import judge
 from course_tools.scratch import ScratchCourse
@@ -48,6 +52,14 @@ NAMED = {"wrong-grubler-clipped-at-zero", "wrong-rodrigues-small-angle-shortcut"
 # The banks are too big to autograde whole here: every entry goes straight through the checks
 # (test_grading_banks.py) and every correct one through the judge (below).
 ENTRIES = sample(ALL_ENTRIES, NAMED)
+#: The sample's correct entries (one per function) are graded side by side, one notebook per
+#: assignment, as this student; each wrong entry as its own student (it may break the functions
+#: that reuse it).
+ALTERNATIVES = "right-alternatives"
+
+
+def student_of(entry) -> str:
+    return ALTERNATIVES if entry.correct else entry.student
 
 
 class Graded:
@@ -63,7 +75,7 @@ class Graded:
 
 def _split(assignments: list[str]) -> list[list[str]]:
     """Two groups of assignments with about as many notebooks to grade each."""
-    load = {a: 2 + sum(e.assignment == a for e in ENTRIES) for a in assignments}
+    load = {a: 3 + sum(e.assignment == a and not e.correct for e in ENTRIES) for a in assignments}
     groups: list[list[str]] = [[], []]
     for a in sorted(assignments, key=lambda a: -load[a]):
         min(groups, key=lambda g: sum(load[x] for x in g)).append(a)
@@ -85,12 +97,17 @@ def graded(tmp_path_factory):
             course.submit("solution", a, course.root / "solutions" / a / f"{name}.ipynb")
             course.submit("release", a, course.root / "exercises" / a / f"{name}.ipynb")
         for entry in ENTRIES:
-            if entry.assignment in group:
+            if entry.assignment in group and not entry.correct:
                 course.submit(entry.student, entry.assignment, submission(course, entry, work))
+        for a in group:
+            right = [e for e in ENTRIES if e.assignment == a and e.correct]
+            (work / a).mkdir()
+            notebook = combined_submission(course, right, work / a, ALTERNATIVES)
+            course.submit(ALTERNATIVES, a, notebook)
     with ThreadPoolExecutor(max_workers=len(courses)) as pool:
         list(pool.map(lambda c: (c.autograde("*", "*"), c.nbgrader("export")), courses))
     print(
-        f"\ngraded {2 * len(ASSIGNMENTS) + len(ENTRIES)} notebooks in "
+        f"\ngraded {3 * len(ASSIGNMENTS) + sum(not e.correct for e in ENTRIES)} notebooks in "
         f"{time.perf_counter() - started:.1f} s"
     )
     return Graded(courses, owner)
@@ -124,33 +141,43 @@ def test_wrong_implementation_scores_less_than_full(graded, entry):
 
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if e.correct], ids=lambda e: e.student)
 def test_correct_alternative_scores_full_marks(graded, entry):
-    r = graded.result(entry.assignment, entry.student)
+    r = graded.result(entry.assignment, ALTERNATIVES)
+    mine = [c for c in r.cells if c.grade_id.startswith(f"{entry.function}-")]
+    assert mine and all(c.score == c.max_score for c in mine), r.report()
     assert r.score == r.max_score, r.report()
 
 
 @pytest.mark.parametrize("entry", ENTRIES, ids=lambda e: e.student)
 def test_nbgrader_scores_each_part_as_the_checks_do(graded, entry):
     # The judge (another process, JSON values) and the checks run in place agree, part by part.
-    cells = {c.grade_id: c.score for c in graded.result(entry.assignment, entry.student).cells}
+    cells = {c.grade_id: c.score for c in graded.result(entry.assignment, student_of(entry)).cells}
     direct = grade(entry).points
     assert {p: cells[f"{entry.function}-{p}"] for p in direct} == direct
 
 
+@pytest.fixture(scope="module")
+def judged_alternatives():
+    """Every correct entry's verdicts from the judge alone (no nbgrader, no kernel): the
+    entries side by side, one per function, in as few solution notebooks as hold them."""
+    verdicts = {}
+    for group in side_by_side([e for e in ALL_ENTRIES if e.correct]):
+        assignment = ASSIGNMENT_OF[group[0].function]
+        source = ROOT / "solutions" / assignment.name / f"{assignment.notebook}.ipynb"
+        nb = nbformat.read(source, 4)
+        for entry in group:
+            cells.find(nb, f"{entry.function}-solution").source = entry.source
+        judgement = judge.judge(nb, "alternatives", assignment.name, exercises=EXERCISES)
+        for entry in group:
+            verdicts[entry.student] = [
+                v for v in judgement.verdicts.values() if v.name == entry.function
+            ]
+    return verdicts
+
+
 @pytest.mark.parametrize("entry", [e for e in ALL_ENTRIES if e.correct], ids=lambda e: e.student)
-def test_judge_banks_every_correct_entry_scores_full(entry):
-    # Every correct alternative, through the judge alone (no nbgrader, no kernel: fast).
-    assignment = ASSIGNMENT_OF[entry.function]
-    source = ROOT / "solutions" / assignment.name / f"{assignment.notebook}.ipynb"
-    nb = nbformat.read(source, 4)
-    cells.find(nb, f"{entry.function}-solution").source = entry.source
-    mine = {
-        g: v
-        for g, v in judge.judge(
-            nb, entry.student, assignment.name, exercises=EXERCISES
-        ).verdicts.items()
-        if v.name == entry.function
-    }
-    assert mine and all(v.passed for v in mine.values()), [v.message for v in mine.values()]
+def test_judge_banks_every_correct_entry_scores_full(judged_alternatives, entry):
+    mine = judged_alternatives[entry.student]
+    assert mine and all(v.passed for v in mine), [v.message for v in mine]
 
 
 def test_partial_credit_between_zero_and_full(graded):
@@ -175,8 +202,8 @@ def test_export_writes_the_expected_totals(graded):
         assert float(by_key[(a, "solution")]["max_score"]) == full
         assert float(by_key[(a, "release")]["score"]) == 0
     for entry in ENTRIES:
-        row = by_key[(entry.assignment, entry.student)]
-        assert float(row["score"]) == graded.result(entry.assignment, entry.student).score
+        row = by_key[(entry.assignment, student_of(entry))]
+        assert float(row["score"]) == graded.result(entry.assignment, student_of(entry)).score
 
 
 def test_feedback_shows_the_points_and_the_named_mistake(graded):
