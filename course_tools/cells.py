@@ -15,6 +15,12 @@ def nbgrader_meta(cell: NotebookNode) -> dict:
     return cell.metadata.get("nbgrader") or {}
 
 
+def written_nbgrader_meta(cell: NotebookNode) -> dict | None:
+    """The cell's nbgrader metadata as written, even empty; None for a cell without any (what
+    nbgrader's own validator tells apart)."""
+    return cell.metadata.get("nbgrader")
+
+
 def grade_id(cell: NotebookNode) -> str:
     """The cell's grade id, or "" for a cell without one."""
     return nbgrader_meta(cell).get("grade_id") or ""

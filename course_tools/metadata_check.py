@@ -21,6 +21,8 @@ from nbgrader.nbgraderformat.common import (
 )
 from nbgrader.nbgraderformat.v3 import MetadataValidatorV3
 
+from . import cells as nbcells
+
 
 class _SchemaCompiledOnce(BaseMetadataValidator):
     """``BaseMetadataValidator.validate_cell``, with the schema's validator reused."""
@@ -28,9 +30,9 @@ class _SchemaCompiledOnce(BaseMetadataValidator):
     _validators: dict[int, jsonschema.protocols.Validator] = {}  # per schema version
 
     def validate_cell(self, cell) -> None:
-        if "nbgrader" not in cell.metadata:
+        meta = nbcells.written_nbgrader_meta(cell)
+        if meta is None:
             return
-        meta = cell.metadata["nbgrader"]
         version = meta.get("schema_version", 0)
         if version < self.schema_version:
             raise SchemaTooOldError(

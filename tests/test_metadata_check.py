@@ -71,7 +71,12 @@ def _markdown_grade_without_solution(nb):
     }  # fmt: skip
 
 
+def _empty(nb):
+    _first(nb, nbcells.is_test).metadata["nbgrader"] = {}
+
+
 BROKEN = {
+    "empty nbgrader metadata": _empty,
     "points as text": _set("points", "two"),
     "no points": _drop("points"),
     "empty grade id": _set("grade_id", ""),
