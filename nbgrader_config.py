@@ -22,6 +22,9 @@ c.CourseDirectory.feedback_directory = "feedback"
 c.ExecutePreprocessor.kernel_name = "python3"
 # Per-cell execution timeout in seconds: an endless loop costs a few times this, not forever.
 c.ExecutePreprocessor.timeout = 30
+# nbconvert checks the notebook against its schema once, after the last preprocessor, not after
+# each of them (16 in an autograde; 0.03 s of a 1.7 notebook's 2.9 s here).
+c.Exporter.optimistic_validation = True
 
 # What a student sees in place of the solution.
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}

@@ -37,7 +37,9 @@ def _stream(text: str) -> NotebookNode:
 
 
 #: The variables of the grader's environment a sandboxed kernel gets (not the secret).
+#: NBGRADER_EXECUTION is how nbgrader tells a notebook that it is being graded.
 KERNEL_ENV = (
+    "NBGRADER_EXECUTION",
     "PATH",
     "LANG",
     "LC_ALL",

@@ -468,3 +468,13 @@ def test_values_that_print_alike_show_the_digits_that_differ():
     assert "received 1.0000003" in text
     plain = wrong_value_text("input: ...", expected, 2 * expected, None)
     assert "differ beyond the digits" not in plain
+
+
+def test_in_an_autograde_a_failed_check_shows_only_its_message(monkeypatch):
+    # There the judge's verdict replaces the test cell's output: no IPython traceback is made.
+    from course_tools.grading.parts import CheckFailed
+
+    monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
+    assert CheckFailed("rodrigues: 2 of 5 cases fail")._render_traceback_() == [
+        "CheckFailed: rodrigues: 2 of 5 cases fail"
+    ]

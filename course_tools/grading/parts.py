@@ -19,6 +19,7 @@ failing case: its input, the expected and the received value, and names a likely
 from __future__ import annotations
 
 import copy
+import os
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -78,6 +79,10 @@ class CheckFailed(AssertionError):
         the grader's, then the message. IPython's ``__tracebackhide__`` alone would still show
         the frame that raised."""
         __tracebackhide__ = True
+        if os.environ.get("NBGRADER_EXECUTION") == "autograde":
+            # The judge's verdict replaces this output (course_tools.autograde.ApplyVerdicts),
+            # and IPython's traceback of it costs more than the check: 0.6 s a blank 1.7.
+            return [f"{type(self).__name__}: {self}"]
         try:
             from IPython import get_ipython  # only where IPython runs the notebook
 
