@@ -184,8 +184,8 @@ class SandboxedExecute(Execute):
     def _judge_passed(resources) -> set[str]:
         """The test cells the judge passed: not run in the kernel. Their output is the judge's
         pass (ApplyVerdicts); what the kernel adds is the note where a test the judge failed
-        passes in the student's notebook, so only those are run (a solved notebook's hidden
-        tests were a third of its grading time)."""
+        passes in the student's notebook, so only those are run (the others took 0.2-0.4 s of
+        a solved 1.7 notebook's grading)."""
         judgement = resources.get("judge")
         if judgement is None:
             return set()
