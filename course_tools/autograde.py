@@ -17,7 +17,7 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
   student could edit whose text holds such HTML is shown as text.
 - :class:`ApplyVerdicts` (autograding, just before ``SaveAutoGrades``): writes the judge's
   verdict into each graded cell, so that nbgrader scores it (an error output scores 0), says so
-  where the kernel's test disagreed, and writes the integrity report
+  where a test the judge failed passed in the kernel, and writes the integrity report
   ``integrity/<assignment>/<student>.json`` (see :mod:`course_tools.integrity`).
 """
 
@@ -229,8 +229,8 @@ class ApplyVerdicts(NbGraderPreprocessor):
                     "(judged outside your notebook)."
                 ]
             )
-            if kernel_failed == verdict.passed:
-                lines.append(self._disagreement(verdict, kernel_failed))
+            if not verdict.passed and not kernel_failed:  # passed cells do not run there
+                lines.append(self._PASSED_IN_THE_NOTEBOOK)
             cell.outputs = (
                 [_stream("\n".join(lines) + "\n")]
                 if verdict.passed
@@ -265,18 +265,11 @@ class ApplyVerdicts(NbGraderPreprocessor):
                 refused.append(f"{relative} was not a regular file of the submission: refused")
         return refused
 
-    @staticmethod
-    def _disagreement(verdict, kernel_failed: bool) -> str:
-        if kernel_failed:
-            return (
-                "(In your notebook this test failed; the judge, which runs your functions in "
-                "a fresh process on the graded cases, passed them: its verdict counts.)"
-            )
-        return (
-            "(In your notebook this test passed; the judge, which runs your functions in a "
-            "fresh process, without the course's libraries, on the graded cases, did not: "
-            "its verdict counts.)"
-        )
+    _PASSED_IN_THE_NOTEBOOK = (
+        "(In your notebook this test passed; the judge, which runs your functions in a fresh "
+        "process, without the course's libraries, on the graded cases, did not: its verdict "
+        "counts.)"
+    )
 
     def _write_report(self, judgement, resources, repairs: list[str]) -> None:
         info = resources.get("nbgrader", {})

@@ -9,6 +9,7 @@ exceptions) with a validator of nbgrader's schema built once per process instead
 
 from __future__ import annotations
 
+import functools
 import traceback
 
 import jsonschema
@@ -27,8 +28,6 @@ from . import cells as nbcells
 class _SchemaCompiledOnce(BaseMetadataValidator):
     """``BaseMetadataValidator.validate_cell``, with the schema's validator reused."""
 
-    _validators: dict[int, jsonschema.protocols.Validator] = {}  # per schema version
-
     def validate_cell(self, cell) -> None:
         meta = nbcells.written_nbgrader_meta(cell)
         if meta is None:
@@ -46,17 +45,15 @@ class _SchemaCompiledOnce(BaseMetadataValidator):
                 version,
                 self.schema_version,
             )
-        error = jsonschema.exceptions.best_match(self._validator().iter_errors(meta))
+        error = jsonschema.exceptions.best_match(self._schema_validator.iter_errors(meta))
         if error is not None:
             raise error
 
-    def _validator(self) -> jsonschema.protocols.Validator:
-        validator = self._validators.get(self.schema_version)
-        if validator is None:
-            cls = jsonschema.validators.validator_for(self.schema)
-            cls.check_schema(self.schema)  # once, where jsonschema.validate does it per cell
-            validator = self._validators[self.schema_version] = cls(self.schema)
-        return validator
+    @functools.cached_property
+    def _schema_validator(self) -> jsonschema.protocols.Validator:
+        cls = jsonschema.validators.validator_for(self.schema)
+        cls.check_schema(self.schema)  # once, where jsonschema.validate does it per cell
+        return cls(self.schema)
 
 
 class MetadataValidator(MetadataValidatorV3, _SchemaCompiledOnce):
@@ -64,12 +61,18 @@ class MetadataValidator(MetadataValidatorV3, _SchemaCompiledOnce):
     class's ``validate_cell`` reaches :class:`_SchemaCompiledOnce` (the method order)."""
 
 
+@functools.cache
+def shared_validator() -> MetadataValidator:
+    """One validator per process (nbgrader makes one per check, reading its three schema files)."""
+    return MetadataValidator()
+
+
 class CheckCellMetadata(preprocessors.CheckCellMetadata):
     """nbgrader's preprocessor, with :class:`MetadataValidator`."""
 
     def preprocess(self, nb, resources):
         try:
-            MetadataValidator().validate_nb(nb)
+            shared_validator().validate_nb(nb)
         except ValidationError:  # as nbgrader reports it
             self.log.error(traceback.format_exc())
             msg = "Notebook failed to validate; the nbgrader metadata may be corrupted."
