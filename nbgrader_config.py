@@ -42,7 +42,6 @@ from nbgrader.preprocessors import (  # noqa: E402
     LimitOutput,
     OverwriteCells,
     OverwriteKernelspec,
-    SaveAutoGrades,
 )
 
 from course_tools.autograde import (  # noqa: E402
@@ -53,6 +52,7 @@ from course_tools.autograde import (  # noqa: E402
 )
 from course_tools.kernel import SandboxedExecute  # noqa: E402
 from course_tools.metadata_check import CheckCellMetadata  # noqa: E402  (nbgrader's, faster)
+from course_tools.save_grades import SaveAutoGradesAtOnce  # noqa: E402  (nbgrader's, one commit)
 
 c.Autograde.sanitize_preprocessors = [
     RepairCells,
@@ -70,7 +70,7 @@ c.Autograde.autograde_preprocessors = [
     ClearMetadataPreprocessor,
     LimitOutput,
     ApplyVerdicts,
-    SaveAutoGrades,
+    SaveAutoGradesAtOnce,
     AssignLatePenalties,
     CheckCellMetadata,
 ]
