@@ -110,7 +110,7 @@ class SandboxedExecute(Execute):
     """nbgrader's Execute with the kernel in the sandbox; test cells of functions the judge
     found hanging or ending the process are not run; a dead kernel ends execution, not the
     grading of the notebook; the notebook has a wall-time budget and its outputs a size
-    budget (past it, a cell's outputs end with a note)."""
+    budget (past it, a cell's outputs end with a note); the kernel is killed once done."""
 
     notebook_seconds = Float(
         120.0, help="Seconds the kernel may take for the whole notebook; the rest is not run."
@@ -124,6 +124,9 @@ class SandboxedExecute(Execute):
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("kernel_manager_class", SandboxedKernelManager)
+        # Nothing the kernel does at exit is kept (its folder is a scratch copy): killed, not
+        # asked to shut down and waited for (0.1-0.2 s of every notebook).
+        kwargs.setdefault("shutdown_kernel", "immediate")
         super().__init__(*args, **kwargs)
         self.timeout_func = self._timeout
 
