@@ -350,6 +350,48 @@ def test_restarts_are_counted_and_the_notebook_stops():
     assert "ended the Python process 2 times" in message, message
 
 
+COUNTER = "calls = []\ndef f(x):\n    calls.append(x)\n    return [x, len(calls)]\n"
+
+
+def test_calls_sent_ahead_are_answered_in_order_and_a_call_out_of_order_waits_for_them():
+    from course_tools.grading.session import Session
+
+    session = Session([("counter", COUNTER)])
+    try:
+        session.send_ahead("f", [(1,), (2,), (3,)])
+        assert session.call("f", (1,))["result"] == [1, 1]
+        assert session.call("f", (2,))["result"] == [2, 2]
+        # not the next one sent ahead: its reply is taken first, then this call is made
+        assert session.call("f", (9,))["result"] == [9, 4]
+        session.send_ahead("f", [(4,), (5,)])
+        assert session.call("f", (4,))["result"] == [4, 5]
+    finally:
+        session.close()
+    assert not session.dead
+
+
+def test_a_process_that_stops_reading_its_requests_cannot_hold_the_judge():
+    # The student's code shrinks the request pipe to a page and never returns: the calls
+    # sent ahead no longer fit, and the judge gives up on the function instead of waiting.
+    stuck = (
+        "import fcntl, sys, time\n"
+        "fcntl.fcntl(int(sys.argv[1]), fcntl.F_SETPIPE_SZ, 4096)\n"
+        "def f(x):\n    time.sleep(60)\n"
+    )
+    from course_tools.grading.session import RunnerDied, Session
+
+    session = Session([("stuck", stuck)], budget=Budget(call_seconds=1))
+    started = time.monotonic()
+    try:
+        session.send_ahead("f", [("x" * 10_000,)] * 3)
+        with pytest.raises(RunnerDied, match="stopped reading the judge's requests"):
+            session.call("f", ("x" * 10_000,))
+    finally:
+        session.close()
+    assert time.monotonic() - started < 10
+    assert "f" in session.dead
+
+
 def test_findings_are_kept_once_and_at_most_their_budget():
     flood = (
         "def rodrigues(omega_hat, theta):\n"

@@ -135,6 +135,8 @@ def check_part(
 
 def _run_cases(exercise: Exercise, student: Callable, part: str, cases: list[Case]) -> PartResult:
     failures, passed = [], []
+    if hasattr(type(student), "send_ahead"):  # a function in the student's process (remote.py)
+        student.send_ahead([case.args for case in cases])
     for index, case in enumerate(cases):
         expected = exercise.reference(*copy.deepcopy(case.args))
         failure = _failure(exercise, student, index, case, expected)

@@ -70,6 +70,10 @@ class RemoteFunction:
     def __init__(self, session: Session, name: str):
         self.session, self.name = session, name
 
+    def send_ahead(self, calls: list[tuple]) -> None:
+        """The calls about to be made, in order (:meth:`.Session.send_ahead`)."""
+        self.session.send_ahead(self.name, calls)
+
     def __call__(self, *args):
         try:
             reply = self.session.call(self.name, args)

@@ -34,6 +34,9 @@ CALL_TIMEOUT = 3.0
 #: Wall-clock seconds the student's cells may take to run (imports, definitions).
 CELL_TIMEOUT = 10.0
 RUNNER = Path(__file__).with_name("runner.py")
+#: Bytes of calls sent ahead of their results (:meth:`Session.send_ahead`): well within the
+#: 64 KiB a Linux pipe holds, so that sending them never waits.
+AHEAD_BYTES = 32 * 1024
 
 
 @dataclass(frozen=True)
@@ -92,14 +95,15 @@ class Runner:
         )
         os.close(to_child)
         os.close(from_child)
+        os.set_blocking(self._to_child, False)
         self._buffer = b""
 
-    def request(self, message: dict, timeout: float, limit: int = 1 << 20) -> dict:
-        try:
-            os.write(self._to_child, (json.dumps(message) + "\n").encode())
-        except OSError:
-            raise RunnerDied(self._how_it_ended()) from None
+    def request(self, message: bytes | None, timeout: float, limit: int = 1 << 20) -> dict:
+        """Send ``message`` (a JSON line; None: it was sent ahead) and return the reply, both
+        within ``timeout`` seconds."""
         deadline = time.monotonic() + timeout
+        if message is not None:
+            self.send(message, deadline)
         while b"\n" not in self._buffer:
             left = deadline - time.monotonic()
             ready, _, _ = select.select([self._from_child], [], [], max(left, 0))
@@ -126,6 +130,24 @@ class Runner:
         if not isinstance(reply, dict):
             raise RunnerDied("wrote something that is not a reply")
         return reply
+
+    def send(self, message: bytes, deadline: float) -> None:
+        """Write ``message`` to the process by ``deadline`` (the pipe is non-blocking: a process
+        that stops reading its requests cannot hold the judge up)."""
+        data = memoryview(message)
+        while data:
+            _, ready, _ = select.select(
+                [], [self._to_child], [], max(deadline - time.monotonic(), 0)
+            )
+            if not ready:
+                self.close()
+                raise RunnerDied("stopped reading the judge's requests")
+            try:
+                data = data[os.write(self._to_child, data) :]
+            except BlockingIOError:
+                continue
+            except OSError:
+                raise RunnerDied(self._how_it_ended()) from None
 
     def _how_it_ended(self) -> str:
         try:
@@ -173,6 +195,7 @@ class Session:
     _spent: dict[str, float] = field(default_factory=dict)  # function -> seconds of calls
     _seen: set = field(default_factory=set)
     _dropped: int = 0
+    _ahead: list[tuple[str, bytes]] = field(default_factory=list)  # calls sent ahead, in order
 
     def runner(self) -> Runner:
         if self._deadline is None:
@@ -206,9 +229,9 @@ class Session:
                 raise
         return self._runner
 
-    def _request(self, runner: Runner, message: dict, name: str | None) -> dict:
-        """One request, within the call's or the cell's limit and what is left of the
-        notebook's and (for a call) the function's budget."""
+    def _request(self, runner: Runner, message: dict | bytes | None, name: str | None) -> dict:
+        """One request (None: a call sent ahead), within the call's or the cell's limit and
+        what is left of the notebook's and (for a call) the function's budget."""
         budget = self.budget
         left = self._deadline - time.monotonic()
         if left <= 0:
@@ -216,6 +239,8 @@ class Session:
         limit = budget.cell_seconds
         if name is not None:
             limit = min(budget.call_seconds, budget.function_seconds - self._spent.get(name, 0))
+        if isinstance(message, dict):
+            message = _line(message)
         started = time.monotonic()
         try:
             return runner.request(message, min(limit, left), budget.reply_bytes)
@@ -269,19 +294,77 @@ class Session:
     def call(self, name: str, args: tuple) -> dict:
         if name in self.dead:
             raise RunnerDied(self.dead[name])
+        message = _call_line(name, args)
+        if self._ahead and self._ahead[0] != (name, message):
+            self._drain()
         runner = self.runner()
-        message = {"op": "call", "name": name, "args": [encode(a) for a in args]}
+        sent = bool(self._ahead)
+        if sent:
+            self._ahead.pop(0)
         try:
-            reply = self._request(runner, message, name)
+            reply = self._request(runner, None if sent else message, name)
         except RunnerDied as died:
-            runner.close()
-            self._runner = None
-            self.dead[name] = f"{died}; the remaining cases were not run"
+            self._lose_runner(name, died)
             raise
         self._note(name, reply)
         return reply
 
-    def close(self) -> None:
+    def send_ahead(self, name: str, calls: list[tuple]) -> None:
+        """Send the calls of ``name`` on each of ``calls`` (argument tuples) before they are
+        made: the student's process runs one while the judge checks the result of the last,
+        instead of both waiting for each other (about 200 calls a notebook). They must then be
+        made in this order (:meth:`call` answers them from what comes back; a call out of
+        order first takes the replies of those sent ahead). At most :data:`AHEAD_BYTES`, a part
+        of what a pipe holds, are in flight."""
+        if self._ahead or name in self.dead:
+            return
+        try:
+            runner = self.runner()
+        except RunnerDied:
+            return  # exhausted: the calls say so themselves
+        lines, size = [], 0
+        for args in calls:
+            line = _call_line(name, args)
+            size += len(line)
+            if size > AHEAD_BYTES:
+                break
+            lines.append(line)
+        deadline = time.monotonic() + self.budget.call_seconds
+        try:
+            for line in lines:
+                runner.send(line, deadline)
+                self._ahead.append((name, line))
+        except RunnerDied as died:
+            self._lose_runner(name, died)
+
+    def _drain(self) -> None:
+        """Take the replies of the calls sent ahead, each within its own limits."""
+        while self._ahead and self._runner is not None:
+            name, _ = self._ahead.pop(0)
+            try:
+                self._note(name, self._request(self._runner, None, name))
+            except RunnerDied as died:
+                self._lose_runner(name, died)
+        self._ahead.clear()
+
+    def _lose_runner(self, name: str, died: RunnerDied) -> None:
+        """The process hung or ended in a call of ``name``: that function is dead."""
         if self._runner is not None:
             self._runner.close()
             self._runner = None
+        self._ahead.clear()
+        self.dead[name] = f"{died}; the remaining cases were not run"
+
+    def close(self) -> None:
+        self._ahead.clear()
+        if self._runner is not None:
+            self._runner.close()
+            self._runner = None
+
+
+def _line(message: dict) -> bytes:
+    return (json.dumps(message) + "\n").encode()
+
+
+def _call_line(name: str, args: tuple) -> bytes:
+    return _line({"op": "call", "name": name, "args": [encode(a) for a in args]})
