@@ -8,7 +8,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from nbgrader.api import Gradebook
+from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.preprocessors import SaveAutoGrades, SaveCells
 from sqlalchemy import event
 from sqlalchemy.engine import Engine
@@ -85,19 +85,12 @@ def test_it_saves_what_nbgraders_own_saves_in_one_commit(gradebook):
     assert stock > opening + 30  # nbgrader's: a commit per grade and per comment
 
 
-def test_a_notebook_that_fails_halfway_leaves_no_score(gradebook, monkeypatch):
+def test_a_notebook_that_fails_halfway_leaves_no_score(gradebook):
+    # Its fifth graded cell is not in the gradebook: nbgrader stops there, and what the first
+    # four scored is not saved.
     nb = _graded(nbformat.read(SOURCE, as_version=4))
-    calls = []
-    add_score = SaveAutoGrades._add_score
-
-    def fails_at_the_fifth(self, cell, resources):
-        calls.append(cell)
-        if len(calls) == 5:
-            raise RuntimeError("the grader was stopped")
-        add_score(self, cell, resources)
-
-    monkeypatch.setattr(SaveAutoGrades, "_add_score", fails_at_the_fifth)
-    with pytest.raises(RuntimeError, match="stopped"):
+    fifth = [c for c in nb.cells if nbcells.is_graded(c)][4]
+    fifth.metadata["nbgrader"]["grade_id"] = "not-in-the-gradebook"
+    with pytest.raises(MissingEntry):
         SaveAutoGradesAtOnce().preprocess(nb, _resources(gradebook, "once"))
-    assert len(calls) == 5
     assert set(_scores(gradebook, "once").values()) == {None}
