@@ -11,8 +11,15 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
+# The course's own packages get their bytecode from make (again before the tests: compileall
+# redoes only what changed): an editable install writes none, and where PYTHONDONTWRITEBYTECODE
+# is set (many containers and CI images) Python never writes it, so every kernel, judge and
+# grader process would compile them again (0.15 s for the exercises alone).
+BYTECODE := $(BIN)/python -m compileall -q course_tools modernrobotics_lib
+
 $(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e ".[dev]"
+	$(BYTECODE)
 	touch $@
 
 # Students: copy the course and the exercises into my-work/ (once; later runs add only what is
@@ -64,10 +71,12 @@ system-packages:
 	@scripts/system-packages.sh $(SYSTEM_PACKAGES)
 
 test: system-packages $(STAMP) $(HUB_PROXY)
+	$(BYTECODE)
 	$(BIN)/python -m pytest
 
 # Everything but the slow tests (the browser, end-to-end nbgrader grading, the website build).
 test-fast: system-packages $(STAMP)
+	$(BYTECODE)
 	$(BIN)/python -m pytest -m "not slow"
 
 bench: $(STAMP)

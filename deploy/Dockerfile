@@ -28,7 +28,9 @@ RUN chown -R "${NB_UID}:${NB_GID}" /opt/robot-motion
 USER ${NB_UID}
 # The project's own install (Makefile: pip install -e ".[dev]"), with the course extra only.
 # Editable, as the Makefile's: a plain wheel of this pyproject.toml leaves out the data files of
-# course_tools (templates/offline_feedback, checked in deploy/README.md).
-RUN python -m pip install --no-cache-dir -e ".[course]"
+# course_tools (templates/offline_feedback, checked in deploy/README.md). An editable install
+# writes no bytecode for the course's packages: compiled here, once, as the Makefile does.
+RUN python -m pip install --no-cache-dir -e ".[course]" \
+    && python -m compileall -q course_tools modernrobotics_lib
 
 WORKDIR /home/jovyan
