@@ -107,10 +107,12 @@ class SandboxedKernelManager(AsyncKernelManager):
 
 
 class SandboxedExecute(Execute):
-    """nbgrader's Execute with the kernel in the sandbox; test cells of functions the judge
-    found hanging or ending the process are not run; a dead kernel ends execution, not the
-    grading of the notebook; the notebook has a wall-time budget and its outputs a size
-    budget (past it, a cell's outputs end with a note); the kernel is killed once done."""
+    """nbgrader's Execute with the kernel in the sandbox; test cells the judge passed, or whose
+    function it found hanging, ending the process or still the stub, are not run (its verdicts
+    replace their outputs: :class:`~course_tools.autograde.ApplyVerdicts`); a dead kernel ends
+    execution, not the grading of the notebook; the notebook has a wall-time budget and its
+    outputs a size budget (past it, a cell's outputs end with a note); the kernel is killed
+    once done."""
 
     notebook_seconds = Float(
         120.0, help="Seconds the kernel may take for the whole notebook; the rest is not run."
@@ -168,6 +170,10 @@ class SandboxedExecute(Execute):
 
     @staticmethod
     def _cells_to_skip(nb, resources) -> dict[str, str]:
+        """The cells not run, and why: those of a function the judge found hanging or ending
+        the process, and the test cells of a function still the stub (every case raised
+        NotImplementedError: the kernel can only say the same, at 10-20 ms a cell, all of a
+        blank notebook's tests)."""
         judgement = resources.get("judge")
         if judgement is None:
             return {}
@@ -181,6 +187,8 @@ class SandboxedExecute(Execute):
                 skip[label] = dead[verdict.name]
             elif label in dead:  # a cell that hangs or ends the process
                 skip[label] = dead[label]
+            elif verdict is not None and verdict.unanswered:
+                skip[label] = f"{verdict.name} still raises NotImplementedError"
         return skip
 
     @staticmethod

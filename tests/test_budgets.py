@@ -1,7 +1,8 @@
 """The kernel's side of a notebook's budget, with a real sandboxed kernel: the kernel works in a
 copy of the notebook's folder (nothing it writes reaches the folder nbgrader writes into), its
-outputs keep at most their budget, with a note, and a notebook that runs past its wall-time
-budget stops; and the budgets nbgrader_config.py states are the ones in force."""
+outputs keep at most their budget, with a note, a notebook that runs past its wall-time
+budget stops, and a stub's tests are not run again; and the budgets nbgrader_config.py states
+are the ones in force."""
 
 from __future__ import annotations
 
@@ -59,6 +60,36 @@ def test_a_notebook_past_its_wall_time_stops(tmp_path):
     nb = run(tmp_path, sleep, sleep, sleep, "print('late')", notebook_seconds=3)
     assert "late" not in text_of(nb.cells[-1])
     assert "used the 3 s it may take to run" in text_of(nb.cells[-1])
+
+
+def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
+    # The judge found rodrigues still the stub: the kernel would say the same, so its test cell
+    # is not run; exp_so3 is wrong, and its test runs (a pass there would be worth a note).
+    from course_tools.exercises import EXERCISES
+    from course_tools.grading import judge
+
+    sources = [
+        "import numpy as np",
+        "def rodrigues(omega_hat, theta):\n    raise NotImplementedError()",
+        "def exp_so3(omega_theta):\n    return np.eye(3)",
+    ]
+    cells = [nbformat.v4.new_code_cell(s) for s in sources]
+    for name in ("rodrigues", "exp_so3"):
+        test = nbformat.v4.new_code_cell(
+            f'from course_tools.checks import check\ncheck("{name}", {name}, "basic")'
+        )
+        test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
+        cells.append(test)
+    nb = nbformat.v4.new_notebook(cells=cells)
+    judgement = judge.judge(nb, "s", "1.7-exponential-coordinates", exercises=EXERCISES)
+    assert judgement.verdicts["rodrigues-basic"].unanswered
+    assert not judgement.verdicts["exp_so3-basic"].unanswered
+    executor = SandboxedExecute(kernel_name="python3")
+    nb, _ = executor.preprocess(nb, {"metadata": {"path": str(tmp_path)}, "judge": judgement})
+    stub, wrong = nb.cells[3].outputs, nb.cells[4].outputs
+    assert [o.ename for o in stub] == ["NotRun"]
+    assert "rodrigues still raises NotImplementedError" in stub[0].evalue
+    assert [o.get("ename") for o in wrong if o.output_type == "error"] == ["CheckFailed"]
 
 
 def stated_defaults() -> dict[str, str]:

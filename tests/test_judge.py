@@ -392,6 +392,24 @@ def test_a_process_that_stops_reading_its_requests_cannot_hold_the_judge():
     assert "f" in session.dead
 
 
+def test_a_function_is_unanswered_only_when_every_case_raises_not_implemented():
+    from course_tools.grading.parts import check_part
+
+    def stub(omega_hat, theta):
+        raise NotImplementedError()
+
+    def half_done(omega_hat, theta):
+        if theta > 1:
+            raise NotImplementedError()
+        return np.eye(3)
+
+    rodrigues = EXERCISES["rodrigues"]
+    assert check_part(rodrigues, stub, "basic").unanswered
+    partly = check_part(rodrigues, half_done, "basic")
+    assert not partly.passed and not partly.unanswered
+    assert not check_part(rodrigues, lambda w, t: np.eye(3), "basic").unanswered
+
+
 def test_findings_are_kept_once_and_at_most_their_budget():
     flood = (
         "def rodrigues(omega_hat, theta):\n"

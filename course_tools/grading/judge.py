@@ -110,6 +110,7 @@ class Verdict:
     part: str
     passed: bool
     message: str = ""
+    unanswered: bool = False  # the function is still the stub (PartResult.unanswered)
 
 
 @dataclass
@@ -185,7 +186,9 @@ def _verdict(grade_id: str, exercise: Exercise, student, part: str, seed: int | 
             f"{exercise.name}: the judge could not grade the {part} cases with what your "
             f"function returned ({type(exc).__name__}: {str(exc)[:200]}), so they score 0.",
         )
-    return Verdict(grade_id, exercise.name, part, outcome.passed, outcome.message)
+    return Verdict(
+        grade_id, exercise.name, part, outcome.passed, outcome.message, outcome.unanswered
+    )
 
 
 def _callee(func: ast.expr) -> str | None:

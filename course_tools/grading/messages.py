@@ -20,12 +20,16 @@ MISTAKE = "likely mistake"
 MISTAKES = "likely mistake, one of these (the cases cannot tell)"
 
 
+#: What a case says of a function that is still the exercise's stub.
+NOT_IMPLEMENTED = (
+    "Your function raised NotImplementedError: replace `raise NotImplementedError()` "
+    "with your code."
+)
+
+
 def describe_error(exc: BaseException) -> str:
     if isinstance(exc, NotImplementedError):
-        return (
-            "Your function raised NotImplementedError: replace `raise NotImplementedError()` "
-            "with your code."
-        )
+        return NOT_IMPLEMENTED
     return f"Your function raised {type(exc).__name__}: {exc}"
 
 

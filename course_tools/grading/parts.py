@@ -30,7 +30,14 @@ from typing import Any
 from .calls import call_quietly
 from .compare import convert, is_right, membership
 from .diagnose import Failing, name_mistakes
-from .messages import describe_error, inputs_text, part_message, short, wrong_value_text
+from .messages import (
+    NOT_IMPLEMENTED,
+    describe_error,
+    inputs_text,
+    part_message,
+    short,
+    wrong_value_text,
+)
 from .model import Case, Exercise
 
 
@@ -48,6 +55,8 @@ class PartResult:
     message: str = ""
     mistake: str | None = None
     diagnosis: str | None = None
+    #: Every case raised NotImplementedError: the function is still the stub.
+    unanswered: bool = False
 
     @property
     def passed(self) -> bool:
@@ -158,8 +167,16 @@ def _run_cases(exercise: Exercise, student: Callable, part: str, cases: list[Cas
         mistakes,
         len(explained),
     )
+    unanswered = len(failures) == len(cases) and all(d == NOT_IMPLEMENTED for *_, d in failures)
     return PartResult(
-        exercise.name, part, len(cases), len(failures), message + noise, named, diagnosis
+        exercise.name,
+        part,
+        len(cases),
+        len(failures),
+        message + noise,
+        named,
+        diagnosis,
+        unanswered,
     )
 
 
