@@ -50,7 +50,7 @@ from course_tools.autograde import (  # noqa: E402
     RepairCells,
     SanitizeStudentContent,
 )
-from course_tools.kernel import SandboxedExecute  # noqa: E402
+from course_tools.kernel import SandboxedExecute, StartKernel  # noqa: E402
 from course_tools.metadata_check import CheckCellMetadata  # noqa: E402  (nbgrader's, faster)
 from course_tools.save_grades import SaveAutoGradesAtOnce  # noqa: E402  (nbgrader's, one commit)
 
@@ -63,6 +63,7 @@ c.Autograde.sanitize_preprocessors = [
     CheckCellMetadata,
 ]
 c.Autograde.autograde_preprocessors = [
+    StartKernel,  # the kernel boots while the judge works
     JudgeSubmission,
     SandboxedExecute,
     SanitizeStudentContent,

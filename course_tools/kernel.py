@@ -14,9 +14,10 @@ from pathlib import Path
 
 import nbformat
 from jupyter_client.manager import AsyncKernelManager
+from jupyter_core.utils import run_sync
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbformat.notebooknode import NotebookNode
-from nbgrader.preprocessors import Execute
+from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from traitlets import Float, Integer
 
 from . import cells as nbcells
@@ -141,7 +142,27 @@ class SandboxedExecute(Execute):
         self._output_bytes: dict[int, int] = {}
         self._skip = self._cells_to_skip(nb, resources or {})
         self._passed = self._judge_passed(resources or {})
-        return super().preprocess(nb, resources, km)
+        started = _take_started_kernel(resources or {}) if km is None else None
+        if started is None:
+            return super().preprocess(nb, resources, km)
+        try:  # nbclient leaves a kernel it was given running: this one is ours to stop
+            return super().preprocess(nb, resources, started)
+        finally:
+            if self.km is not None:
+                self._cleanup_kernel()
+
+    def start_kernel(self, nb, resources) -> AsyncKernelManager:
+        """Start the kernel that :meth:`preprocess` would start for ``nb``, as nbclient does
+        (the kernel name, the notebook's folder, the session name, the extra arguments),
+        without waiting for it to be ready."""
+        name = self.kernel_name or nb.metadata.get("kernelspec", {}).get("name", "")
+        km = self.kernel_manager_class(kernel_name=name, config=self.config)
+        metadata = (resources or {}).get("metadata", {})
+        kwargs = {"cwd": metadata.get("path") or None}
+        if metadata.get("filename"):
+            kwargs["env"] = {**os.environ, "JPY_SESSION_NAME": metadata["filename"]}
+        run_sync(km.start_kernel)(extra_arguments=list(self.extra_arguments), **kwargs)
+        return km
 
     def output(self, outs, msg, display_id, cell_index):
         """Keep an output while the cell's and the notebook's output budgets last; an error
@@ -225,6 +246,52 @@ class SandboxedExecute(Execute):
             self._dead = "an earlier cell did not finish in time"
             cell.outputs = [_error("CellTimeoutError", "This cell did not finish in time.")]
             return cell, resources
+
+
+#: Where :class:`StartKernel` leaves the started kernel for :class:`SandboxedExecute`.
+STARTED_KERNEL = "course_tools_started_kernel"
+#: The kernel started and not yet taken: stopped when the next is started (a notebook whose
+#: pipeline stopped between the two, on a grader's error, leaves no kernel running).
+_waiting: list[AsyncKernelManager] = []
+
+
+class StartKernel(NbGraderPreprocessor):
+    """Start the notebook's sandboxed kernel before the judge runs: it boots (0.5-0.7 s of
+    Python imports, in its own process) while the judge works, and :class:`SandboxedExecute`
+    runs the notebook on it. Listed before ``JudgeSubmission`` in ``nbgrader_config.py``."""
+
+    def preprocess(self, nb, resources):
+        _stop_waiting()
+        executor = SandboxedExecute(config=self.config)
+        km = executor.start_kernel(nb, resources)
+        _waiting.append(km)
+        resources[STARTED_KERNEL] = km
+        return nb, resources
+
+
+def _take_started_kernel(resources) -> AsyncKernelManager | None:
+    """The kernel :class:`StartKernel` started for this notebook, if it is still alive."""
+    km = resources.pop(STARTED_KERNEL, None)
+    if km is None:
+        return None
+    if km in _waiting:
+        _waiting.remove(km)
+    if run_sync(km.is_alive)():
+        return km
+    _stop(km)
+    return None
+
+
+def _stop_waiting() -> None:
+    while _waiting:
+        _stop(_waiting.pop())
+
+
+def _stop(km: AsyncKernelManager) -> None:
+    try:
+        run_sync(km.shutdown_kernel)(now=True)
+    except RuntimeError:  # no kernel running any more
+        run_sync(km.cleanup_resources)()
 
 
 def _size(content: dict) -> int:

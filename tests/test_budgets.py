@@ -1,8 +1,9 @@
 """The kernel's side of a notebook's budget, with a real sandboxed kernel: the kernel works in a
 copy of the notebook's folder (nothing it writes reaches the folder nbgrader writes into), its
 outputs keep at most their budget, with a note, a notebook that runs past its wall-time
-budget stops, and a stub's tests are not run again; and the budgets nbgrader_config.py states
-are the ones in force."""
+budget stops, a stub's tests are not run again, and a kernel started before the judge runs
+the notebook and goes with it; and the budgets nbgrader_config.py states are the ones in
+force."""
 
 from __future__ import annotations
 
@@ -11,23 +12,28 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from jupyter_core.utils import run_sync
 
 from course_tools.autograde import JudgeSubmission
 from course_tools.grading.session import Budget
-from course_tools.kernel import SandboxedExecute
+from course_tools.kernel import STARTED_KERNEL, SandboxedExecute, StartKernel
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def run(folder: Path, *sources: str, **traits) -> nbformat.NotebookNode:
+def _new_notebook(*sources: str):
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in sources])
     nb.metadata["kernelspec"] = {
         "name": "python3",
         "display_name": "Python 3",
         "language": "python",
     }
+    return nb
+
+
+def run(folder: Path, *sources: str, **traits) -> nbformat.NotebookNode:
     executor = SandboxedExecute(kernel_name="python3", **traits)
-    nb, _ = executor.preprocess(nb, {"metadata": {"path": str(folder)}})
+    nb, _ = executor.preprocess(_new_notebook(*sources), {"metadata": {"path": str(folder)}})
     return nb
 
 
@@ -90,6 +96,30 @@ def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
     assert [o.ename for o in stub] == ["NotRun"]
     assert "rodrigues still raises NotImplementedError" in stub[0].evalue
     assert [o.get("ename") for o in wrong if o.output_type == "error"] == ["CheckFailed"]
+
+
+WHICH_KERNEL = "from ipykernel import get_connection_file\nprint(get_connection_file())"
+
+
+def test_a_kernel_started_before_the_judge_runs_the_notebook_and_goes_with_it(tmp_path):
+    nb, resources = _new_notebook(WHICH_KERNEL), {"metadata": {"path": str(tmp_path)}}
+    StartKernel().preprocess(nb, resources)
+    km = resources[STARTED_KERNEL]
+    connection = Path(km.connection_file).name
+    nb, resources = SandboxedExecute(kernel_name="python3").preprocess(nb, resources)
+    assert text_of(nb.cells[0]).strip().endswith(connection)  # that kernel ran the notebook
+    assert STARTED_KERNEL not in resources
+    assert not run_sync(km.is_alive)()
+
+
+def test_a_started_kernel_nobody_took_is_stopped_and_a_dead_one_replaced(tmp_path):
+    first, second = {"metadata": {"path": str(tmp_path)}}, {"metadata": {"path": str(tmp_path)}}
+    StartKernel().preprocess(_new_notebook(), first)
+    StartKernel().preprocess(_new_notebook(), second)  # the first notebook stopped halfway
+    assert not run_sync(first[STARTED_KERNEL].is_alive)()
+    run_sync(second[STARTED_KERNEL].shutdown_kernel)(now=True)  # died while the judge ran
+    nb, _ = SandboxedExecute(kernel_name="python3").preprocess(_new_notebook("print('ok')"), second)
+    assert text_of(nb.cells[0]).strip() == "ok"
 
 
 def stated_defaults() -> dict[str, str]:
