@@ -52,7 +52,7 @@ from .scratch import (
     find_course_root,
     notebook_name_of,
     quiet_sqlalchemy,
-    read_result,
+    read_points,
 )
 
 KILL_AFTER = "ROBOT_MOTION_GRADE_KILL_AFTER"
@@ -151,8 +151,8 @@ def grade_one(root: Path, assignment: str, student: str, kill: bool = False) -> 
 
         app.init_assignment = init_then_die
     run_converter(app, f"nbgrader autograde {assignment} --student={student}")
-    result = read_result(root, assignment, notebook_name_of(root, assignment), student)
-    return {"score": result.score, "max_score": result.max_score}
+    score, max_score = read_points(root, assignment, notebook_name_of(root, assignment), student)
+    return {"score": score, "max_score": max_score}
 
 
 def worker(root: Path, assignment: str) -> int:

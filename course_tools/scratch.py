@@ -194,6 +194,22 @@ def read_result(root: Path, assignment: str, nb_name: str, student: str) -> Note
     return result
 
 
+def read_points(root: Path, assignment: str, nb_name: str, student: str) -> tuple[float, float]:
+    """The points and the maximum of ``student``'s graded notebook, as two of the gradebook's
+    own sums (what a progress line needs; :func:`read_result` reads every grade)."""
+    from nbgrader.api import Gradebook, MissingEntry
+
+    graded = root / "autograded" / student / assignment / f"{nb_name}.ipynb"
+    if not graded.exists():
+        raise GradingError(f"{student}'s {assignment} was not autograded (no {graded})")
+    with quiet_sqlalchemy(), Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
+        try:
+            submission = gb.find_submission_notebook(nb_name, assignment, student)
+        except MissingEntry:
+            raise GradingError(f"no graded submission of {assignment} by {student}") from None
+        return float(submission.score), float(submission.max_score)
+
+
 @contextlib.contextmanager
 def quiet_sqlalchemy():
     """SQLAlchemy 2.1 warns "Object of type <SubmittedAssignment> not in session" from

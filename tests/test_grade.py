@@ -147,6 +147,15 @@ def test_export_has_each_students_points(runs):
         assert got[student] == full
 
 
+def test_the_progress_lines_say_each_students_points(runs):
+    said = {}
+    for proc in (runs["killed"], runs["resumed"]):
+        line = r"^\[\d+/\d+\] (\S+): graded, ([\d.]+)/([\d.]+) points"
+        said |= {s: (float(a), float(b)) for s, a, b in re.findall(line, proc.stderr, re.M)}
+    rows = runs["rows"]
+    assert said == {s: (float(r["score"]), float(r["max_score"])) for s, r in rows.items()}
+
+
 def test_shards_split_the_class_between_them():
     students = [f"s{i:02d}" for i in range(10)][::-1]
     shards = [shard_of(students, (k, 3)) for k in range(3)]
