@@ -1,20 +1,24 @@
-"""Grading a class with course_tools.grade: one worker against two, in the same run.
+"""Grading a class with course_tools.grade: 1 worker on 1 core, 1 worker and 2, in one run.
 
     .venv/bin/python benchmarks/bench_class.py [--class-size N] [--jobs-b N]
 
-Two scratch copies of the course (nothing in the repository is written) get the same synthetic
+Three scratch copies of the course (nothing in the repository is written) get the same synthetic
 class of --class-size submissions of assignment 1.7, a third each solved (the instructor's
 solution or a right bank entry), wrong (the wrong bank entries in turn) and blank (the
-release). The first copy is graded with one worker, the second with --jobs-b (default 2), by
-``course_tools.grade.grade_class`` (the code behind ``python -m course_tools.grade``), whose
-time includes starting the workers. Printed: seconds per notebook for each and the speed-up;
-the two gradebooks must agree on every student's points.
+release). The copies are graded by ``course_tools.grade.grade_class`` (the code behind
+``python -m course_tools.grade``, its time including the workers' start): one with one worker
+pinned to one core (the serial baseline), one with one worker, one with --jobs-b (default 2).
+Printed: seconds per notebook for each and the speed-up over the baseline (one worker on every
+core already uses the second core part of the time: a notebook's kernel boots while the judge
+works); the gradebooks must agree on every student's points.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -51,43 +55,58 @@ def points(course: ScratchCourse, size: int) -> dict[str, float]:
     }
 
 
+@contextlib.contextmanager
+def one_core():
+    """This process and what it starts (workers, kernels, judges) on one CPU only."""
+    cores = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(cores)})
+    try:
+        yield
+    finally:
+        os.sched_setaffinity(0, cores)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--class-size", type=int, default=100)
     parser.add_argument("--jobs-b", type=int, default=2)
     args = parser.parse_args(argv)
-    size = args.class_size
+    size, b = args.class_size, args.jobs_b
+    # (label, workers, on one core): one worker on one core is the serial baseline; one
+    # worker on every core already overlaps its kernel's start with the judge.
+    runs = [("1 worker, 1 core", 1, True), ("1 worker", 1, False), (f"{b} workers", b, False)]
+    if not hasattr(os, "sched_setaffinity"):
+        runs = runs[1:]
     with tempfile.TemporaryDirectory(prefix="bench-class-") as tmp:
         tmp = Path(tmp)
         start = time.perf_counter()
-        courses = {1: build(tmp / "one", size), args.jobs_b: build(tmp / "many", size)}
-        print(f"built two classes of {size} in {time.perf_counter() - start:.0f} s", flush=True)
-        per_notebook, outcomes = {}, {}
-        for jobs, course in courses.items():
+        courses = {label: build(tmp / f"class{i}", size) for i, (label, _, _) in enumerate(runs)}
+        print(f"built {len(runs)} classes of {size} in {time.perf_counter() - start:.0f} s")
+        outcomes = {}
+        for label, jobs, pinned in runs:
             log = io.StringIO()
-            outcome = grade_class(course.root, ASSIGNMENT, jobs, stream=log)
+            with one_core() if pinned else contextlib.nullcontext():
+                outcome = grade_class(courses[label].root, ASSIGNMENT, jobs, stream=log)
             if outcome["failed"] or len(outcome["graded"]) != size:
                 print(log.getvalue())
-                raise SystemExit(f"{jobs} worker(s): not every notebook was graded")
-            outcomes[jobs] = outcome
-            per_notebook[jobs] = outcome["seconds"] / size
+                raise SystemExit(f"{label}: not every notebook was graded")
+            outcomes[label] = outcome
             print(
-                f"{jobs} worker(s): {outcome['seconds']:.1f} s for {size} notebooks; the "
-                f"gradebook's lock held {outcome['lock_held']:.1f} s, waited for "
-                f"{outcome['lock_wait']:.1f} s (workers' totals)",
+                f"{label}: {outcome['seconds']:.1f} s for {size} notebooks; the gradebook's "
+                f"lock held {outcome['lock_held']:.1f} s, waited for {outcome['lock_wait']:.1f} s "
+                "(workers' totals)",
                 flush=True,
             )
-        one, many = (points(c, size) for c in courses.values())
-        if one != many:
-            raise SystemExit("the two gradebooks disagree on some student's points")
-    b = args.jobs_b
+        scores = [points(course, size) for course in courses.values()]
+        if any(other != scores[0] for other in scores[1:]):
+            raise SystemExit("the gradebooks disagree on some student's points")
+    base = outcomes[runs[0][0]]["seconds"]
     print(f"\nAssignment {ASSIGNMENT}, a class of {size} (solved, wrong and blank mixed):\n")
-    print("| workers | class (s) | per notebook (s) | speed-up |\n|---|---|---|---|")
-    for jobs in (1, b):
-        print(
-            f"| {jobs} | {outcomes[jobs]['seconds']:.1f} | {per_notebook[jobs]:.2f} | "
-            f"{per_notebook[1] / per_notebook[jobs]:.2f} |"
-        )
+    print(f"| run | class (s) | per notebook (s) | speed-up over {runs[0][0]} |")
+    print("|---|---|---|---|")
+    for label, _, _ in runs:
+        seconds = outcomes[label]["seconds"]
+        print(f"| {label} | {seconds:.1f} | {seconds / size:.2f} | {base / seconds:.2f} |")
     return 0
 
 
