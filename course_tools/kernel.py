@@ -141,7 +141,6 @@ class SandboxedExecute(Execute):
         self._started = time.monotonic()
         self._output_bytes: dict[int, int] = {}
         self._skip = self._cells_to_skip(nb, resources or {})
-        self._passed = self._judge_passed(resources or {})
         started = _take_started_kernel(resources or {}) if km is None else None
         if started is None:
             return super().preprocess(nb, resources, km)
@@ -190,9 +189,12 @@ class SandboxedExecute(Execute):
         return super().output(outs, msg, display_id, cell_index)
 
     @staticmethod
-    def _cells_to_skip(nb, resources) -> dict[str, str]:
-        """The cells not run, and why: those of a function the judge found hanging or ending
-        the process, and the test cells of a function still the stub (every case raised
+    def _cells_to_skip(nb, resources) -> dict[str, str | None]:
+        """The cells not run, and why (None: the judge passed it, and its pass is the cell's
+        output, ApplyVerdicts). The test cells the judge passed; what the kernel adds is the
+        note where a test the judge failed passes in the student's notebook (0.2-0.4 s of a
+        solved 1.7 notebook's grading). The cells of a function the judge found hanging or
+        ending the process. The test cells of a function still the stub (every case raised
         NotImplementedError: the kernel can only say the same, at 10-20 ms a cell, all of a
         blank notebook's tests)."""
         judgement = resources.get("judge")
@@ -203,8 +205,10 @@ class SandboxedExecute(Execute):
         skip = {}
         for index, cell in enumerate(nb.cells):
             label = nbcells.label(cell, index)
-            verdict = judgement.verdicts.get(label)
-            if verdict is not None and verdict.name in dead:
+            verdict = judgement.verdicts.get(label)  # only test cells have one
+            if verdict is not None and verdict.passed:
+                skip[label] = None
+            elif verdict is not None and verdict.name in dead:
                 skip[label] = dead[verdict.name]
             elif label in dead:  # a cell that hangs or ends the process
                 skip[label] = dead[label]
@@ -212,27 +216,16 @@ class SandboxedExecute(Execute):
                 skip[label] = f"{verdict.name} still raises NotImplementedError"
         return skip
 
-    @staticmethod
-    def _judge_passed(resources) -> set[str]:
-        """The test cells the judge passed: not run in the kernel. Their output is the judge's
-        pass (ApplyVerdicts); what the kernel adds is the note where a test the judge failed
-        passes in the student's notebook, so only those are run (the others took 0.2-0.4 s of
-        a solved 1.7 notebook's grading)."""
-        judgement = resources.get("judge")
-        if judgement is None:
-            return set()
-        return {grade_id for grade_id, verdict in judgement.verdicts.items() if verdict.passed}
-
     def preprocess_cell(self, cell, resources, index):
         label = nbcells.label(cell, index)
-        if cell.cell_type == "code" and nbcells.is_test(cell) and label in self._passed:
-            cell.outputs = []
+        if cell.cell_type == "code" and label in self._skip:
+            why = self._skip[label]
+            cell.outputs = (
+                [] if why is None else [_error("NotRun", f"Not run in the kernel: {why}.")]
+            )
             return cell, resources
         if cell.cell_type == "code" and time.monotonic() - self._started > self.notebook_seconds:
             self._dead = f"the notebook used the {self.notebook_seconds:g} s it may take to run"
-        if cell.cell_type == "code" and label in self._skip:
-            cell.outputs = [_error("NotRun", f"Not run in the kernel: {self._skip[label]}.")]
-            return cell, resources
         if cell.cell_type == "code" and self._dead:
             cell.outputs = [_error("NotRun", f"Not run: {self._dead}.")]
             return cell, resources

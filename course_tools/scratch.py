@@ -168,21 +168,33 @@ def notebook_name_of(root: Path, assignment: str) -> str:
     return names[0]
 
 
-def read_result(root: Path, assignment: str, nb_name: str, student: str) -> NotebookResult:
-    """The points of ``student``'s graded notebook in the course at ``root`` (its gradebook.db)
-    and the failure messages of its autograded copy."""
-    from nbgrader.api import Gradebook, MissingEntry
-
+def _graded_copy(root: Path, assignment: str, nb_name: str, student: str) -> Path:
     graded = root / "autograded" / student / assignment / f"{nb_name}.ipynb"
     if not graded.exists():
         raise GradingError(f"{student}'s {assignment} was not autograded (no {graded})")
-    messages = _messages(nbformat.read(graded, as_version=4))
-    result = NotebookResult(assignment, nb_name, student)
+    return graded
+
+
+@contextlib.contextmanager
+def _graded_submission(root: Path, assignment: str, nb_name: str, student: str):
+    """The gradebook of the course at ``root`` and ``student``'s submitted notebook in it."""
+    from nbgrader.api import Gradebook, MissingEntry
+
     with quiet_sqlalchemy(), Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
         try:
             submission = gb.find_submission_notebook(nb_name, assignment, student)
         except MissingEntry:
             raise GradingError(f"no graded submission of {assignment} by {student}") from None
+        yield gb, submission
+
+
+def read_result(root: Path, assignment: str, nb_name: str, student: str) -> NotebookResult:
+    """The points of ``student``'s graded notebook in the course at ``root`` (its gradebook.db)
+    and the failure messages of its autograded copy."""
+    graded = _graded_copy(root, assignment, nb_name, student)
+    messages = _messages(nbformat.read(graded, as_version=4))
+    result = NotebookResult(assignment, nb_name, student)
+    with _graded_submission(root, assignment, nb_name, student) as (gb, submission):
         order = {c.name: i for i, c in enumerate(gb.find_notebook(nb_name, assignment).grade_cells)}
         grades = sorted(submission.grades, key=lambda g: order.get(g.name, 0))
         for g in grades:
@@ -197,16 +209,8 @@ def read_result(root: Path, assignment: str, nb_name: str, student: str) -> Note
 def read_points(root: Path, assignment: str, nb_name: str, student: str) -> tuple[float, float]:
     """The points and the maximum of ``student``'s graded notebook, as two of the gradebook's
     own sums (what a progress line needs; :func:`read_result` reads every grade)."""
-    from nbgrader.api import Gradebook, MissingEntry
-
-    graded = root / "autograded" / student / assignment / f"{nb_name}.ipynb"
-    if not graded.exists():
-        raise GradingError(f"{student}'s {assignment} was not autograded (no {graded})")
-    with quiet_sqlalchemy(), Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
-        try:
-            submission = gb.find_submission_notebook(nb_name, assignment, student)
-        except MissingEntry:
-            raise GradingError(f"no graded submission of {assignment} by {student}") from None
+    _graded_copy(root, assignment, nb_name, student)
+    with _graded_submission(root, assignment, nb_name, student) as (_, submission):
         return float(submission.score), float(submission.max_score)
 
 

@@ -216,7 +216,7 @@ class Session:
                     if label in self.skipped:
                         continue
                     try:
-                        reply = self._request(runner, {"op": "cell", "source": source}, None)
+                        reply = self._request(runner, _line({"op": "cell", "source": source}), None)
                     except RunnerDied as died:
                         self.skipped[label] = str(died)
                         raise
@@ -229,7 +229,7 @@ class Session:
                 raise
         return self._runner
 
-    def _request(self, runner: Runner, message: dict | bytes | None, name: str | None) -> dict:
+    def _request(self, runner: Runner, message: bytes | None, name: str | None) -> dict:
         """One request (None: a call sent ahead), within the call's or the cell's limit and
         what is left of the notebook's and (for a call) the function's budget."""
         budget = self.budget
@@ -239,8 +239,6 @@ class Session:
         limit = budget.cell_seconds
         if name is not None:
             limit = min(budget.call_seconds, budget.function_seconds - self._spent.get(name, 0))
-        if isinstance(message, dict):
-            message = _line(message)
         started = time.monotonic()
         try:
             return runner.request(message, min(limit, left), budget.reply_bytes)
