@@ -21,6 +21,7 @@ from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from traitlets import Float, Integer
 
 from . import cells as nbcells
+from . import quiet_cells
 from .grading import sandbox
 from .grading.cgroup import MemoryGroup
 
@@ -113,7 +114,8 @@ class SandboxedExecute(Execute):
     replace their outputs: :class:`~course_tools.autograde.ApplyVerdicts`); a dead kernel ends
     execution, not the grading of the notebook; the notebook has a wall-time budget and its
     outputs a size budget (past it, a cell's outputs end with a note); the kernel is killed
-    once done."""
+    once done. Where the cells left to run show nothing (:func:`_runs_quietly`), no kernel
+    runs."""
 
     notebook_seconds = Float(
         120.0, help="Seconds the kernel may take for the whole notebook; the rest is not run."
@@ -142,6 +144,13 @@ class SandboxedExecute(Execute):
         self._output_bytes: dict[int, int] = {}
         self._skip = self._cells_to_skip(nb, resources or {})
         started = _take_started_kernel(resources or {}) if km is None else None
+        if km is None and _runs_quietly(nb, self._skip):  # nothing to show: no kernel at all
+            if started is not None:
+                _stop(started)
+            for index, cell in enumerate(nb.cells):
+                if cell.cell_type == "code" and nbcells.label(cell, index) in self._skip:
+                    cell.outputs = _not_run(self._skip[nbcells.label(cell, index)])
+            return nb, resources
         if started is None:
             return super().preprocess(nb, resources, km)
         try:  # nbclient leaves a kernel it was given running: this one is ours to stop
@@ -219,10 +228,7 @@ class SandboxedExecute(Execute):
     def preprocess_cell(self, cell, resources, index):
         label = nbcells.label(cell, index)
         if cell.cell_type == "code" and label in self._skip:
-            why = self._skip[label]
-            cell.outputs = (
-                [] if why is None else [_error("NotRun", f"Not run in the kernel: {why}.")]
-            )
+            cell.outputs = _not_run(self._skip[label])
             return cell, resources
         if cell.cell_type == "code" and time.monotonic() - self._started > self.notebook_seconds:
             self._dead = f"the notebook used the {self.notebook_seconds:g} s it may take to run"
@@ -241,6 +247,26 @@ class SandboxedExecute(Execute):
             return cell, resources
 
 
+def _not_run(why: str | None) -> list[NotebookNode]:
+    """The outputs of a cell not run (:meth:`SandboxedExecute._cells_to_skip`)."""
+    return [] if why is None else [_error("NotRun", f"Not run in the kernel: {why}.")]
+
+
+def _runs_quietly(nb, skip) -> bool:
+    """Whether the code cells the kernel would run (those not in ``skip``) are no test cells
+    and show nothing when run (:mod:`.quiet_cells`): a kernel would add nothing to the
+    feedback. So a solved or a blank notebook of functions is graded with no kernel at all,
+    0.8 of the 2 core-seconds of a 1.7 notebook."""
+    to_run = [
+        cell
+        for index, cell in enumerate(nb.cells)
+        if cell.cell_type == "code" and nbcells.label(cell, index) not in skip
+    ]
+    if any(nbcells.is_test(cell) for cell in to_run):
+        return False
+    return quiet_cells.shows_nothing(cell.source for cell in to_run)
+
+
 #: Where :class:`StartKernel` leaves the started kernel for :class:`SandboxedExecute`.
 STARTED_KERNEL = "course_tools_started_kernel"
 #: The kernel started and not yet taken: stopped when the next is started (a notebook whose
@@ -251,10 +277,16 @@ _waiting: list[AsyncKernelManager] = []
 class StartKernel(NbGraderPreprocessor):
     """Start the notebook's sandboxed kernel before the judge runs: it boots (0.5-0.7 s of
     Python imports, in its own process) while the judge works, and :class:`SandboxedExecute`
-    runs the notebook on it. Listed before ``JudgeSubmission`` in ``nbgrader_config.py``."""
+    runs the notebook on it. Listed before ``JudgeSubmission`` in ``nbgrader_config.py``. Not
+    where the student's cells show nothing when run: there only a test the judge failed needs a
+    kernel (to say whether it passes in the notebook), and :class:`SandboxedExecute` starts one
+    then."""
 
     def preprocess(self, nb, resources):
         _stop_waiting()
+        tests = {nbcells.label(c, i) for i, c in enumerate(nb.cells) if nbcells.is_test(c)}
+        if _runs_quietly(nb, tests):  # a kernel only if a test is to run: SandboxedExecute's
+            return nb, resources
         executor = SandboxedExecute(config=self.config)
         km = executor.start_kernel(nb, resources)
         _waiting.append(km)

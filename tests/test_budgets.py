@@ -1,9 +1,9 @@
 """The kernel's side of a notebook's budget, with a real sandboxed kernel: the kernel works in a
 copy of the notebook's folder (nothing it writes reaches the folder nbgrader writes into), its
 outputs keep at most their budget, with a note, a notebook that runs past its wall-time
-budget stops, a stub's tests are not run again, and a kernel started before the judge runs
-the notebook and goes with it; and the budgets nbgrader_config.py states are the ones in
-force."""
+budget stops, a stub's tests are not run again, a kernel started before the judge runs
+the notebook and goes with it, and a notebook whose run would show nothing runs no kernel;
+and the budgets nbgrader_config.py states are the ones in force."""
 
 from __future__ import annotations
 
@@ -98,6 +98,50 @@ def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
     assert [o.get("ename") for o in wrong if o.output_type == "error"] == ["CheckFailed"]
 
 
+def _judged(*sources: str, tests=("rodrigues",)):
+    """A notebook of these cells and a basic test of each function in ``tests``, judged."""
+    from course_tools.exercises import EXERCISES
+    from course_tools.grading import judge
+
+    nb = _new_notebook(*sources)
+    for name in tests:
+        test = nbformat.v4.new_code_cell(
+            f'from course_tools.checks import check\ncheck("{name}", {name}, "basic")'
+        )
+        test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
+        nb.cells.append(test)
+    return nb, judge.judge(nb, "s", "1.7-exponential-coordinates", exercises=EXERCISES)
+
+
+RODRIGUES = (
+    "import numpy as np\n"
+    "def rodrigues(omega_hat, theta):\n"
+    "    w = np.array([[0, -omega_hat[2], omega_hat[1]], [omega_hat[2], 0, -omega_hat[0]],\n"
+    "                  [-omega_hat[1], omega_hat[0], 0]])\n"
+    "    return np.eye(3) + np.sin(theta) * w + (1 - np.cos(theta)) * w @ w"
+)
+
+
+def test_a_notebook_that_would_show_nothing_runs_no_kernel(tmp_path):
+    # Every test passed and the student's cells only define: no kernel is started, before the
+    # judge or after it; one cell more that prints, and the kernel runs the notebook.
+    nb, judgement = _judged(RODRIGUES)
+    assert judgement.verdicts["rodrigues-basic"].passed
+    resources = {"metadata": {"path": str(tmp_path)}}
+    StartKernel().preprocess(nb, resources)
+    assert STARTED_KERNEL not in resources
+    nb, _ = SandboxedExecute(kernel_name="python3").preprocess(nb, resources | {"judge": judgement})
+    assert [(c.outputs, c.execution_count) for c in nb.cells] == [([], None)] * 2
+
+    nb, judgement = _judged(RODRIGUES, "print(rodrigues([0, 0, 1], 0.5)[0, 0])")
+    resources = {"metadata": {"path": str(tmp_path)}}
+    StartKernel().preprocess(nb, resources)
+    assert STARTED_KERNEL in resources
+    nb, _ = SandboxedExecute(kernel_name="python3").preprocess(nb, resources | {"judge": judgement})
+    assert text_of(nb.cells[1]).strip() == "0.8775825618903728"
+    assert nb.cells[0].execution_count == 1 and nb.cells[2].outputs == []  # passed: not run
+
+
 WHICH_KERNEL = "from ipykernel import get_connection_file\nprint(get_connection_file())"
 
 
@@ -114,8 +158,8 @@ def test_a_kernel_started_before_the_judge_runs_the_notebook_and_goes_with_it(tm
 
 def test_a_started_kernel_nobody_took_is_stopped_and_a_dead_one_replaced(tmp_path):
     first, second = {"metadata": {"path": str(tmp_path)}}, {"metadata": {"path": str(tmp_path)}}
-    StartKernel().preprocess(_new_notebook(), first)
-    StartKernel().preprocess(_new_notebook(), second)  # the first notebook stopped halfway
+    StartKernel().preprocess(_new_notebook("print('one')"), first)
+    StartKernel().preprocess(_new_notebook("print('two')"), second)  # the first stopped halfway
     assert not run_sync(first[STARTED_KERNEL].is_alive)()
     run_sync(second[STARTED_KERNEL].shutdown_kernel)(now=True)  # died while the judge ran
     nb, _ = SandboxedExecute(kernel_name="python3").preprocess(_new_notebook("print('ok')"), second)
