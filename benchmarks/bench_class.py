@@ -1,12 +1,15 @@
 """Grading a class with course_tools.grade: 1 worker on 1 core, 1 worker and 2, in one run.
 
-    .venv/bin/python benchmarks/bench_class.py [--class-size N] [--jobs-b N]
+    .venv/bin/python benchmarks/bench_class.py [--class-size N] [--jobs-b N] [--every-kernel]
 
 Three scratch copies of the course (nothing in the repository is written) get the same synthetic
 class of --class-size submissions of assignment 1.7, a third each solved (the instructor's
 solution or a right bank entry), wrong (the wrong bank entries in turn) and blank (the
-release). The copies are graded by ``course_tools.grade.grade_class`` (the code behind
-``python -m course_tools.grade``, its time including the workers' start): one with one worker
+release); with --every-kernel each submission has one more cell, which prints, so that every
+notebook needs its sandboxed kernel (without it, a solved or blank notebook of functions runs
+none: course_tools/quiet_cells.py). The copies are graded by
+``course_tools.grade.grade_class`` (the code behind ``python -m course_tools.grade``, its time
+including the workers' start): one with one worker
 pinned to one core (the serial baseline), one with one worker, one with --jobs-b (default 2).
 Printed: seconds per notebook for each and the speed-up over the baseline (one worker on every
 core already uses the second core part of the time: a notebook's kernel boots while the judge
@@ -18,10 +21,13 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import itertools
 import os
 import tempfile
 import time
 from pathlib import Path
+
+import nbformat
 
 from course_tools.banks import entries, submission
 from course_tools.grade import grade_class
@@ -31,7 +37,7 @@ ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.7-exponential-coordinates"
 
 
-def build(tmp: Path, size: int) -> ScratchCourse:
+def build(tmp: Path, size: int, every_kernel: bool = False) -> ScratchCourse:
     course = ScratchCourse(ROOT, tmp)
     course.generate(ASSIGNMENT)
     name = course.notebook_name(ASSIGNMENT)
@@ -42,11 +48,27 @@ def build(tmp: Path, size: int) -> ScratchCourse:
     right += [submission(course, e, notebooks) for e in bank if e.correct]
     wrong = [submission(course, e, notebooks) for e in bank if not e.correct]
     blank = course.root / "exercises" / ASSIGNMENT / f"{name}.ipynb"
+    if every_kernel:
+        copies = itertools.count()
+
+        def loud(notebook: Path) -> Path:
+            return printing(notebook, notebooks / f"printing-{next(copies)}.ipynb")
+
+        right, wrong, blank = [loud(p) for p in right], [loud(p) for p in wrong], loud(blank)
     for i in range(size):
         kind, n = i % 3, i // 3
         notebook = [right[n % len(right)], wrong[n % len(wrong)], blank][kind]
         course.submit(f"student{i:04d}", ASSIGNMENT, notebook)
     return course
+
+
+def printing(notebook: Path, dest: Path) -> Path:
+    """``notebook`` written to ``dest`` with a cell that prints after its first code cell: it
+    then needs its kernel (the grader starts none for a run that would show nothing)."""
+    nb = nbformat.read(notebook, as_version=4)
+    nb.cells.insert(2, nbformat.v4.new_code_cell('print("trying things out")'))
+    nbformat.write(nb, dest)
+    return dest
 
 
 def points(course: ScratchCourse, size: int) -> dict[str, float]:
@@ -70,6 +92,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--class-size", type=int, default=100)
     parser.add_argument("--jobs-b", type=int, default=2)
+    parser.add_argument(
+        "--every-kernel",
+        action="store_true",
+        help="each submission with a cell that prints, so that each needs its kernel",
+    )
     args = parser.parse_args(argv)
     size, b = args.class_size, args.jobs_b
     # (label, workers, on one core): one worker on one core is the serial baseline; one
@@ -80,7 +107,10 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="bench-class-") as tmp:
         tmp = Path(tmp)
         start = time.perf_counter()
-        courses = {label: build(tmp / f"class{i}", size) for i, (label, _, _) in enumerate(runs)}
+        courses = {
+            label: build(tmp / f"class{i}", size, args.every_kernel)
+            for i, (label, _, _) in enumerate(runs)
+        }
         print(f"built {len(runs)} classes of {size} in {time.perf_counter() - start:.0f} s")
         outcomes = {}
         for label, jobs, pinned in runs:
@@ -101,7 +131,8 @@ def main(argv: list[str] | None = None) -> int:
         if any(other != scores[0] for other in scores[1:]):
             raise SystemExit("the gradebooks disagree on some student's points")
     base = outcomes[runs[0][0]]["seconds"]
-    print(f"\nAssignment {ASSIGNMENT}, a class of {size} (solved, wrong and blank mixed):\n")
+    extra = ", each with a cell that prints" if args.every_kernel else ""
+    print(f"\nAssignment {ASSIGNMENT}, a class of {size} (solved, wrong and blank mixed{extra}):\n")
     print(f"| run | class (s) | per notebook (s) | speed-up over {runs[0][0]} |")
     print("|---|---|---|---|")
     for label, _, _ in runs:

@@ -2,6 +2,7 @@
 the cached in-process self-check (issue 18), on this machine.
 
     .venv/bin/python benchmarks/bench_selfcheck.py [--repeat N] [--skip-old] [--skip-lab]
+        [--skip-browser]
 
 Prints, in one run, for a solved and a blank (released) notebook of 1.7 and of 1.9:
 
@@ -11,9 +12,11 @@ Prints, in one run, for a solved and a blank (released) notebook of 1.7 and of 1
   subprocess``, run with the rfc3987_syntax stand-in off as before), the cached in-process
   pipeline on an empty cache ("cold": builds the course copy and generates the assignment) and
   on a filled one ("warm", the median of ``--repeat`` runs);
-* the Validate button's round trip without a browser: a student JupyterLab server started as
-  ``make lab`` does, and ``POST /assignments/validate`` timed from request to reply (the
-  self-check process and nbgrader's static checks; the cache warm);
+* the Validate button's round trip: a student JupyterLab server started as ``make lab`` does,
+  ``POST /assignments/validate`` timed from request to reply (the self-check process and
+  nbgrader's static checks; the cache warm), and the button clicked in JupyterLab in Debian's
+  headless chromium, timed from the click to nbgrader's dialog with the result (not with
+  ``--skip-browser``);
 * the import time of the self-check entry point, before (``COURSE_TOOLS_EAGER_IMPORTS=1``:
   jsonschema's eager rfc3987_syntax) and after (the lazy stand-in): ``python -X importtime``,
   the sum of the top-level cumulative times, for ``import course_tools.selfcheck`` and for
@@ -100,8 +103,9 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def validate_rows(repeat: int, tmp: Path) -> dict[str, float]:
-    """The Validate round trip per notebook (median of ``repeat``), through a student server."""
+def validate_rows(repeat: int, tmp: Path, browser: bool) -> dict[str, tuple]:
+    """The Validate round trip per notebook (median of ``repeat``), through a student server:
+    (through its handler, clicked in a browser or None)."""
     from course_tools import workspace
 
     work = tmp / "my-work"
@@ -135,9 +139,10 @@ def validate_rows(repeat: int, tmp: Path) -> dict[str, float]:
                         f"JupyterLab did not start:\n{log.read_text()[-3000:]}"
                     ) from None
                 time.sleep(0.5)
-        rows = {}
+        rows, paths = {}, {}
         for label, nb in NOTEBOOKS:
             rel = f"solved/{Path(nb).name}" if label.endswith("solved") else nb
+            paths[label] = rel
             body = urllib.parse.urlencode({"path": rel}).encode()
             times = []
             for _ in range(repeat):
@@ -153,9 +158,62 @@ def validate_rows(repeat: int, tmp: Path) -> dict[str, float]:
                     raise SystemExit(f"Validate of {rel} replied {str(reply)[:500]}")
             rows[label] = statistics.median(times)
             print(f"  Validate {label}: {rows[label]:.2f} s", flush=True)
-        return rows
+        clicks = browser_rows(base, token, paths, repeat) if browser else {}
+        return {label: (rows[label], clicks.get(label)) for label in rows}
     finally:
         workspace.stop(proc)
+
+
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+
+
+def browser_rows(base: str, token: str, paths: dict[str, str], repeat: int) -> dict[str, float]:
+    """The Validate button clicked in JupyterLab in Debian's headless chromium (the recipe of
+    the browser tests): seconds from the click to nbgrader's dialog with the result, median of
+    ``repeat``, the notebook open and its kernel idle, as when a learner presses it."""
+    from playwright.sync_api import sync_playwright
+
+    rows = {}
+    with sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=CHROMIUM,
+            headless=True,
+            args=["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"],
+        )
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        for label, rel in paths.items():
+            page.goto(f"{base}/lab/tree/{rel}?reset&token={token}")
+            panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
+            panel.locator(".jp-MarkdownOutput").first.wait_for(timeout=120_000)
+            _wait_for_idle_kernels(base, token)
+            times = []
+            for _ in range(repeat):
+                start = time.perf_counter()
+                panel.locator(".jp-Toolbar :text-is('Validate')").click()
+                dialog = page.locator(".jp-Dialog")
+                dialog.wait_for(timeout=300_000)
+                times.append(time.perf_counter() - start)
+                page.locator(".jp-Dialog .jp-mod-accept").click()
+                dialog.wait_for(state="detached")
+            rows[label] = statistics.median(times)
+            print(f"  Validate in the browser {label}: {rows[label]:.2f} s", flush=True)
+        browser.close()
+    return rows
+
+
+def _wait_for_idle_kernels(base: str, token: str, timeout: float = 120) -> None:
+    """Until every kernel of the server is started and idle (the notebook's own kernel starts
+    when it opens)."""
+    deadline = time.monotonic() + timeout
+    request = urllib.request.Request(
+        f"{base}/api/kernels", headers={"Authorization": f"token {token}"}
+    )
+    while time.monotonic() < deadline:
+        kernels = json.loads(urllib.request.urlopen(request, timeout=10).read())
+        if kernels and all(k.get("execution_state") == "idle" for k in kernels):
+            return
+        time.sleep(0.2)
+    raise SystemExit(f"the kernels did not become idle: {kernels}")
 
 
 # -- import time -------------------------------------------------------------------------------
@@ -213,23 +271,31 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=3, help="warm runs per notebook (median)")
     parser.add_argument("--skip-old", action="store_true", help="not the 0.1.x pipeline (80 s)")
     parser.add_argument("--skip-lab", action="store_true", help="not the Validate round trip")
+    parser.add_argument(
+        "--skip-browser", action="store_true", help="Validate through the handler only"
+    )
     args = parser.parse_args(argv)
     print(f"load average at start (1/5/15 min): {load()} on {os.cpu_count()} cores\n")
     with tempfile.TemporaryDirectory(prefix="bench-selfcheck-") as tmpdir:
         tmp = Path(tmpdir)
         checks = selfcheck_rows(args.repeat, args.skip_old, tmp)
-        lab = {} if args.skip_lab else validate_rows(args.repeat, tmp)
+        lab = {} if args.skip_lab else validate_rows(args.repeat, tmp, not args.skip_browser)
         imports = import_rows(tmp, args.repeat)
     print(
         "\n| notebook | old pipeline (s) | cold cache (s) | warm cache (s) | old / warm | "
-        "Validate round trip, warm (s) |\n|---|---|---|---|---|---|"
+        "Validate through the handler (s) | Validate clicked in the browser (s) |"
+        "\n|---|---|---|---|---|---|---|"
     )
     for label, _ in NOTEBOOKS:
         row = checks[label]
         old = f"{row['old']:.2f}" if "old" in row else "-"
         ratio = f"{row['old'] / row['warm']:.1f}x" if "old" in row else "-"
-        valid = f"{lab[label]:.2f}" if label in lab else "not run"
-        print(f"| {label} | {old} | {row['cold']:.2f} | {row['warm']:.2f} | {ratio} | {valid} |")
+        handler, click = lab.get(label, (None, None))
+        valid = [f"{t:.2f}" if t is not None else "not run" for t in (handler, click)]
+        print(
+            f"| {label} | {old} | {row['cold']:.2f} | {row['warm']:.2f} | {ratio} | "
+            f"{valid[0]} | {valid[1]} |"
+        )
     print(
         "\n| imports (`python -X importtime`, sum of top-level cumulative, best of "
         f"{args.repeat}) | before (s) | after (s) | rfc3987_syntax before / after (s) |"
