@@ -43,6 +43,7 @@ from . import cells as nbcells
 from .exercises import EXERCISES
 from .grading import judge, sandbox
 from .grading.session import Budget
+from .kernel import START_KERNEL_LATER
 
 
 def _plain(path: Path) -> bool:
@@ -169,6 +170,7 @@ class JudgeSubmission(NbGraderPreprocessor):
             secret=self.secret(),
             forbidden=tuple(self.forbidden_modules),
             budget=self.budget(),
+            on_failure=resources.get(START_KERNEL_LATER),
         )
         return nb, resources
 

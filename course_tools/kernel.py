@@ -6,6 +6,7 @@ do (:mod:`course_tools.autograde`)."""
 
 from __future__ import annotations
 
+import functools
 import os
 import shutil
 import tempfile
@@ -269,6 +270,9 @@ def _runs_quietly(nb, skip) -> bool:
 
 #: Where :class:`StartKernel` leaves the started kernel for :class:`SandboxedExecute`.
 STARTED_KERNEL = "course_tools_started_kernel"
+#: Where :class:`StartKernel` leaves, for a notebook whose cells show nothing, what starts its
+#: kernel: ``JudgeSubmission`` calls it at the first test the judge fails.
+START_KERNEL_LATER = "course_tools_start_kernel_later"
 #: The kernel started and not yet taken: stopped when the next is started (a notebook whose
 #: pipeline stopped between the two, on a grader's error, leaves no kernel running).
 _waiting: list[AsyncKernelManager] = []
@@ -277,21 +281,27 @@ _waiting: list[AsyncKernelManager] = []
 class StartKernel(NbGraderPreprocessor):
     """Start the notebook's sandboxed kernel before the judge runs: it boots (0.5-0.7 s of
     Python imports, in its own process) while the judge works, and :class:`SandboxedExecute`
-    runs the notebook on it. Listed before ``JudgeSubmission`` in ``nbgrader_config.py``. Not
-    where the student's cells show nothing when run: there only a test the judge failed needs a
-    kernel (to say whether it passes in the notebook), and :class:`SandboxedExecute` starts one
-    then."""
+    runs the notebook on it. Listed before ``JudgeSubmission`` in ``nbgrader_config.py``. Where
+    the student's cells show nothing when run, only a test the judge fails needs a kernel (to
+    say whether it passes in the notebook): the kernel is started at the first such test, while
+    the judge goes on with the others."""
 
     def preprocess(self, nb, resources):
         _stop_waiting()
         tests = {nbcells.label(c, i) for i, c in enumerate(nb.cells) if nbcells.is_test(c)}
-        if _runs_quietly(nb, tests):  # a kernel only if a test is to run: SandboxedExecute's
-            return nb, resources
+        if _runs_quietly(nb, tests):  # a kernel only if a test fails
+            resources[START_KERNEL_LATER] = functools.partial(self._start, nb, resources)
+        else:
+            self._start(nb, resources)
+        return nb, resources
+
+    def _start(self, nb, resources) -> None:
+        if STARTED_KERNEL in resources:
+            return
         executor = SandboxedExecute(config=self.config)
         km = executor.start_kernel(nb, resources)
         _waiting.append(km)
         resources[STARTED_KERNEL] = km
-        return nb, resources
 
 
 def _take_started_kernel(resources) -> AsyncKernelManager | None:

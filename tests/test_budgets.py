@@ -16,7 +16,12 @@ from jupyter_core.utils import run_sync
 
 from course_tools.autograde import JudgeSubmission
 from course_tools.grading.session import Budget
-from course_tools.kernel import STARTED_KERNEL, SandboxedExecute, StartKernel
+from course_tools.kernel import (
+    START_KERNEL_LATER,
+    STARTED_KERNEL,
+    SandboxedExecute,
+    StartKernel,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -140,6 +145,31 @@ def test_a_notebook_that_would_show_nothing_runs_no_kernel(tmp_path):
     nb, _ = SandboxedExecute(kernel_name="python3").preprocess(nb, resources | {"judge": judgement})
     assert text_of(nb.cells[1]).strip() == "0.8775825618903728"
     assert nb.cells[0].execution_count == 1 and nb.cells[2].outputs == []  # passed: not run
+
+
+def test_a_quiet_notebook_gets_its_kernel_at_the_first_test_it_fails(tmp_path):
+    # Its cells show nothing, so no kernel before the judge; the judge fails the transpose and
+    # starts it then, while it goes on; the kernel runs the failed test and goes with it.
+    from course_tools.exercises import EXERCISES
+    from course_tools.grading import judge
+
+    wrong = RODRIGUES.replace("w @ w", "w @ w).T").replace("return np.eye", "return (np.eye")
+    nb, _ = _judged(wrong)
+    nb.cells = nb.cells[:2]  # its source and test, judged again below with the hook
+    resources = {"metadata": {"path": str(tmp_path)}}
+    StartKernel().preprocess(nb, resources)
+    assert STARTED_KERNEL not in resources
+    later = resources[START_KERNEL_LATER]
+    judgement = judge.judge(
+        nb, "s", "1.7-exponential-coordinates", exercises=EXERCISES, on_failure=later
+    )
+    assert not judgement.verdicts["rodrigues-basic"].passed
+    km = resources[STARTED_KERNEL]
+    nb, resources = SandboxedExecute(kernel_name="python3").preprocess(
+        nb, resources | {"judge": judgement}
+    )
+    assert [o.get("ename") for o in nb.cells[1].outputs] == ["CheckFailed"]
+    assert not run_sync(km.is_alive)()
 
 
 WHICH_KERNEL = "from ipykernel import get_connection_file\nprint(get_connection_file())"

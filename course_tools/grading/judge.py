@@ -18,7 +18,7 @@ seeds are used.
 from __future__ import annotations
 
 import ast
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from IPython.core.inputtransformer2 import TransformerManager
@@ -131,10 +131,12 @@ def judge(
     secret: str | None = None,
     forbidden: tuple[str, ...] = FORBIDDEN,
     budget: Budget = DEFAULT_BUDGET,
+    on_failure: Callable[[], object] | None = None,
 ) -> Judgement:
     """Judge every graded cell of the notebook ``nb`` (an nbformat notebook) whose check names
     one of ``exercises`` (the registry, by function name; other test cells are left alone),
-    within ``budget``."""
+    within ``budget``; ``on_failure`` is called once, at the first test failed by a function
+    that is not the stub."""
     cells, owners = _code_cells(nb)
     session = Session(cells, forbidden, budget)
     result = Judgement()
@@ -156,9 +158,11 @@ def judge(
                 else None
             )
             grade_id = nbcells.grade_id(cell)
-            result.verdicts[grade_id] = _verdict(
-                grade_id, exercises[name], RemoteFunction(session, name), part, seed
-            )
+            verdict = _verdict(grade_id, exercises[name], RemoteFunction(session, name), part, seed)
+            result.verdicts[grade_id] = verdict
+            if on_failure is not None and not (verdict.passed or verdict.unanswered):
+                on_failure()
+                on_failure = None
     finally:
         session.close()
     result.findings = session.findings
