@@ -82,7 +82,9 @@ test-fast: system-packages $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 
-bench-grading: $(STAMP)
+# The grading benchmarks (docs/benchmarks.md); the self-check's clicks Validate in chromium.
+bench-grading: system-packages $(STAMP)
+	$(BYTECODE)
 	$(BIN)/python benchmarks/bench_grading.py
 	$(BIN)/python benchmarks/bench_judge.py
 	$(BIN)/python benchmarks/bench_selfcheck.py

@@ -144,6 +144,7 @@ class SandboxedExecute(Execute):
         self._started = time.monotonic()
         self._output_bytes: dict[int, int] = {}
         self._skip = self._cells_to_skip(nb, resources or {})
+        (resources or {}).pop(START_KERNEL_LATER, None)  # the judge is done with it
         started = _take_started_kernel(resources or {}) if km is None else None
         if km is None and _runs_quietly(nb, self._skip):  # nothing to show: no kernel at all
             if started is not None:
