@@ -82,7 +82,7 @@ test-fast: system-packages $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 
-# The grading benchmarks (docs/benchmarks.md); the self-check's clicks Validate in chromium.
+# The grading benchmarks (docs/benchmarks.md); bench_selfcheck clicks Validate in chromium.
 bench-grading: system-packages $(STAMP)
 	$(BYTECODE)
 	$(BIN)/python benchmarks/bench_grading.py

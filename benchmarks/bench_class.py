@@ -9,8 +9,8 @@ release); with --every-kernel each submission has one more cell, which prints, s
 notebook needs its sandboxed kernel (without it, a solved or blank notebook of functions runs
 none: course_tools/quiet_cells.py). The copies are graded by
 ``course_tools.grade.grade_class`` (the code behind ``python -m course_tools.grade``, its time
-including the workers' start): one with one worker
-pinned to one core (the serial baseline), one with one worker, one with --jobs-b (default 2).
+including the workers' start): one with one worker pinned to one core (the serial baseline),
+one with one worker, one with --jobs-b (default 2).
 Printed: seconds per notebook for each and the speed-up over the baseline (one worker on every
 core already uses the second core part of the time: a notebook's kernel boots while the judge
 works); the gradebooks must agree on every student's points.

@@ -143,15 +143,17 @@ class SandboxedExecute(Execute):
         self._dead = None
         self._started = time.monotonic()
         self._output_bytes: dict[int, int] = {}
-        self._skip = self._cells_to_skip(nb, resources or {})
-        (resources or {}).pop(START_KERNEL_LATER, None)  # the judge is done with it
-        started = _take_started_kernel(resources or {}) if km is None else None
+        resources = {} if resources is None else resources
+        self._skip = self._cells_to_skip(nb, resources)
+        resources.pop(START_KERNEL_LATER, None)  # the judge is done with it
+        started = _take_started_kernel(resources) if km is None else None
         if km is None and _runs_quietly(nb, self._skip):  # nothing to show: no kernel at all
             if started is not None:
                 _stop(started)
             for index, cell in enumerate(nb.cells):
-                if cell.cell_type == "code" and nbcells.label(cell, index) in self._skip:
-                    cell.outputs = _not_run(self._skip[nbcells.label(cell, index)])
+                label = nbcells.label(cell, index)
+                if cell.cell_type == "code" and label in self._skip:
+                    cell.outputs = _not_run(self._skip[label])
             return nb, resources
         if started is None:
             return super().preprocess(nb, resources, km)
@@ -297,8 +299,6 @@ class StartKernel(NbGraderPreprocessor):
         return nb, resources
 
     def _start(self, nb, resources) -> None:
-        if STARTED_KERNEL in resources:
-            return
         executor = SandboxedExecute(config=self.config)
         km = executor.start_kernel(nb, resources)
         _waiting.append(km)

@@ -66,10 +66,13 @@ def _read_statement(node: ast.stmt, names: dict[str, object], last: bool) -> Non
     if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) and not last:
         return  # a docstring; as the last statement IPython would show its value
     if isinstance(node, ast.Import):
-        for alias in node.names:
+        for alias in node.names:  # ``import a.b`` binds ``a``; ``import a.b as c`` binds a.b
             module = _module(alias.name)
-            top = alias.name.partition(".")[0]
-            names[alias.asname or top] = module if alias.asname else _module(top)
+            if alias.asname:
+                names[alias.asname] = module
+            else:
+                top = alias.name.partition(".")[0]
+                names[top] = _module(top)
         return
     if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
         module = _module(node.module)
@@ -140,7 +143,7 @@ def _value(node: ast.expr, names):
         if isinstance(number, (int, float, complex)) and not isinstance(number, bool):
             return -number if isinstance(node.op, ast.USub) else number
         raise _Loud
-    if isinstance(node, (ast.Tuple, ast.List)) and isinstance(node.ctx, ast.Load):
+    if isinstance(node, (ast.Tuple, ast.List)):
         return tuple(_value(e, names) for e in node.elts)
     if isinstance(node, ast.Name):
         if node.id in names:
