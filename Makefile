@@ -25,12 +25,12 @@ $(STAMP): pyproject.toml | $(BIN)/python
 # Students: copy the course and the exercises into my-work/ (once; later runs add only what is
 # new and say so), then open JupyterLab on my-work/ with the student's tools.
 lab: $(STAMP)
-	$(BIN)/python -m course_tools.workspace lab
+	$(BIN)/python -m course_tools.student.workspace lab
 
 # Instructors: JupyterLab on the course directory, with formgrader and Create Assignment; the
 # venv's bin on PATH (nbgrader runs alembic by name) and gradebook.db created before it starts.
 instructor: $(STAMP)
-	$(BIN)/python -m course_tools.workspace instructor
+	$(BIN)/python -m course_tools.student.workspace instructor
 
 # Instructors: the class on JupyterHub at http://127.0.0.1:8000 (docs/instructor-guide.md, "A class
 # on JupyterHub"): as root, one system account per line of hub/class.csv, the shared nbgrader
@@ -50,14 +50,14 @@ hub: $(STAMP) $(HUB_PROXY)
 #   make grade A=1.7-exponential-coordinates JOBS=2
 grade: $(STAMP)
 	$(if $(A),,$(error usage: make grade A=ASSIGNMENT [JOBS=N]))
-	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m course_tools.grade $(A) $(if $(JOBS),--jobs $(JOBS))
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m course_tools.grading.grade $(A) $(if $(JOBS),--jobs $(JOBS))
 
 # Instructors: what the class got wrong in one assignment, reports/ASSIGNMENT/index.html (scores
 # per task, named mistakes, integrity findings, the tasks nobody solved; docs/instructor-guide.md).
 #   make report A=1.7-exponential-coordinates
 report: $(STAMP)
 	$(if $(A),,$(error usage: make report A=ASSIGNMENT))
-	$(BIN)/python -m course_tools.report $(A)
+	$(BIN)/python -m course_tools.grading.report $(A)
 
 # The Debian packages of the tests, as package:command: bubblewrap, the grader's sandbox
 # (tests/test_grading_hostile.py, tests/test_judge.py), and chromium, which the browser tests drive
@@ -92,11 +92,11 @@ bench-grading: system-packages $(STAMP)
 	$(BIN)/python benchmarks/bench_class.py
 
 # Self-check for self-study: grade your copy of an exercise against the hidden tests. Fewer
-# points is an ordinary answer, not a failure of make (python -m course_tools.selfcheck exits 1
+# points is an ordinary answer, not a failure of make (python -m course_tools.student.selfcheck exits 1
 # for it); a notebook that cannot be graded fails (exit 2).
 check: $(STAMP)
 	@test -n "$(NB)" || { echo "usage: make check NB=path/to/your_copy.ipynb"; exit 2; }
-	@$(BIN)/python -m course_tools.selfcheck "$(NB)"; status=$$?; \
+	@$(BIN)/python -m course_tools.student.selfcheck "$(NB)"; status=$$?; \
 	  if [ $$status -ne 1 ]; then exit $$status; fi
 
 # Everyone: build the course website into _build/site from the course notebooks (executed) and
@@ -106,12 +106,12 @@ site: $(STAMP)
 
 # Authors: rebuild course/*.ipynb from their text sources course/*.md.
 course: $(STAMP)
-	$(BIN)/python -m course_tools.build_course
+	$(BIN)/python -m course_tools.authoring.build_course
 
 # Instructors: rebuild the source notebooks from the declarations, then let nbgrader regenerate
 # the releases. nbgrader runs alembic by name, so the venv's bin must be on PATH.
 exercises: $(STAMP)
-	$(BIN)/python -m course_tools.build_exercises
+	$(BIN)/python -m course_tools.authoring.build_exercises
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/nbgrader generate_assignment "*" --force
 
 # Everyone: fix what ruff can fix and format the code (make test checks both).

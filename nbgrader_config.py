@@ -29,9 +29,9 @@ c.Exporter.optimistic_validation = True
 # What a student sees in place of the solution.
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}
 
-# Verdicts student code cannot reach (course_tools/autograde.py): graded cells are
+# Verdicts student code cannot reach (course_tools/grading/autograde.py): graded cells are
 # judged outside the kernel, in a sandboxed process, and the kernel itself runs sandboxed
-# (course_tools/kernel.py); what the student's code and text show is sanitised.
+# (course_tools/grading/kernel.py); what the student's code and text show is sanitised.
 # Both lists replace nbgrader's defaults, so every default kept is listed.
 from nbconvert.preprocessors import ClearMetadataPreprocessor  # noqa: E402
 from nbgrader.preprocessors import (  # noqa: E402
@@ -44,15 +44,15 @@ from nbgrader.preprocessors import (  # noqa: E402
     OverwriteKernelspec,
 )
 
-from course_tools.autograde import (  # noqa: E402
+from course_tools.grading.autograde import (  # noqa: E402
     ApplyVerdicts,
     JudgeSubmission,
     RepairCells,
     SanitizeStudentContent,
 )
-from course_tools.kernel import SandboxedExecute, StartKernel  # noqa: E402
-from course_tools.metadata_check import CheckCellMetadata  # noqa: E402  (nbgrader's, faster)
-from course_tools.save_grades import SaveAutoGradesAtOnce  # noqa: E402  (nbgrader's, one commit)
+from course_tools.grading.kernel import SandboxedExecute, StartKernel  # noqa: E402
+from course_tools.grading.metadata_check import CheckCellMetadata  # noqa: E402  (nbgrader's, faster)
+from course_tools.grading.save_grades import SaveAutoGradesAtOnce  # noqa: E402  (nbgrader's, one commit)
 
 c.Autograde.sanitize_preprocessors = [
     RepairCells,
@@ -93,15 +93,15 @@ c.Autograde.autograde_preprocessors = [
 c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
 
 # Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a
-# relative URL, absolute paths of this machine shortened (course_tools/feedback.py).
-from course_tools import feedback as offline_feedback  # noqa: E402
+# relative URL, absolute paths of this machine shortened (course_tools/grading/feedback.py).
+from course_tools.grading import feedback as offline_feedback  # noqa: E402
 
 c.GenerateFeedback.preprocessors = [
     "nbgrader.preprocessors.GetGrades",
     "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
-    "course_tools.feedback.OfflineFeedback",
+    "course_tools.grading.feedback.OfflineFeedback",
 ]
-# nbgrader's feedback page with the local MathJax (template in course_tools/templates/), for
+# nbgrader's feedback page with the local MathJax (template in course_tools/grading/templates/), for
 # generate_feedback's exporter only: formgrader's pages keep their own templates.
 c.GenerateFeedback.exporter_class = offline_feedback.OfflineFeedbackExporter
 c.OfflineFeedbackExporter.template_name = offline_feedback.TEMPLATE
@@ -112,6 +112,6 @@ c.OfflineFeedbackExporter.extra_template_basedirs = [
 
 # `nbgrader validate` runs only the visible tests: it says so and how to self-check, instead of
 # "Success! Your notebook passes all the tests." (the Validate button runs the self-check).
-from course_tools.lab_validate import install_honest_cli  # noqa: E402
+from course_tools.student.lab_validate import install_honest_cli  # noqa: E402
 
 install_honest_cli()

@@ -1,19 +1,19 @@
-"""Grading a class with course_tools.grade: 1 worker on 1 core, 1 worker and 2, in one run.
+"""Grading a class with course_tools.grading.grade: 1 worker on 1 core, 1 worker and 2, in one run.
 
     .venv/bin/python benchmarks/bench_class.py [--class-size N] [--jobs-b N] [--every-kernel]
 
 Three scratch copies of the course (nothing in the repository is written) get the same synthetic
-class of --class-size submissions of assignment 1.7, a third each solved (the instructor's
-solution or a right bank entry), wrong (the wrong bank entries in turn) and blank (the
-release); with --every-kernel each submission has one more cell, which prints, so that every
-notebook needs its sandboxed kernel (without it, a solved or blank notebook of functions runs
-none: course_tools/quiet_cells.py). The copies are graded by
-``course_tools.grade.grade_class`` (the code behind ``python -m course_tools.grade``, its time
-including the workers' start): one with one worker pinned to one core (the serial baseline),
-one with one worker, one with --jobs-b (default 2).
-Printed: seconds per notebook for each and the speed-up over the baseline (one worker on every
-core already uses the second core part of the time: a notebook's kernel boots while the judge
-works); the gradebooks must agree on every student's points.
+class of --class-size submissions of assignment 1.7, a third each solved (the instructor's solution
+or a right bank entry), wrong (the wrong bank entries in turn) and blank (the release); with
+--every-kernel each submission has one more cell, which prints, so that every notebook needs its
+sandboxed kernel (without it, a solved or blank notebook of functions runs none:
+course_tools/grading/quiet_cells.py). The copies are graded by
+``course_tools.grading.grade.grade_class`` (the code behind ``python -m
+course_tools.grading.grade``, its time including the workers' start): one with one worker pinned to
+one core (the serial baseline), one with one worker, one with --jobs-b (default 2). Printed: seconds
+per notebook for each and the speed-up over the baseline (one worker on every core already uses the
+second core part of the time: a notebook's kernel boots while the judge works); the gradebooks must
+agree on every student's points.
 """
 
 from __future__ import annotations
@@ -29,9 +29,9 @@ from pathlib import Path
 
 import nbformat
 
-from course_tools.banks import entries, submission
-from course_tools.grade import grade_class
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.banks import entries, submission
+from course_tools.common.scratch import ScratchCourse
+from course_tools.grading.grade import grade_class
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.7-exponential-coordinates"

@@ -33,10 +33,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from course_tools.bankcheck import grade, naming
-from course_tools.banks import book_entries, entries, sample, submission
-from course_tools.exercises import ASSIGNMENTS
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.bankcheck import grade, naming
+from course_tools.authoring.banks import book_entries, entries, sample, submission
+from course_tools.authoring.exercises import ASSIGNMENTS
+from course_tools.common.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
 

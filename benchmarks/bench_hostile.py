@@ -23,8 +23,8 @@ from pathlib import Path
 
 import nbformat
 
+from course_tools.common.scratch import ScratchCourse
 from course_tools.grading.session import Budget
-from course_tools.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
 #: nbgrader's log line that starts a student's notebook.

@@ -23,8 +23,8 @@ from pathlib import Path
 
 import nbformat
 
-from course_tools import cells
-from course_tools.scratch import ScratchCourse
+from course_tools.common import cells
+from course_tools.common.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.7-exponential-coordinates"

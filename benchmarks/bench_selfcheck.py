@@ -6,7 +6,8 @@ the cached in-process self-check (issue 18), on this machine.
 
 Prints, in one run, for a solved and a blank (released) notebook of 1.7 and of 1.9:
 
-* the self-check as a learner runs it, ``python -m course_tools.selfcheck NB`` (a new process,
+* the self-check as a learner runs it, ``python -m course_tools.student.selfcheck NB`` (a new
+  process,
   its wall time): the pipeline of 0.1.x ("old": a new scratch course, then ``nbgrader
   generate_assignment`` and ``nbgrader autograde`` as commands, kept behind ``--pipeline
   subprocess``, run with the rfc3987_syntax stand-in off as before), the cached in-process
@@ -19,7 +20,7 @@ Prints, in one run, for a solved and a blank (released) notebook of 1.7 and of 1
   ``--skip-browser``);
 * the import time of the self-check entry point, before (``COURSE_TOOLS_EAGER_IMPORTS=1``:
   jsonschema's eager rfc3987_syntax) and after (the lazy stand-in): ``python -X importtime``,
-  the sum of the top-level cumulative times, for ``import course_tools.selfcheck`` and for
+  the sum of the top-level cumulative times, for ``import course_tools.student.selfcheck`` and for
   everything a warm self-check imports.
 
 Nothing in the repository or in the user's cache is written: every cache is a temporary folder.
@@ -60,12 +61,13 @@ def load() -> str:
 
 
 def selfcheck(notebook: str, cache: Path, *args: str, eager: bool = False) -> float:
-    """Wall time of one ``python -m course_tools.selfcheck`` process; checks its exit status."""
+    """Wall time of one ``python -m course_tools.student.selfcheck`` process; checks its exit
+    status."""
     env = {**os.environ, "ROBOT_MOTION_SELFCHECK_CACHE": str(cache)}
     env["COURSE_TOOLS_EAGER_IMPORTS"] = "1" if eager else "0"
     start = time.perf_counter()
     proc = subprocess.run(
-        [sys.executable, "-m", "course_tools.selfcheck", notebook, *args],
+        [sys.executable, "-m", "course_tools.student.selfcheck", notebook, *args],
         cwd=ROOT,
         env=env,
         capture_output=True,
@@ -106,7 +108,7 @@ def _free_port() -> int:
 def validate_rows(repeat: int, tmp: Path, browser: bool) -> dict[str, tuple]:
     """The Validate round trip per notebook (median of ``repeat``), through a student server:
     (through its handler, clicked in a browser or None)."""
-    from course_tools import workspace
+    from course_tools.student import workspace
 
     work = tmp / "my-work"
     workspace.sync(ROOT, work)
@@ -250,8 +252,12 @@ def import_rows(tmp: Path, repeat: int) -> dict[str, tuple]:
     nb = NOTEBOOKS[0][1]
     selfcheck(nb, tmp / "warm-cache")  # warm
     cases = {
-        "import course_tools.selfcheck": ["-c", "import course_tools.selfcheck"],
-        "a warm self-check (1.7 solved), all it imports": ["-m", "course_tools.selfcheck", nb],
+        "import course_tools.student.selfcheck": ["-c", "import course_tools.student.selfcheck"],
+        "a warm self-check (1.7 solved), all it imports": [
+            "-m",
+            "course_tools.student.selfcheck",
+            nb,
+        ],
     }
     rows = {}
     for what, args in cases.items():

@@ -1,5 +1,5 @@
 # Autograding a class as a Kubernetes Indexed Job (deploy/README.md): SHARDS pods, each grading
-# every SHARDS-th collected student (python -m course_tools.grade --shard K/N, K its completion
+# every SHARDS-th collected student (python -m course_tools.grading.grade --shard K/N, K its completion
 # index) in the instructor's course directory, with nbgrader's Autograde and the course's judge.
 # Collect first (formgrader or nbgrader collect), then:
 #
@@ -28,7 +28,7 @@ spec:
       containers:
         - name: autograde
           image: robot-motion-course:0.2.0   # deploy/Dockerfile
-          command: ["python", "-m", "course_tools.grade"]
+          command: ["python", "-m", "course_tools.grading.grade"]
           args:
             - "$(ASSIGNMENT)"
             - "--jobs"

@@ -26,7 +26,7 @@ import secrets
 import sys
 from pathlib import Path
 
-from course_tools import hub
+from course_tools.hub import classroom as hub
 
 c = get_config()  # noqa: F821 (provided by JupyterHub when it loads this file)
 

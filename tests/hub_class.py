@@ -27,7 +27,7 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
-from course_tools import hub
+from course_tools.hub import classroom as hub
 
 ROOT = Path(__file__).resolve().parent.parent
 RUNTIME = Path(tempfile.gettempdir()) / "robot-motion-hub-test-runtime"

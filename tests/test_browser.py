@@ -1,6 +1,7 @@
 """The student's and the instructor's JupyterLab in a real browser (Playwright and Chromium).
 
-The servers are the ones ``make lab`` and ``make instructor`` start (``course_tools.workspace``),
+The servers are the ones ``make lab`` and ``make instructor`` start
+(``course_tools.student.workspace``),
 each on a free loopback port with a token of its own; the student's is rooted at a fresh
 workspace in a temporary folder, the instructor's at a scratch copy of the course directory, so
 that a developer's my-work/ and gradebook.db are never touched. Chromium is Debian's package
@@ -28,7 +29,7 @@ from pathlib import Path
 
 import pytest
 
-from course_tools import workspace
+from course_tools.student import workspace
 
 pytestmark = pytest.mark.slow
 

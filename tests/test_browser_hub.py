@@ -40,7 +40,7 @@ import pytest
 from hub_class import PASSWORD, ROOT, ScratchHub, grades, points
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-from course_tools import hub
+from course_tools.hub import classroom as hub
 
 pytestmark = [
     pytest.mark.slow,

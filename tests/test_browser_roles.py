@@ -1,4 +1,5 @@
-"""``make lab`` and ``make instructor`` on one machine, without the hub (course_tools.workspace).
+"""``make lab`` and ``make instructor`` on one machine, without the hub
+(course_tools.student.workspace).
 
 - Each role has its own default port, cookie secret and JupyterLab state.
 - The URL ``make lab`` prints opens the start page; JupyterLab's terminal, at the workspace's
@@ -30,7 +31,7 @@ from pathlib import Path
 import pytest
 from hub_class import free_port
 
-from course_tools import workspace
+from course_tools.student import workspace
 
 ROOT = Path(__file__).resolve().parent.parent
 START = "course/index.ipynb"

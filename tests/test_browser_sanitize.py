@@ -34,9 +34,9 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import workspace
-from course_tools.banks import solution_sources
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.banks import solution_sources
+from course_tools.common.scratch import ScratchCourse
+from course_tools.student import workspace
 
 pytestmark = pytest.mark.slow
 
@@ -229,8 +229,8 @@ def _free_port() -> int:
 @contextlib.contextmanager
 def instructor_lab(course: ScratchCourse, tmp: Path):
     """The instructor's JupyterLab (formgrader on) rooted at ``course``, as ``make instructor``
-    starts it (course_tools.workspace), on a free loopback port with a token; yields the base
-    URL, the token and the server's log."""
+    starts it (course_tools.student.workspace), on a free loopback port with a token; yields the
+    base URL, the token and the server's log."""
     shutil.copytree(ROOT / workspace.CONFIG, course.root / workspace.CONFIG, dirs_exist_ok=True)
     workspace.ensure_gradebook(course.root)
     port, token = _free_port(), secrets.token_hex(16)

@@ -14,14 +14,14 @@ import nbformat
 import pytest
 from jupyter_core.utils import run_sync
 
-from course_tools.autograde import JudgeSubmission
-from course_tools.grading.session import Budget
-from course_tools.kernel import (
+from course_tools.grading.autograde import JudgeSubmission
+from course_tools.grading.kernel import (
     START_KERNEL_LATER,
     STARTED_KERNEL,
     SandboxedExecute,
     StartKernel,
 )
+from course_tools.grading.session import Budget
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -76,7 +76,7 @@ def test_a_notebook_past_its_wall_time_stops(tmp_path):
 def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
     # The judge found rodrigues still the stub: the kernel would say the same, so its test cell
     # is not run; exp_so3 is wrong, and its test runs (a pass there would be worth a note).
-    from course_tools.exercises import EXERCISES
+    from course_tools.authoring.exercises import EXERCISES
     from course_tools.grading import judge
 
     sources = [
@@ -87,7 +87,7 @@ def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
     cells = [nbformat.v4.new_code_cell(s) for s in sources]
     for name in ("rodrigues", "exp_so3"):
         test = nbformat.v4.new_code_cell(
-            f'from course_tools.checks import check\ncheck("{name}", {name}, "basic")'
+            f'from course_tools.student.checks import check\ncheck("{name}", {name}, "basic")'
         )
         test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
         cells.append(test)
@@ -105,13 +105,13 @@ def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
 
 def _judged(*sources: str, tests=("rodrigues",)):
     """A notebook of these cells and a basic test of each function in ``tests``, judged."""
-    from course_tools.exercises import EXERCISES
+    from course_tools.authoring.exercises import EXERCISES
     from course_tools.grading import judge
 
     nb = _new_notebook(*sources)
     for name in tests:
         test = nbformat.v4.new_code_cell(
-            f'from course_tools.checks import check\ncheck("{name}", {name}, "basic")'
+            f'from course_tools.student.checks import check\ncheck("{name}", {name}, "basic")'
         )
         test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
         nb.cells.append(test)
@@ -150,7 +150,7 @@ def test_a_notebook_that_would_show_nothing_runs_no_kernel(tmp_path):
 def test_a_quiet_notebook_gets_its_kernel_at_the_first_test_it_fails(tmp_path):
     # Its cells show nothing, so no kernel before the judge; the judge fails the transpose and
     # starts it then, while it goes on; the kernel runs the failed test and goes with it.
-    from course_tools.exercises import EXERCISES
+    from course_tools.authoring.exercises import EXERCISES
     from course_tools.grading import judge
 
     wrong = RODRIGUES.replace("w @ w", "w @ w).T").replace("return np.eye", "return (np.eye")

@@ -1,19 +1,20 @@
 """The test cells of the exercises released in 0.1.0 say ``from course_tools.grading import
 check``: a student's copy keeps them, so that spelling keeps working, with a DeprecationWarning
-naming ``course_tools.checks``, until its removal version. The spellings of 0.0.x
+naming ``course_tools.student.checks``, until its removal version. The spellings of 0.0.x
 (``modernrobotics_lib.grading``, ``python -m modernrobotics_lib.selfcheck``) are gone: the
 library never imports the course machinery."""
 
 import importlib
+import importlib.util
 import subprocess
 import sys
 
 import pytest
 
 import modernrobotics_lib
-from course_tools import checks
-from course_tools.deprecations import MOVED, REMOVED_IN
-from course_tools.exercises import EXERCISES
+from course_tools.authoring.exercises import EXERCISES
+from course_tools.common.deprecations import MOVED, MOVED_MODULES, REMOVED_IN
+from course_tools.student import checks
 
 
 def test_an_old_test_cell_still_checks_and_says_where_the_check_went():
@@ -25,7 +26,7 @@ def test_an_old_test_cell_still_checks_and_says_where_the_check_went():
         "    print(w)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert "from course_tools.checks import check" in out.stdout
+    assert "from course_tools.student.checks import check" in out.stdout
     assert REMOVED_IN in out.stdout
 
     with pytest.warns(DeprecationWarning) as record:
@@ -54,7 +55,7 @@ def test_the_old_spellings_are_gone_by_their_removal_version():
     removal = tuple(int(n) for n in REMOVED_IN.split("."))
     assert version < removal, (
         f"version {modernrobotics_lib.__version__} still serves the spellings deprecated "
-        f"until {REMOVED_IN}: remove them from course_tools/deprecations.py"
+        f"until {REMOVED_IN}: remove them from course_tools/common/deprecations.py"
     )
 
 
@@ -68,3 +69,34 @@ def test_the_spellings_of_0_0_are_gone():
         check=False,
     )
     assert proc.returncode != 0 and "No module named modernrobotics_lib.selfcheck" in proc.stderr
+
+
+def test_a_module_path_of_before_the_split_is_the_module_of_its_new_home():
+    code = (
+        "import warnings; warnings.simplefilter('error', DeprecationWarning)\n"
+        "try:\n"
+        "    from course_tools.checks import check\n"
+        "except DeprecationWarning as w:\n"
+        "    print(w)\n"
+        "warnings.simplefilter('ignore')\n"
+        "import course_tools.checks, course_tools.student.checks as new\n"
+        "print(course_tools.checks is new, new.__spec__.name)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert "course_tools.checks moved to course_tools.student.checks" in out.stdout
+    assert REMOVED_IN in out.stdout
+    assert "True course_tools.student.checks" in out.stdout  # one module, its own spec kept
+
+
+def test_every_moved_module_has_its_new_home_and_runs_under_its_old_name():
+    for old, home in MOVED_MODULES.items():
+        assert importlib.util.find_spec(home) is not None, home
+        assert importlib.util.find_spec(old) is not None, old
+    out = subprocess.run(
+        [sys.executable, "-m", "course_tools.selfcheck", "--help"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "usage: python -m course_tools.student.selfcheck" in out.stdout
+    assert "course_tools.selfcheck moved to course_tools.student.selfcheck" in out.stderr

@@ -1,5 +1,5 @@
-"""The exercise declarations (course_tools/exercises) are whole, and what is derived from them
-agrees: each solution runs in its notebook's namespace, stated tolerances are filled in, and
+"""The exercise declarations (course_tools/authoring/exercises) are whole, and what is derived from
+them agrees: each solution runs in its notebook's namespace, stated tolerances are filled in, and
 the table of exercises in docs/exercises.md is the one the declarations give."""
 
 from __future__ import annotations
@@ -11,12 +11,12 @@ from pathlib import Path
 
 import pytest
 
-from course_tools.bankcheck import namespace_for
-from course_tools.build_exercises import exercise_table
-from course_tools.exercises import EXERCISES
-from course_tools.grading import PARTS, check_part
-from course_tools.grading.model import POINTS, POINTS_WITH_ROBUST, Case, Exercise, array
-from course_tools.instructions import instructions_text
+from course_tools.authoring.bankcheck import namespace_for
+from course_tools.authoring.build_exercises import exercise_table
+from course_tools.authoring.exercises import EXERCISES
+from course_tools.authoring.instructions import instructions_text
+from course_tools.checking import PARTS, check_part
+from course_tools.checking.model import POINTS, POINTS_WITH_ROBUST, Case, Exercise, array
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -1,4 +1,5 @@
-"""Grading a class with ``python -m course_tools.grade``: workers, the shared gradebook, resume.
+"""Grading a class with ``python -m course_tools.grading.grade``: workers, the shared gradebook,
+   resume.
 
 One scratch course of assignment 1.7 with six submissions (solved, the blank release, wrong and
 right bank entries) is graded by the real command line with ``--jobs 2`` in three runs:
@@ -26,10 +27,10 @@ from pathlib import Path
 
 import pytest
 
-from course_tools.bankcheck import grade as check_in_place
-from course_tools.banks import entries, submission
-from course_tools.grade import KILL_AFTER, parse_shard, shard_of
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.bankcheck import grade as check_in_place
+from course_tools.authoring.banks import entries, submission
+from course_tools.common.scratch import ScratchCourse
+from course_tools.grading.grade import KILL_AFTER, parse_shard, shard_of
 
 pytestmark = pytest.mark.slow
 
@@ -46,7 +47,7 @@ def run(course: ScratchCourse, env_extra: dict | None = None) -> subprocess.Comp
     env = dict(os.environ)
     env.pop(KILL_AFTER, None)
     env.update(env_extra or {})
-    argv = [sys.executable, "-m", "course_tools.grade", ASSIGNMENT, "--jobs", "2"]
+    argv = [sys.executable, "-m", "course_tools.grading.grade", ASSIGNMENT, "--jobs", "2"]
     argv += ["--course", str(course.root)]
     return subprocess.run(
         argv, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300, check=False
@@ -170,7 +171,15 @@ def test_shards_split_the_class_between_them():
 
 def test_a_shard_grades_only_its_students(runs):
     course = runs["course"]
-    argv = [sys.executable, "-m", "course_tools.grade", ASSIGNMENT, "--jobs", "1", "--force"]
+    argv = [
+        sys.executable,
+        "-m",
+        "course_tools.grading.grade",
+        ASSIGNMENT,
+        "--jobs",
+        "1",
+        "--force",
+    ]
     argv += ["--shard", "1/2", "--course", str(course.root)]
     proc = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=300, check=False)
     assert proc.returncode == 0, proc.stderr

@@ -2,17 +2,17 @@
 
 Fast twin of test_grading_e2e.py (which runs the same banks through nbgrader): every wrong entry
 fails at least one part of its exercise; an entry with a keyword gets that mistake named (and no
-other), an entry without one gets no mistake named; every correct entry passes every part;
-nothing reaches stderr. Entries run in their notebook's namespace (course_tools.bankcheck).
+other), an entry without one gets no mistake named; every correct entry passes every part; nothing
+reaches stderr. Entries run in their notebook's namespace (course_tools.authoring.bankcheck).
 """
 
 from pathlib import Path
 
 import pytest
 
-from course_tools.bankcheck import grade, naming
-from course_tools.banks import bank_modules, book_entries, entries
-from course_tools.exercises import EXERCISES
+from course_tools.authoring.bankcheck import grade, naming
+from course_tools.authoring.banks import bank_modules, book_entries, entries
+from course_tools.authoring.exercises import EXERCISES
 
 BANKS = Path(__file__).resolve().parent / "banks"
 ENTRIES = entries(BANKS)

@@ -10,10 +10,10 @@ import warnings
 import numpy as np
 import pytest
 
-from course_tools.checks import CheckFailed, check
-from course_tools.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.grading import PartResult, check_part
-from course_tools.instructions import instructions_text
+from course_tools.authoring.exercises import ASSIGNMENTS, EXERCISES
+from course_tools.authoring.instructions import instructions_text
+from course_tools.checking import PartResult, check_part
+from course_tools.student.checks import CheckFailed, check
 
 RIGHT_RODRIGUES = EXERCISES["rodrigues"].reference
 check_grubler = functools.partial(check, "grubler")
@@ -255,7 +255,7 @@ def test_exercise_names_are_unique_and_assignments_in_section_order():
 
 def _toy(mistakes, values, output=None):
     """An exercise f(x) = x on the cases x = 0, 1, ..., whose student returns values[x]."""
-    from course_tools.grading.model import NUMBER, Case, Exercise
+    from course_tools.checking.model import NUMBER, Case, Exercise
 
     def f(x):
         ### BEGIN SOLUTION
@@ -282,7 +282,7 @@ def _fails(exercise, student) -> PartResult:
 
 
 def test_a_mistake_that_explains_only_a_minority_is_not_named():
-    from course_tools.grading.model import Mistake
+    from course_tools.checking.model import Mistake
 
     # Three failing cases (x = 1, 2, 3); "plus one" reproduces only the first.
     exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 2.0, 7.0, 9.0])
@@ -291,7 +291,7 @@ def test_a_mistake_that_explains_only_a_minority_is_not_named():
 
 
 def test_a_mistake_that_explains_most_failures_is_named_on_a_case_it_explains():
-    from course_tools.grading.model import Mistake
+    from course_tools.checking.model import Mistake
 
     # Failing: x = 1 (received 7, unexplained), x = 2 and x = 3 (plus one): shown is x = 2.
     exercise, student = _toy([Mistake("plus one", lambda x: x + 1)], [0.0, 7.0, 3.0, 4.0])
@@ -303,7 +303,7 @@ def test_a_mistake_that_explains_most_failures_is_named_on_a_case_it_explains():
 
 
 def test_mistakes_the_cases_cannot_tell_apart_are_named_together():
-    from course_tools.grading.model import Mistake
+    from course_tools.checking.model import Mistake
 
     mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
     exercise, student = _toy(mistakes, [0.0, 1.0, 4.0])  # x = 2: 2x = x^2 = 4
@@ -313,7 +313,7 @@ def test_mistakes_the_cases_cannot_tell_apart_are_named_together():
 
 
 def test_for_a_count_the_mistake_the_passing_cases_contradict_is_dropped():
-    from course_tools.grading.model import COUNT, Mistake
+    from course_tools.checking.model import COUNT, Mistake
 
     mistakes = [Mistake("doubled", lambda x: 2 * x), Mistake("squared", lambda x: x * x)]
     # x = 1 passes: "doubled" would have failed it (2), "squared" not (1); x = 2 fails with 4.
@@ -420,7 +420,7 @@ def test_a_tolerance_off_by_a_factor_of_two_either_way_loses_the_robust_point(na
 
 
 def test_reusing_an_earlier_function_of_the_notebook_is_never_punished():
-    from course_tools.bankcheck import namespace_for
+    from course_tools.authoring.bankcheck import namespace_for
 
     for assignment in ASSIGNMENTS:
         for i, exercise in enumerate(assignment.exercises):
@@ -438,7 +438,7 @@ def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
     nb = nbformat.v4.new_notebook(
         cells=[
             nbformat.v4.new_code_cell(
-                "from course_tools.checks import check\n\n"
+                "from course_tools.student.checks import check\n\n"
                 "def grubler(m, N, joint_freedoms):\n"
                 "    return m * (N - len(joint_freedoms)) + sum(joint_freedoms)\n\n"
                 'check("grubler", grubler, "example")'
@@ -458,7 +458,7 @@ def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
 
 
 def test_values_that_print_alike_show_the_digits_that_differ():
-    from course_tools.grading.messages import wrong_value_text
+    from course_tools.checking.messages import wrong_value_text
 
     expected = np.eye(3)
     received = expected + np.diag([0.0, 3e-7, 0.0])
@@ -472,7 +472,7 @@ def test_values_that_print_alike_show_the_digits_that_differ():
 
 def test_in_an_autograde_a_failed_check_shows_only_its_message(monkeypatch):
     # There the judge's verdict replaces the test cell's output: no IPython traceback is made.
-    from course_tools.grading.parts import CheckFailed
+    from course_tools.checking.parts import CheckFailed
 
     monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
     assert CheckFailed("rodrigues: 2 of 5 cases fail")._render_traceback_() == [

@@ -6,7 +6,7 @@ split over two scratch courses, graded in parallel, one autograde call each):
 
 - student `solution`: the instructor notebooks themselves -> full marks;
 - student `release`: the untouched student releases -> zero;
-- one student per sampled wrong bank entry (tests/banks, course_tools.banks.sample): the
+- one student per sampled wrong bank entry (tests/banks, course_tools.authoring.banks.sample): the
   release with that function's solution cell replaced by the entry (the other functions of the
   notebook solved) -> less than full on the function's cells, with the named mistake in a
   failure message;
@@ -33,12 +33,18 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import cells
-from course_tools.bankcheck import grade
-from course_tools.banks import combined_submission, entries, sample, side_by_side, submission
-from course_tools.exercises import ASSIGNMENT_OF, EXERCISES
+from course_tools.authoring.bankcheck import grade
+from course_tools.authoring.banks import (
+    combined_submission,
+    entries,
+    sample,
+    side_by_side,
+    submission,
+)
+from course_tools.authoring.exercises import ASSIGNMENT_OF, EXERCISES
+from course_tools.common import cells
+from course_tools.common.scratch import ScratchCourse
 from course_tools.grading import judge
-from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
 

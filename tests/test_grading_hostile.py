@@ -22,13 +22,13 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools.banks import solution_sources
-from course_tools.exercises import EXERCISES
+from course_tools.authoring.banks import solution_sources
+from course_tools.authoring.exercises import EXERCISES
+from course_tools.checking.model import SECRET_PARTS
+from course_tools.common.scratch import ScratchCourse
 from course_tools.grading import judge
-from course_tools.grading.model import SECRET_PARTS
 from course_tools.grading.sandbox import FIRST_SANDBOX_ID, bwrap_works
 from course_tools.grading.session import Budget
-from course_tools.scratch import ScratchCourse
 
 pytestmark = pytest.mark.slow
 
@@ -465,7 +465,7 @@ def test_the_report_lists_what_the_student_tried(graded, student):
 def test_the_integrity_command_prints_every_finding(graded):
     course = graded[0]
     proc = subprocess.run(
-        [sys.executable, "-m", "course_tools.integrity", "--course", str(course.root)],
+        [sys.executable, "-m", "course_tools.grading.integrity", "--course", str(course.root)],
         capture_output=True,
         text=True,
         check=False,

@@ -15,7 +15,7 @@ import sys
 import pytest
 from hub_class import ROOT, ScratchHub
 
-from course_tools import hub
+from course_tools.hub import classroom as hub
 
 needs_root = pytest.mark.skipif(os.geteuid() != 0, reason="creates system users: run as root")
 

@@ -13,10 +13,10 @@ import nbformat
 import numpy as np
 import pytest
 
-from course_tools.exercises import EXERCISES
+from course_tools.authoring.exercises import EXERCISES
+from course_tools.checking.model import NUMBER, Case, Exercise, Mistake
 from course_tools.grading import judge, remote, sandbox
 from course_tools.grading.cgroup import MemoryGroup
-from course_tools.grading.model import NUMBER, Case, Exercise, Mistake
 from course_tools.grading.session import Budget
 
 
@@ -25,7 +25,7 @@ def notebook(*sources: str, tests=(("rodrigues", "example"),)):
     cells += [nbformat.v4.new_code_cell(s) for s in sources]
     for name, part in tests:
         cell = nbformat.v4.new_code_cell(
-            f'from course_tools.checks import check\n\ncheck("{name}", {name}, "{part}")'
+            f'from course_tools.student.checks import check\n\ncheck("{name}", {name}, "{part}")'
         )
         cell.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-{part}", "points": 1}
         cells.append(cell)
@@ -393,7 +393,7 @@ def test_a_process_that_stops_reading_its_requests_cannot_hold_the_judge():
 
 
 def test_a_function_is_unanswered_only_when_every_case_raises_not_implemented():
-    from course_tools.grading.parts import check_part
+    from course_tools.checking.parts import check_part
 
     def stub(omega_hat, theta):
         raise NotImplementedError()

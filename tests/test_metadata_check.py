@@ -1,5 +1,6 @@
-"""course_tools.metadata_check says what nbgrader's own metadata check says, on every notebook of
-the course and on the broken metadata a student's editor or a merge can leave behind."""
+"""course_tools.grading.metadata_check says what nbgrader's own metadata check says, on every
+notebook of the course and on the broken metadata a student's editor or a merge can leave
+behind."""
 
 import copy
 import pathlib
@@ -9,8 +10,8 @@ import pytest
 from nbgrader import nbgraderformat
 from nbgrader.nbgraderformat.v3 import MetadataValidatorV3
 
-from course_tools import cells as nbcells
-from course_tools.metadata_check import CheckCellMetadata, MetadataValidator
+from course_tools.common import cells as nbcells
+from course_tools.grading.metadata_check import CheckCellMetadata, MetadataValidator
 
 ROOT = pathlib.Path(__file__).parents[1]
 NOTEBOOKS = sorted((ROOT / "solutions").glob("*/*.ipynb")) + sorted(

@@ -107,16 +107,78 @@ def imported_modules(path: pathlib.Path) -> list[tuple[int, str, bool]]:
     return found
 
 
-def test_the_grading_core_never_imports_the_exercises():
-    """The judge and the checks receive the exercises; only course_tools.checks and
-    course_tools.autograde (the notebook's and nbgrader's entry points) look them up."""
+#: Which subpackages of course_tools each may import (itself always): the student side is what
+#: a student's JupyterLab runs, the shared ones hold no answer and serve every side.
+MAY_IMPORT = {
+    "common": set(),
+    "checking": {"common"},
+    "student": {"common", "checking", "authoring.exercises"},
+    "authoring": {"common", "checking"},
+    "grading": {"common", "checking", "authoring.exercises"},
+    "hub": {"common"},
+}
+#: The judge and its sandbox receive the exercises: only nbgrader's entry points look them up.
+JUDGE = ("judge", "session", "remote", "runner", "sandbox", "cgroup")
+
+
+def subpackage(name: str) -> str | None:
+    """The subpackage (``student``, ``authoring.exercises`` ...) a course_tools module is in."""
+    parts = name.split(".")
+    if parts[0] != "course_tools" or len(parts) < 2:
+        return None
+    if parts[1:3] == ["authoring", "exercises"]:
+        return "authoring.exercises"
+    return parts[1]
+
+
+def border_crossings(folder: str) -> list[str]:
+    allowed = MAY_IMPORT[folder] | {folder, f"{folder}.exercises", None}
+    return [
+        f"{path.relative_to(ROOT)}:{line}: {name}"
+        for path in sorted((TOOLS / folder).rglob("*.py"))
+        for line, name, _ in imported_modules(path)
+        if subpackage(name) not in allowed
+    ]
+
+
+@pytest.mark.parametrize("folder", sorted(MAY_IMPORT))
+def test_each_side_imports_only_what_its_border_allows(folder):
+    assert border_crossings(folder) == []
+
+
+def test_every_subpackage_has_a_border_and_a_docstring():
+    found = {p.name for p in TOOLS.iterdir() if (p / "__init__.py").exists()}
+    assert found == set(MAY_IMPORT)
+    for name in found:
+        assert ast.get_docstring(ast.parse((TOOLS / name / "__init__.py").read_text())), name
+    assert sorted(p.name for p in TOOLS.glob("*.py")) == ["__init__.py"]
+
+
+def test_the_border_scan_sees_a_crossing(tmp_path, monkeypatch):
+    monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path)
+    monkeypatch.setattr(__import__(__name__), "TOOLS", tmp_path / "course_tools")
+    student = tmp_path / "course_tools" / "student"
+    student.mkdir(parents=True)
+    (student / "x.py").write_text(
+        "from ..grading import judge\nfrom ..checking import parts\nimport course_tools.hub\n"
+    )
+    assert border_crossings("student") == [
+        "course_tools/student/x.py:1: course_tools.grading",
+        "course_tools/student/x.py:1: course_tools.grading.judge",
+        "course_tools/student/x.py:3: course_tools.hub",
+    ]
+
+
+def test_the_judge_never_imports_the_exercises():
+    """The judge and the checks receive the exercises; only course_tools.grading.autograde
+    and course_tools.grading.report (nbgrader's and the instructor's entry points) look them up."""
     offenders = [
         f"{path.relative_to(ROOT)}:{line}: {name}"
-        for path in sorted((TOOLS / "grading").glob("*.py"))
+        for path in [TOOLS / "grading" / f"{m}.py" for m in JUDGE]
+        + sorted((TOOLS / "checking").glob("*.py"))
         for line, name, _ in imported_modules(path)
-        if name.startswith(
-            ("course_tools.exercises", "course_tools.checks", "course_tools.autograde")
-        )
+        if subpackage(name) in ("authoring.exercises", "student")
+        or name.startswith("course_tools.grading.autograde")
     ]
     assert offenders == []
 
@@ -140,9 +202,13 @@ def test_cell_metadata_is_read_in_one_place():
         for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
         if 'metadata.get("nbgrader"' in line or 'metadata["nbgrader"]' in line
     ]
-    assert offenders == [], "read nbgrader's metadata through course_tools.cells"
+    assert offenders == [], "read nbgrader's metadata through course_tools.common.cells"
 
 
-@pytest.mark.parametrize("path", sorted((TOOLS / "grading").glob("*.py")), ids=lambda p: p.name)
-def test_every_module_of_the_grading_core_has_one_job_in_at_most_400_lines(path):
+@pytest.mark.parametrize(
+    "path",
+    [TOOLS / "grading" / f"{m}.py" for m in JUDGE] + sorted((TOOLS / "checking").glob("*.py")),
+    ids=lambda p: p.name,
+)
+def test_every_module_of_the_judge_and_the_checks_has_one_job_in_at_most_400_lines(path):
     assert len(path.read_text(encoding="utf-8").splitlines()) <= 400

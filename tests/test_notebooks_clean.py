@@ -1,10 +1,10 @@
 """Every committed notebook is clean, and the course notebooks are what their sources build.
 
 Clean: valid nbformat 4, kernel python3, no outputs and no execution counts. The course notebooks
-course/*.ipynb must equal what course_tools.build_course writes from their sources course/*.md
-(edit the .md, then run ``python -m course_tools.build_course``), and every link of theirs to a
-file of the repository must resolve. The sources share one setup cell, import the library as
-``ml`` and use none of its deprecated names.
+course/*.ipynb must equal what course_tools.authoring.build_course writes from their sources
+course/*.md (edit the .md, then run ``python -m course_tools.authoring.build_course``), and every
+link of theirs to a file of the repository must resolve. The sources share one setup cell, import
+the library as ``ml`` and use none of its deprecated names.
 """
 
 import importlib
@@ -15,7 +15,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import build_course
+from course_tools.authoring import build_course
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted(
@@ -47,7 +47,7 @@ def test_course_notebooks_are_built_from_their_sources():
         text = (ROOT / "course" / f"{stem}.ipynb").read_text(encoding="utf-8")
         assert text == build_course.render(stem), (
             f"course/{stem}.ipynb differs from course/{stem}.md; "
-            "run .venv/bin/python -m course_tools.build_course"
+            "run .venv/bin/python -m course_tools.authoring.build_course"
         )
 
 

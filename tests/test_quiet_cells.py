@@ -1,6 +1,6 @@
-"""The reading of cells that show nothing when run (course_tools/quiet_cells.py), checked against
-a real IPython kernel: every notebook it calls quiet runs there with no output at all, and
-every one it calls loud for something it would show does show it. The grader runs no kernel
+"""The reading of cells that show nothing when run (course_tools/grading/quiet_cells.py), checked
+against a real IPython kernel: every notebook it calls quiet runs there with no output at all,
+and every one it calls loud for something it would show does show it. The grader runs no kernel
 for a quiet notebook, so a quiet verdict that is wrong would lose a student's output."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
-from course_tools.quiet_cells import shows_nothing
+from course_tools.grading.quiet_cells import shows_nothing
 
 # Each case: the cells of one notebook, in order.
 QUIET = {
@@ -107,7 +107,7 @@ def test_the_course_notebooks_cells_are_read():
     # functions run no kernel when every test passes or is still the stub).
     from pathlib import Path
 
-    from course_tools import cells as nbcells
+    from course_tools.common import cells as nbcells
 
     root = Path(__file__).resolve().parent.parent
     quiet = []

@@ -1,7 +1,7 @@
-"""The class report, ``python -m course_tools.report``: what a graded class got wrong.
+"""The class report, ``python -m course_tools.grading.report``: what a graded class got wrong.
 
 A scratch course of assignment 1.7 gets five submissions, graded by the real command line
-(``python -m course_tools.grade``, nbgrader's Autograde), none of which solves
+(``python -m course_tools.grading.grade``, nbgrader's Autograde), none of which solves
 ``rotation_between`` (left unfinished):
 
 - ``solved``: the instructor's solution of the other three functions;
@@ -31,13 +31,13 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import cells as nbcells
-from course_tools.banks import entries, submission
-from course_tools.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.grading.diagnose import generic_mistakes
-from course_tools.grading.messages import mistakes_named_in, part_message
-from course_tools.grading.model import Case
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.banks import entries, submission
+from course_tools.authoring.exercises import ASSIGNMENTS, EXERCISES
+from course_tools.checking.diagnose import generic_mistakes
+from course_tools.checking.messages import mistakes_named_in, part_message
+from course_tools.checking.model import Case
+from course_tools.common import cells as nbcells
+from course_tools.common.scratch import ScratchCourse
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.7-exponential-coordinates"
@@ -110,14 +110,14 @@ def command(course: ScratchCourse, module: str, *args: str) -> subprocess.Comple
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     course = build_class(tmp_path_factory.mktemp("report"))
-    grading = command(course, "course_tools.grade", ASSIGNMENT, "--jobs", "2")
+    grading = command(course, "course_tools.grading.grade", ASSIGNMENT, "--jobs", "2")
     assert grading.returncode == 0, grading.stderr
     return course
 
 
 @pytest.fixture(scope="module")
 def report(graded):
-    proc = command(graded, "course_tools.report", ASSIGNMENT)
+    proc = command(graded, "course_tools.grading.report", ASSIGNMENT)
     assert proc.returncode == 0, proc.stderr
     path = graded.root / "reports" / ASSIGNMENT / "index.html"
     assert proc.stdout.strip() == str(path)
@@ -226,11 +226,11 @@ def test_the_figures_are_inline_pngs_with_alt_text(report):
 
 @pytest.mark.slow
 def test_an_unknown_assignment_or_an_empty_gradebook_exits_2(graded, tmp_path):
-    proc = command(graded, "course_tools.report", "9.9-nothing")
+    proc = command(graded, "course_tools.grading.report", "9.9-nothing")
     assert proc.returncode == 2
     assert "ASSIGNMENT" in proc.stderr and "9.9-nothing" in proc.stderr
     empty = ScratchCourse(ROOT, tmp_path / "empty")
     empty.generate(ASSIGNMENT)
-    proc = command(empty, "course_tools.report", ASSIGNMENT)
+    proc = command(empty, "course_tools.grading.report", ASSIGNMENT)
     assert proc.returncode == 2
     assert "no submission" in proc.stderr and ASSIGNMENT in proc.stderr

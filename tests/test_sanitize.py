@@ -12,7 +12,7 @@ import nbformat
 import pytest
 from nbconvert import HTMLExporter
 
-from course_tools.autograde import SanitizeStudentContent
+from course_tools.grading.autograde import SanitizeStudentContent
 
 PAYLOADS = {
     "text/html": [

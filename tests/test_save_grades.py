@@ -1,4 +1,4 @@
-"""SaveAutoGradesAtOnce (course_tools/save_grades.py): the scores nbgrader's SaveAutoGrades
+"""SaveAutoGradesAtOnce (course_tools/grading/save_grades.py): the scores nbgrader's SaveAutoGrades
 saves, in one commit, all of them or none."""
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ from nbgrader.preprocessors import SaveAutoGrades, SaveCells
 from sqlalchemy import event
 from sqlalchemy.engine import Engine
 
-from course_tools import cells as nbcells
-from course_tools.cached_course import new_gradebook
-from course_tools.save_grades import SaveAutoGradesAtOnce
+from course_tools.common import cells as nbcells
+from course_tools.common.cached_course import new_gradebook
+from course_tools.grading.save_grades import SaveAutoGradesAtOnce
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCE = ROOT / "solutions" / "1.7-exponential-coordinates" / "exponential_coordinates.ipynb"

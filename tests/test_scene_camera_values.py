@@ -9,8 +9,8 @@ decimal: -183.8 and 113.1).
 
 import numpy as np
 
-from course_tools.exercises import EXERCISES
-from course_tools.exercises import s1_8_homogeneous_transforms as s18
+from course_tools.authoring.exercises import EXERCISES
+from course_tools.authoring.exercises import s1_8_homogeneous_transforms as s18
 
 S = 1 / np.sqrt(2)
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import cells
+from course_tools.common import cells
 
 pytestmark = pytest.mark.slow
 
@@ -22,7 +22,7 @@ INSTRUCTOR_STATE = ("gradebook.db", "submitted", "autograded", "feedback")
 
 def selfcheck(*args, cwd=ROOT):
     return subprocess.run(
-        [sys.executable, "-m", "course_tools.selfcheck", *map(str, args)],
+        [sys.executable, "-m", "course_tools.student.selfcheck", *map(str, args)],
         cwd=cwd,
         capture_output=True,
         text=True,
@@ -136,8 +136,8 @@ SOLVED_1_1 = ROOT / "solutions" / "1.1-degrees-of-freedom" / "degrees_of_freedom
 def test_a_check_leaves_the_process_as_it_found_it_and_the_cache_without_submissions(tmp_path):
     import os
 
-    from course_tools.cached_course import CachedCourse, course_key
-    from course_tools.selfcheck import selfcheck as check
+    from course_tools.common.cached_course import CachedCourse, course_key
+    from course_tools.student.selfcheck import selfcheck as check
 
     cache, cwd = tmp_path / "cache", os.getcwd()
     execution = os.environ.get("NBGRADER_EXECUTION")
@@ -159,7 +159,7 @@ def test_a_check_leaves_the_process_as_it_found_it_and_the_cache_without_submiss
 def test_the_cache_key_follows_the_solutions_and_the_configuration(tmp_path):
     import shutil
 
-    from course_tools.cached_course import course_key
+    from course_tools.common.cached_course import course_key
 
     copy = tmp_path / "course"
     shutil.copytree(ROOT / "solutions", copy / "solutions")
@@ -182,7 +182,7 @@ def test_checks_started_together_on_an_empty_cache_both_grade(tmp_path):
     env = {**__import__("os").environ, "ROBOT_MOTION_SELFCHECK_CACHE": str(tmp_path / "c")}
     procs = [
         subprocess.Popen(
-            [sys.executable, "-m", "course_tools.selfcheck", str(nb)],
+            [sys.executable, "-m", "course_tools.student.selfcheck", str(nb)],
             cwd=ROOT,
             env=env,
             stdout=subprocess.PIPE,
@@ -261,7 +261,7 @@ def test_the_stand_in_answers_iri_checks_as_the_real_module_does():
 
 def test_importing_the_selfcheck_builds_no_grammar():
     code = (
-        "import sys, course_tools.selfcheck, nbformat, nbgrader.converters\n"
+        "import sys, course_tools.student.selfcheck, nbformat, nbgrader.converters\n"
         "from course_tools import fast_imports\n"
         "print('lark' in sys.modules, 'jsonschema' in sys.modules, fast_imports.is_lazy())\n"
     )

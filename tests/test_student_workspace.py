@@ -1,5 +1,5 @@
-"""The student's workspace (course_tools.workspace), the two JupyterLab configurations, Validate's
-wording, feedback pages.
+"""The student's workspace (course_tools.student.workspace), the two JupyterLab configurations,
+   Validate's wording, feedback pages.
 
 The browser drives all of these in tests/test_browser.py; here each piece is checked alone.
 """
@@ -19,9 +19,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools import feedback, lab_validate, workspace
-from course_tools.exercises import ASSIGNMENT_OF
-from course_tools.scratch import ScratchCourse
+from course_tools.authoring.exercises import ASSIGNMENT_OF
+from course_tools.common.scratch import ScratchCourse
+from course_tools.grading import feedback
+from course_tools.student import lab_validate, workspace
 
 ROOT = Path(__file__).resolve().parent.parent
 RELEASE = ROOT / "exercises" / "1.1-degrees-of-freedom" / "degrees_of_freedom.ipynb"
@@ -104,7 +105,7 @@ def test_students_see_no_instructor_or_exchange_views():
     server = _config("student", "jupyter_server_config.json")["ServerApp"]["jpserver_extensions"]
     for ext in ("formgrader", "assignment_list", "course_list", "validate_assignment"):
         assert server[f"nbgrader.server_extensions.{ext}"] is False
-    assert server["course_tools.lab_validate"] is True
+    assert server["course_tools.student.lab_validate"] is True
 
 
 def test_instructors_keep_formgrader_and_create_assignment():
@@ -114,7 +115,7 @@ def test_instructors_keep_formgrader_and_create_assignment():
     assert disabled["@jupyter/nbgrader:assignment-list"] is True  # needs an exchange
     server = _config("instructor", "jupyter_server_config.json")["ServerApp"]["jpserver_extensions"]
     assert "nbgrader.server_extensions.formgrader" not in server  # on, as installed
-    assert server["course_tools.lab_validate"] is True
+    assert server["course_tools.student.lab_validate"] is True
 
 
 def test_a_half_made_gradebook_is_repaired(tmp_path):
@@ -154,7 +155,7 @@ def test_nbgrader_validate_says_only_the_visible_tests_ran(tmp_path):
     validator.validate_and_print(str(path))
     said = validator.stream.getvalue()
     assert "Success" not in said and "visible tests pass" in said
-    assert f"make check NB={path}" in said and "python -m course_tools.selfcheck" in said
+    assert f"make check NB={path}" in said and "python -m course_tools.student.selfcheck" in said
 
 
 def test_validate_explains_a_notebook_without_tests():

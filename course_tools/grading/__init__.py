@@ -1,23 +1,18 @@
-"""The grading core: what a check is and how it reaches a verdict, one job per module.
+"""The grading side: what the instructor's grader runs, where student code cannot reach it.
 
-- :mod:`.model`: the declaration model (Case, Mistake, Output, Exercise, the parts and seeds);
-- :mod:`.calls`: calling a student's function quietly, on copies of its inputs;
-- :mod:`.compare`: converting a result and comparing it with the expected one;
-- :mod:`.diagnose`: naming the likely mistake behind a failing part;
-- :mod:`.messages`: how values and failures are worded;
-- :mod:`.parts`: running one part, :func:`~.parts.check_part`, which returns a result;
-- :mod:`.judge`, :mod:`.session`, :mod:`.remote`, :mod:`.runner`, :mod:`.sandbox`: the judge,
-  which runs the student's code in a sandboxed process of its own and checks the plain values
-  that come back.
+- the judge, which runs the student's code in a sandboxed process of its own and checks the
+  plain values that come back: :mod:`.judge`, :mod:`.session`, :mod:`.remote`, :mod:`.runner`,
+  :mod:`.sandbox`, :mod:`.cgroup`;
+- nbgrader's autograder with verdicts it can trust: the preprocessors of :mod:`.autograde`, the
+  sandboxed kernel (:mod:`.kernel`, :mod:`.quiet_cells`), the faster metadata check and score
+  saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`);
+- a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), what the judge found
+  (:mod:`.integrity`) and what the class got wrong (:mod:`.report`).
 
-Nothing here knows the course's exercises: the judge and the checks receive them. The test
-cells' ``check("name", name, "part")`` is :func:`course_tools.checks.check`, which looks them up.
+The judge receives the exercises; only :mod:`.autograde` and :mod:`.report` look up their
+declarations. Nothing on the student side imports this package.
 """
 
-from ..deprecations import moved_names
-from .model import PARTS
-from .parts import CheckFailed, PartResult, check_part
-
-__all__ = ["PARTS", "CheckFailed", "PartResult", "check_part"]
+from ..common.deprecations import moved_names
 
 __getattr__ = moved_names(__name__)

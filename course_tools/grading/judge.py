@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 
 from IPython.core.inputtransformer2 import TransformerManager
 
-from .. import cells as nbcells
+from ..checking.model import SECRET_PARTS, Exercise, seed_from
+from ..checking.parts import check_part
+from ..common import cells as nbcells
 from . import sandbox
-from .model import SECRET_PARTS, Exercise, seed_from
-from .parts import check_part
 from .remote import RemoteFunction
 from .session import FORBIDDEN, REFERENCE, Budget, Session
 

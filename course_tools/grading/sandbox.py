@@ -25,6 +25,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from ..common.bwrap import NOT_SANDBOXED, bwrap_works
+
 #: Memory a graded process may map: numpy and a notebook's arrays fit in far less. It also
 #: bounds the memory of a judged process's whole tree where control groups can be made
 #: (:mod:`.cgroup`); a kernel's tree gets twice as much.
@@ -53,28 +55,9 @@ def sandbox_ids() -> tuple[int, int] | None:
     return n, n
 
 
-@functools.cache
-def bwrap_works() -> bool:
-    """Whether bubblewrap is installed and can create the namespaces it needs here."""
-    bwrap = shutil.which("bwrap")
-    if bwrap is None:
-        return False
-    probe = [bwrap, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "true"]
-    try:
-        return subprocess.run(probe, capture_output=True, timeout=10, check=False).returncode == 0
-    except (OSError, subprocess.SubprocessError):
-        return False
-
-
 def sandbox_warning() -> str | None:
     """A loud warning when grading is not sandboxed, else None."""
-    if bwrap_works():
-        return None
-    return (
-        "NOT SANDBOXED: bubblewrap (bwrap) is missing or cannot create namespaces here, so "
-        "student code runs with resource limits only: it can read files this user can read "
-        "and reach the network. Install bubblewrap on Linux (apt-get install bubblewrap)."
-    )
+    return None if bwrap_works() else NOT_SANDBOXED
 
 
 @functools.cache

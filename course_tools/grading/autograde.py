@@ -1,0 +1,296 @@
+"""nbgrader's autograder, with verdicts it can trust: the preprocessors ``nbgrader_config.py``
+puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preprocessors``.
+
+- :class:`RepairCells` (sanitizing, first): puts back a graded cell the student deleted and
+  drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
+  a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
+- :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
+  kernel (:mod:`course_tools.grading.judge`, with the course's exercises), with per-student
+  cases when an instructor secret is set.
+- :class:`~course_tools.grading.kernel.SandboxedExecute` (in place of nbgrader's ``Execute``, in
+  :mod:`course_tools.grading.kernel`): runs the kernel in the sandbox (no network, no course
+  directory, writes only in a copy of the notebook's folder, ZMQ over unix sockets), skips the test
+  cells of a function the judge found hanging or ending the process, and survives a dead kernel.
+- :class:`SanitizeStudentContent` (autograding, after the kernel ran): no active content from
+  the student (script, event handlers, ``javascript:`` links, SVG script) reaches formgrader or
+  the feedback: code cells' outputs go through nbconvert's ``SanitizeHTML``, and a cell the
+  student could edit whose text holds such HTML is shown as text.
+- :class:`ApplyVerdicts` (autograding, just before ``SaveAutoGrades``): writes the judge's
+  verdict into each graded cell, so that nbgrader scores it (an error output scores 0), says so
+  where a test the judge failed passed in the kernel, and writes the integrity report
+  ``integrity/<assignment>/<student>.json`` (see :mod:`course_tools.grading.integrity`).
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import json
+import os
+import re
+import shutil
+import stat
+from pathlib import Path
+
+import nbformat
+from nbconvert.preprocessors.sanitize import SanitizeHTML
+from nbformat.notebooknode import NotebookNode
+from nbgrader.coursedir import CourseDirectory
+from nbgrader.preprocessors import NbGraderPreprocessor
+from traitlets import Bool, Float, Integer, List, Unicode
+
+from ..authoring.exercises import EXERCISES
+from ..common import cells as nbcells
+from . import judge, sandbox
+from .kernel import START_KERNEL_LATER
+from .session import Budget
+
+
+def _plain(path: Path) -> bool:
+    """A regular file with no other name, or a folder."""
+    info = path.lstat()
+    return stat.S_ISDIR(info.st_mode) or (stat.S_ISREG(info.st_mode) and info.st_nlink == 1)
+
+
+def _course_root(config) -> Path:
+    return Path(config.CourseDirectory.get("root", os.getcwd()))
+
+
+def _error(ename: str, text: str) -> NotebookNode:
+    return nbformat.v4.new_output("error", ename=ename, evalue=text, traceback=[text])
+
+
+def _stream(text: str) -> NotebookNode:
+    return nbformat.v4.new_output("stream", name="stdout", text=text)
+
+
+class RepairCells(NbGraderPreprocessor):
+    """Put back deleted graded cells from the source notebook; keep the last copy of a
+    duplicated graded or solution cell."""
+
+    def preprocess(self, nb, resources):
+        notes: list[str] = []
+        seen, kept = set(), []
+        for cell in reversed(nb.cells):
+            grade_id = nbcells.grade_id(cell)
+            if grade_id and (nbcells.is_graded(cell) or nbcells.is_solution(cell)):
+                if grade_id in seen:
+                    notes.append(f"cell {grade_id} was there twice: the last copy was graded")
+                    continue
+                seen.add(grade_id)
+            kept.append(cell)
+        nb.cells = kept[::-1]
+        source = self._source_notebook(resources)
+        if source is not None:
+            self._restore(nb, source, seen, notes)
+        if notes:  # carried to the autograding pass, which reads the notebook afresh
+            nb.metadata.setdefault("course_tools", {})["repairs"] = notes
+        return nb, resources
+
+    def _source_notebook(self, resources):
+        info = resources.get("nbgrader", {})
+        root = _course_root(self.config)
+        directory = self.config.CourseDirectory.get("source_directory", "source")
+        path = root / directory / info.get("assignment", "") / f"{info.get('notebook', '')}.ipynb"
+        return nbformat.read(path, as_version=4) if path.is_file() else None
+
+    def _restore(self, nb, source, present: set[str], notes: list[str]) -> None:
+        previous = None  # the grade id after which the next missing cell goes
+        for cell in source.cells:
+            grade_id = nbcells.grade_id(cell)
+            if not grade_id or not (nbcells.is_graded(cell) or nbcells.is_solution(cell)):
+                continue
+            if grade_id not in present and nbcells.is_graded(cell):
+                at = next(
+                    (i + 1 for i, c in enumerate(nb.cells) if nbcells.grade_id(c) == previous),
+                    len(nb.cells),
+                )
+                restored = nbformat.from_dict(json.loads(json.dumps(cell)))
+                restored.outputs, restored.execution_count = [], None
+                nb.cells.insert(at, restored)
+                present.add(grade_id)
+                notes.append(f"test cell {grade_id} was deleted: it was put back and graded")
+            previous = grade_id
+
+
+class JudgeSubmission(NbGraderPreprocessor):
+    """Judge the notebook outside the kernel; the verdicts go to ``resources["judge"]``."""
+
+    secret_file = Unicode(
+        "",
+        help="A file holding the instructor's secret for per-student graded cases (kept "
+        f"outside the repository); the environment variable {judge.SECRET_ENV} wins over it.",
+    ).tag(config=True)
+    forbidden_modules = List(
+        list(judge.FORBIDDEN), help="Modules graded code may not use (add 'scipy' to forbid it)."
+    ).tag(config=True)
+    # The budget of one notebook's judging (course_tools.grading.session.Budget says why).
+    notebook_seconds = Float(Budget.notebook_seconds, help="Seconds to judge a notebook.").tag(
+        config=True
+    )
+    function_seconds = Float(
+        Budget.function_seconds, help="Seconds for one function across all its cases."
+    ).tag(config=True)
+    call_seconds = Float(Budget.call_seconds, help="Seconds for one call.").tag(config=True)
+    cell_seconds = Float(Budget.cell_seconds, help="Seconds for one cell.").tag(config=True)
+    reply_bytes = Integer(Budget.reply_bytes, help="Bytes of one returned value.").tag(config=True)
+    max_findings = Integer(Budget.findings, help="Findings kept per notebook.").tag(config=True)
+    restarts = Integer(Budget.restarts, help="Fresh processes after a hang or an exit.").tag(
+        config=True
+    )
+
+    def budget(self) -> Budget:
+        return Budget(
+            notebook_seconds=self.notebook_seconds,
+            function_seconds=self.function_seconds,
+            call_seconds=self.call_seconds,
+            cell_seconds=self.cell_seconds,
+            reply_bytes=self.reply_bytes,
+            findings=self.max_findings,
+            restarts=self.restarts,
+        )
+
+    def secret(self) -> str | None:
+        if os.environ.get(judge.SECRET_ENV):
+            return os.environ[judge.SECRET_ENV]
+        if self.secret_file and Path(self.secret_file).expanduser().is_file():
+            return Path(self.secret_file).expanduser().read_text(encoding="utf-8").strip() or None
+        return None
+
+    def preprocess(self, nb, resources):
+        info = resources.get("nbgrader", {})
+        warning = sandbox.sandbox_warning()
+        if warning:
+            self.log.warning(warning)
+        resources["judge"] = judge.judge(
+            nb,
+            info.get("student", ""),
+            info.get("assignment", ""),
+            exercises=EXERCISES,
+            secret=self.secret(),
+            forbidden=tuple(self.forbidden_modules),
+            budget=self.budget(),
+            on_failure=resources.get(START_KERNEL_LATER),
+        )
+        return nb, resources
+
+
+class SanitizeStudentContent(SanitizeHTML):
+    """nbconvert's sanitizer over what the student's code and text put in the notebook."""
+
+    # nbconvert's preprocessors are off until enabled; in nbgrader's pipeline this one is on.
+    enabled = Bool(True, help="Sanitize the student's outputs and text.").tag(config=True)
+
+    def preprocess_cell(self, cell, resources, index):
+        if cell.cell_type == "code":
+            cell.outputs = self.sanitize_code_outputs(cell.outputs)
+        elif not nbcells.is_locked(cell) and self._has_active_html(cell.source):
+            cell.source = _as_text(cell.source)
+            self.log.warning("cell %d held HTML with active content: shown as text", index + 1)
+        return cell, resources
+
+    def _has_active_html(self, text: str) -> bool:
+        """Whether the sanitizer, stripping what it does not allow, would change the text
+        beyond the escaping of ``<``, ``>`` and ``&`` (a ``<`` in math or code also counts: such
+        a cell is shown as text, which loses nothing)."""
+        return html.unescape(self._stripper.sanitize_html_tags(text)) != html.unescape(text)
+
+    @functools.cached_property
+    def _stripper(self) -> SanitizeHTML:
+        """The same sanitizer, removing instead of escaping what it does not allow."""
+        return SanitizeHTML(strip=True, strip_comments=self.strip_comments)
+
+
+def _as_text(source: str) -> str:
+    """Markdown that shows ``source`` verbatim, as a fenced block, with a note."""
+    fence = "`" * max(3, 1 + max((len(r) for r in re.findall(r"`+", source)), default=0))
+    return (
+        "*(This cell held HTML with active content; the grader shows it as text.)*\n\n"
+        f"{fence}text\n{source}\n{fence}"
+    )
+
+
+class ApplyVerdicts(NbGraderPreprocessor):
+    """Each graded cell's outputs become the judge's verdict; the integrity report is written."""
+
+    def preprocess(self, nb, resources):
+        judgement = resources.get("judge")
+        if judgement is None:
+            return nb, resources
+        repairs = nb.metadata.pop("course_tools", {}).get("repairs", [])
+        for cell in nb.cells:
+            verdict = judgement.verdicts.get(nbcells.grade_id(cell))
+            if verdict is None or not nbcells.is_test(cell):
+                continue
+            kernel_failed = any(o.get("output_type") == "error" for o in cell.get("outputs", []))
+            lines = (
+                [verdict.message]
+                if not verdict.passed
+                else [
+                    f"{verdict.name}: the {verdict.part} cases passed "
+                    "(judged outside your notebook)."
+                ]
+            )
+            if not verdict.passed and not kernel_failed:  # passed cells do not run there
+                lines.append(self._PASSED_IN_THE_NOTEBOOK)
+            cell.outputs = (
+                [_stream("\n".join(lines) + "\n")]
+                if verdict.passed
+                else [_error("CheckFailed", "\n".join(lines))]
+            )
+        refused = self._refuse_special_files(resources)
+        for note in judgement.notes + repairs + refused:
+            self.log.warning(note)
+        self._write_report(judgement, resources, repairs + refused)
+        return nb, resources
+
+    def _refuse_special_files(self, resources) -> list[str]:
+        """Remove from autograded/ what nbgrader copied there from anything but a regular file
+        of the submission (a symlink to a file of the grader's, a hard link, a device): only
+        regular files of the student's own go on to autograded/ and feedback/."""
+        info = resources.get("nbgrader", {})
+        coursedir = CourseDirectory(config=self.config)
+        student, assignment = info.get("student", ""), info.get("assignment", "")
+        submitted = Path(coursedir.format_path(coursedir.submitted_directory, student, assignment))
+        graded = Path(coursedir.format_path(coursedir.autograded_directory, student, assignment))
+        refused = []
+        for path in sorted(graded.rglob("*")) if graded.is_dir() else []:
+            relative = path.relative_to(graded)
+            original = submitted / relative
+            if not (path.exists() or path.is_symlink()):
+                continue  # under a folder refused already
+            if original.is_symlink() or (original.exists() and not _plain(original)):
+                if path.suffix == ".ipynb":  # nbgrader writes it after this; it is flagged
+                    refused.append(f"{relative} is not a regular file of the submission")
+                    continue
+                shutil.rmtree(path) if path.is_dir() and not path.is_symlink() else path.unlink()
+                refused.append(f"{relative} was not a regular file of the submission: refused")
+        return refused
+
+    _PASSED_IN_THE_NOTEBOOK = (
+        "(In your notebook this test passed; the judge, which runs your functions in a fresh "
+        "process, without the course's libraries, on the graded cases, did not: its verdict "
+        "counts.)"
+    )
+
+    def _write_report(self, judgement, resources, repairs: list[str]) -> None:
+        info = resources.get("nbgrader", {})
+        report = {
+            "student": info.get("student"),
+            "assignment": info.get("assignment"),
+            "notebook": info.get("notebook"),
+            "sandboxed": sandbox.bwrap_works(),
+            "findings": [{"where": w, "kind": k, "what": t} for w, k, t in judgement.findings],
+            "repairs": repairs,
+            "verdicts": {
+                g: {"passed": v.passed, "message": v.message} for g, v in judgement.verdicts.items()
+            },
+        }
+        path = (
+            _course_root(self.config)
+            / "integrity"
+            / str(info.get("assignment"))
+            / f"{info.get('student')}.json"
+        )
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(report, indent=1, ensure_ascii=False), encoding="utf-8")

@@ -1,0 +1,6 @@
+"""The class server: a class of the course on JupyterHub (``make hub``).
+
+:mod:`.classroom` reads the class list, makes one system account per member, the shared
+nbgrader exchange and the instructor's course directory; ``python -m course_tools.hub setup``
+(or ``remove``) runs it. ``hub/jupyterhub_config.py`` reads its settings.
+"""

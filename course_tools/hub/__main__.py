@@ -1,0 +1,5 @@
+import sys
+
+from .classroom import main
+
+sys.exit(main())
