@@ -7,8 +7,7 @@ the cached in-process self-check (issue 18), on this machine.
 Prints, in one run, for a solved and a blank (released) notebook of 1.7 and of 1.9:
 
 * the self-check as a learner runs it, ``python -m course_tools.student.selfcheck NB`` (a new
-  process,
-  its wall time): the pipeline of 0.1.x ("old": a new scratch course, then ``nbgrader
+  process, its wall time): the pipeline of 0.1.x ("old": a new scratch course, then ``nbgrader
   generate_assignment`` and ``nbgrader autograde`` as commands, kept behind ``--pipeline
   subprocess``, run with the rfc3987_syntax stand-in off as before), the cached in-process
   pipeline on an empty cache ("cold": builds the course copy and generates the assignment) and

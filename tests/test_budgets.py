@@ -87,7 +87,7 @@ def test_the_tests_of_a_stub_are_not_run_again_in_the_kernel(tmp_path):
     cells = [nbformat.v4.new_code_cell(s) for s in sources]
     for name in ("rodrigues", "exp_so3"):
         test = nbformat.v4.new_code_cell(
-            f'from course_tools.student.checks import check\ncheck("{name}", {name}, "basic")'
+            f'from course_tools.grading.checks import check\ncheck("{name}", {name}, "basic")'
         )
         test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
         cells.append(test)
@@ -111,7 +111,7 @@ def _judged(*sources: str, tests=("rodrigues",)):
     nb = _new_notebook(*sources)
     for name in tests:
         test = nbformat.v4.new_code_cell(
-            f'from course_tools.student.checks import check\ncheck("{name}", {name}, "basic")'
+            f'from course_tools.grading.checks import check\ncheck("{name}", {name}, "basic")'
         )
         test.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-basic", "points": 1}
         nb.cells.append(test)

@@ -1,6 +1,6 @@
 """The test cells of the exercises released in 0.1.0 say ``from course_tools.grading import
 check``: a student's copy keeps them, so that spelling keeps working, with a DeprecationWarning
-naming ``course_tools.student.checks``, until its removal version. The spellings of 0.0.x
+naming ``course_tools.grading.checks``, until its removal version. The spellings of 0.0.x
 (``modernrobotics_lib.grading``, ``python -m modernrobotics_lib.selfcheck``) are gone: the
 library never imports the course machinery."""
 
@@ -14,7 +14,7 @@ import pytest
 import modernrobotics_lib
 from course_tools.authoring.exercises import EXERCISES
 from course_tools.common.deprecations import MOVED, MOVED_MODULES, REMOVED_IN
-from course_tools.student import checks
+from course_tools.grading import checks
 
 
 def test_an_old_test_cell_still_checks_and_says_where_the_check_went():
@@ -26,7 +26,7 @@ def test_an_old_test_cell_still_checks_and_says_where_the_check_went():
         "    print(w)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert "from course_tools.student.checks import check" in out.stdout
+    assert "from course_tools.grading.checks import check" in out.stdout
     assert REMOVED_IN in out.stdout
 
     with pytest.warns(DeprecationWarning) as record:
@@ -79,13 +79,13 @@ def test_a_module_path_of_before_the_split_is_the_module_of_its_new_home():
         "except DeprecationWarning as w:\n"
         "    print(w)\n"
         "warnings.simplefilter('ignore')\n"
-        "import course_tools.checks, course_tools.student.checks as new\n"
+        "import course_tools.checks, course_tools.grading.checks as new\n"
         "print(course_tools.checks is new, new.__spec__.name)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert "course_tools.checks moved to course_tools.student.checks" in out.stdout
+    assert "course_tools.checks moved to course_tools.grading.checks" in out.stdout
     assert REMOVED_IN in out.stdout
-    assert "True course_tools.student.checks" in out.stdout  # one module, its own spec kept
+    assert "True course_tools.grading.checks" in out.stdout  # one module, its own spec kept
 
 
 def test_every_moved_module_has_its_new_home_and_runs_under_its_old_name():

@@ -11,7 +11,7 @@ from course_tools.authoring.bankcheck import namespace_for
 from course_tools.authoring.exercises import ASSIGNMENT_OF, ASSIGNMENTS, EXERCISES
 from course_tools.authoring.instructions import instructions_text
 from course_tools.checking.cases import rotation, unit
-from course_tools.student.checks import CheckFailed, check
+from course_tools.grading.checks import CheckFailed, check
 
 SECTIONS = ("1.5", "1.6", "1.7", "1.8", "1.9")
 OURS = [e for a in ASSIGNMENTS if a.section in SECTIONS for e in a.exercises]

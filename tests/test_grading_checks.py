@@ -13,7 +13,7 @@ import pytest
 from course_tools.authoring.exercises import ASSIGNMENTS, EXERCISES
 from course_tools.authoring.instructions import instructions_text
 from course_tools.checking import PartResult, check_part
-from course_tools.student.checks import CheckFailed, check
+from course_tools.grading.checks import CheckFailed, check
 
 RIGHT_RODRIGUES = EXERCISES["rodrigues"].reference
 check_grubler = functools.partial(check, "grubler")
@@ -438,7 +438,7 @@ def test_a_failing_check_in_a_notebook_shows_no_grader_frame():
     nb = nbformat.v4.new_notebook(
         cells=[
             nbformat.v4.new_code_cell(
-                "from course_tools.student.checks import check\n\n"
+                "from course_tools.grading.checks import check\n\n"
                 "def grubler(m, N, joint_freedoms):\n"
                 "    return m * (N - len(joint_freedoms)) + sum(joint_freedoms)\n\n"
                 'check("grubler", grubler, "example")'

@@ -16,6 +16,7 @@ import pytest
 
 from course_tools.authoring.exercises import EXERCISES
 from course_tools.checking import PARTS
+from course_tools.checking.example_data import FILE as EXAMPLE_DATA
 from course_tools.common.cells import nbgrader_meta
 from course_tools.common.scratch import ScratchCourse
 
@@ -40,10 +41,13 @@ def test_one_assignment_per_section():
 
 
 def test_no_other_files_in_the_assignment_folders():
-    # nbgrader copies any other file of solutions/<assignment>/ into the release.
+    # nbgrader copies any other file of solutions/<assignment>/ into the release: the notebook
+    # and the data of its visible checks (course_tools/checking/example_data.py), nothing else.
     for folder in (ROOT / "solutions").iterdir():
         if folder.is_dir():
-            assert sorted(p.suffix for p in folder.iterdir()) == [".ipynb"], folder
+            names = {p.name for p in folder.iterdir()}
+            assert EXAMPLE_DATA in names, folder
+            assert [Path(n).suffix for n in names - {EXAMPLE_DATA}] == [".ipynb"], folder
 
 
 def test_sources_match_their_declarations():

@@ -25,7 +25,7 @@ def notebook(*sources: str, tests=(("rodrigues", "example"),)):
     cells += [nbformat.v4.new_code_cell(s) for s in sources]
     for name, part in tests:
         cell = nbformat.v4.new_code_cell(
-            f'from course_tools.student.checks import check\n\ncheck("{name}", {name}, "{part}")'
+            f'from course_tools.grading.checks import check\n\ncheck("{name}", {name}, "{part}")'
         )
         cell.metadata["nbgrader"] = {"grade": True, "grade_id": f"{name}-{part}", "points": 1}
         cells.append(cell)

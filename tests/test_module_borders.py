@@ -112,7 +112,7 @@ def imported_modules(path: pathlib.Path) -> list[tuple[int, str, bool]]:
 MAY_IMPORT = {
     "common": set(),
     "checking": {"common"},
-    "student": {"common", "checking", "authoring.exercises"},
+    "student": {"common", "checking"},
     "authoring": {"common", "checking"},
     "grading": {"common", "checking", "authoring.exercises"},
     "hub": {"common"},

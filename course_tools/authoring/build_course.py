@@ -5,10 +5,9 @@ format: plain Markdown, code cells in ```{code-cell} ipython3 blocks, ``+++`` be
 Markdown cells). Any editor will do; JupyterLab opens it as a notebook through jupytext
 (right click, Open With > Jupytext Notebook). Then rebuild and check:
 
-    .venv/bin/python -m course_tools.authoring.build_course                # write every
-    course/*.ipynb .venv/bin/python -m course_tools.authoring.build_course 1.5-rotation-matrices.md
-    # only these .venv/bin/python -m course_tools.authoring.build_course --check        # exit 1 if
-    an .ipynb is stale
+    .venv/bin/python -m course_tools.authoring.build_course            # every course/*.ipynb
+    .venv/bin/python -m course_tools.authoring.build_course 1.5-rotation-matrices.md  # only these
+    .venv/bin/python -m course_tools.authoring.build_course --check    # exit 1 if one is stale
 
 The .ipynb files are generated: never edit them. jupytext is used only to read the .md (no
 pairing, which would write jupytext metadata into the notebooks); nbformat writes them clean: no

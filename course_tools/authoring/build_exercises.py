@@ -1,8 +1,7 @@
 """Write the instructor's notebooks solutions/<assignment>/<notebook>.ipynb from the declarations.
 
-    python -m course_tools.authoring.build_exercises           # rewrite solutions/*/*.ipynb, the
-    table python -m course_tools.authoring.build_exercises --check   # write nothing; exit 1 if one
-    is stale
+    python -m course_tools.authoring.build_exercises          # rewrite solutions/, the table
+    python -m course_tools.authoring.build_exercises --check  # write nothing; exit 1 if stale
 
 The exercises are declared in :mod:`course_tools.authoring.exercises`; this only lays them out as
 cells with nbgrader's metadata: per exercise its instructions, its solution cell (the reference
@@ -16,11 +15,13 @@ and points) is written from them too.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
 import nbformat
 
+from ..checking.example_data import FILE, assignment_data
 from ..checking.model import Exercise
 from .exercises import ASSIGNMENTS, Assignment
 from .figures import comparable, scene
@@ -54,8 +55,10 @@ def _cell(kind: str, source: str, cell_id: str, metadata: dict | None = None):
 
 def test_source(exercise: Exercise, part: str) -> str:
     """The code of the test cell of ``part``: one call of the check."""
+    # The visible check reads the release's data; the hidden ones are the grader's.
+    side = "student" if part == "example" else "grading"
     call = (
-        f"from course_tools.student.checks import check\n\n"
+        f"from course_tools.{side}.checks import check\n\n"
         f'check("{exercise.name}", {exercise.name}, "{part}")'
     )
     if part == "example":
@@ -168,6 +171,12 @@ def documented(text: str) -> str:
     return "".join(lines[: rows[0]]) + exercise_table() + "".join(lines[rows[-1] + 1 :])
 
 
+def example_file(assignment: Assignment) -> str:
+    """The release's data of the visible checks (:mod:`course_tools.checking.example_data`),
+    beside the notebook in ``solutions/``: nbgrader copies it into the release."""
+    return json.dumps(assignment_data(list(assignment.exercises)), indent=1) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m course_tools.authoring.build_exercises", description=__doc__.splitlines()[0]
@@ -179,13 +188,16 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     expected = {path_of(a): render(a) for a in ASSIGNMENTS}
+    expected |= {path_of(a).with_name(FILE): example_file(a) for a in ASSIGNMENTS}
+
     # --check forgives a figure's pixels (matplotlib's version draws them); a build rewrites them.
-    same = comparable if args.check else str
-    stale = [
-        p
-        for p, text in expected.items()
-        if not p.exists() or same(p.read_text(encoding="utf-8")) != same(text)
-    ]
+    def same(path: Path, text: str) -> bool:
+        written = path.read_text(encoding="utf-8")
+        if args.check and path.suffix == ".ipynb":
+            return comparable(written) == comparable(text)
+        return written == text
+
+    stale = [p for p, text in expected.items() if not p.exists() or not same(p, text)]
     extra = sorted(set(SOLUTIONS.glob("*/*.ipynb")) - set(expected))
     doc = TABLE_DOC.read_text(encoding="utf-8")
     table = documented(doc)

@@ -89,6 +89,12 @@ def log_accept(case, expected, value) -> bool:
 # -- the cases of a choice task -----------------------------------------------------------------
 
 
+def angles_equal(a, b) -> bool:
+    """Equal entry by entry up to whole turns: the same configuration of a torus."""
+    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
+    return bool(np.all(np.abs(d) <= ATOL + RTOL * np.abs(np.asarray(a))))
+
+
 def named_cases(*names: str):
     """A fixed part of a choice task: one case per named situation ("the parallelogram")."""
     return lambda rng: [Case((name,), f"the {name}") for name in names]

@@ -10,11 +10,10 @@ For each case of the part it
 4. compares it with the reference.
 
 It returns a :class:`PartResult`, never prints and never raises for a wrong answer: the
-notebook-facing :func:`course_tools.student.checks.check` prints a pass and raises
-:class:`CheckFailed`
-for a failure, the judge and the bank read the result. A failure's message starts with a
-failing case: its input, the expected and the received value, and names a likely mistake when
-:mod:`.diagnose` finds one.
+notebook-facing checks (:mod:`course_tools.student.checks`, :mod:`course_tools.grading.checks`)
+print a pass and raise :class:`CheckFailed` for a failure, the judge and the bank read the
+result. A failure's message starts with a failing case: its input, the expected and the received
+value, and names a likely mistake when :mod:`.diagnose` finds one.
 """
 
 from __future__ import annotations

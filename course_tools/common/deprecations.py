@@ -28,7 +28,7 @@ REMOVED_IN = "0.3.0"
 #: the test cells of the exercises released in 0.1.0 say; a student's copy keeps its cells.
 MOVED = {
     "course_tools.grading": {
-        "check": "course_tools.student.checks",
+        "check": "course_tools.grading.checks",
         "PARTS": "course_tools.checking",
         "CheckFailed": "course_tools.checking",
         "PartResult": "course_tools.checking",
@@ -50,7 +50,7 @@ MOVED_MODULES = {
     "course_tools.grading.messages": "course_tools.checking.messages",
     "course_tools.grading.parts": "course_tools.checking.parts",
     "course_tools.grading.cases": "course_tools.checking.cases",
-    "course_tools.checks": "course_tools.student.checks",
+    "course_tools.checks": "course_tools.grading.checks",
     "course_tools.selfcheck": "course_tools.student.selfcheck",
     "course_tools.workspace": "course_tools.student.workspace",
     "course_tools.lab_validate": "course_tools.student.lab_validate",

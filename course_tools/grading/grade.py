@@ -1,7 +1,7 @@
 """Grading a class: every collected submission of one assignment, autograded by N workers.
 
-    python -m course_tools.grading.grade ASSIGNMENT [--jobs N] [--force] [--course DIR] [--shard
-    K/N]
+    python -m course_tools.grading.grade ASSIGNMENT [--jobs N] [--force] [--course DIR]
+                                         [--shard K/N]
 
 Each worker is a ``python -m course_tools.grading.grade --worker`` process that imports nbgrader
 once and autogrades one student after another in-process, with nbgrader's own ``Autograde``

@@ -1,39 +1,61 @@
-"""The function the exercises' test cells call: ``check("rodrigues", rodrigues, "edge")``.
+"""The visible test cells' check: ``check("rodrigues", rodrigues, "example")``.
 
-It runs the student's function on the cases of one part of the exercise declared under that name
-(see :mod:`course_tools.authoring.exercises`): it prints one line when every case passes, or raises
-:class:`~course_tools.checking.parts.CheckFailed` (an ``AssertionError``) whose message shows the
-input, the expected and the received value and names the likely mistake. Parts, each graded in its
-own cell for partial credit:
-
-``"example"``  the worked example of the instructions (the visible test)
-``"basic"``    fixed textbook cases
-``"random"``   seeded random cases
-``"edge"``     the cases that matter: θ = 0, tiny θ, θ = π, pure translations, negative counts, ...
+It runs the student's function on the worked example of the instructions, from the data the
+release carries beside the notebook (:data:`~course_tools.checking.example_data.FILE`: the
+example's inputs and expected values, and what each declared mistake gives there), and prints
+one line when every case passes, or raises :class:`~course_tools.checking.parts.CheckFailed` (an
+``AssertionError``) whose message shows the input, the expected and the received value and names
+the likely mistake. The student's environment needs nothing else: no declaration, no reference
+solution, no hidden case. The hidden parts (textbook, random, edge and robustness cases) are the
+grader's (:mod:`course_tools.grading.checks`); in a graded notebook every verdict is the judge's.
 
 Checks are deterministic, never write to stderr (warnings of the student's code are captured and
-shown in the failure message) and never modify the student's inputs. In a graded notebook the
-verdict is the judge's (:mod:`course_tools.grading.judge`), not this cell's.
+shown in the failure message) and never modify the student's inputs.
 """
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
+from pathlib import Path
 
-from ..authoring.exercises import EXERCISES
-from ..checking.model import PARTS
+from ..checking.example_data import FILE, FORMAT, released
 from ..checking.parts import CheckFailed, check_part
 
-__all__ = ["PARTS", "CheckFailed", "check"]
+__all__ = ["CheckFailed", "check"]
+
+
+def _entries(folder: Path) -> dict:
+    path = folder / FILE
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise FileNotFoundError(
+            f"{FILE} is missing from {folder}: the worked examples' data of this assignment. "
+            "Keep the notebook in the folder it was released in, with that file beside it "
+            "(fetch the assignment again, or copy the file back from the release)."
+        ) from None
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"{path} cannot be read ({exc}): fetch the assignment again") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise ValueError(f"{path} is not a format {FORMAT} file of worked examples")
+    return data["exercises"]
 
 
 def check(name: str, student: Callable, part: str = "example") -> None:
-    """Check the student's function ``student`` against the exercise ``name`` on the cases of
-    ``part`` (one of :data:`PARTS`); print a pass or raise :class:`CheckFailed`."""
+    """Check the student's function ``student`` on the worked example of the exercise ``name``
+    (data from the notebook's folder, the working directory); print a pass or raise
+    :class:`CheckFailed`."""
     __tracebackhide__ = True  # IPython leaves the grader's frames out of the traceback
-    if name not in EXERCISES:
-        raise ValueError(f"name must be an exercise, one of {sorted(EXERCISES)}; got {name!r}")
-    result = check_part(EXERCISES[name], student, part)
+    if part != "example":
+        raise ValueError(
+            f"part must be 'example' (the visible test); got {part!r}: the hidden parts are "
+            "checked by the grader (course_tools.grading.checks)"
+        )
+    entries = _entries(Path.cwd())
+    if name not in entries:
+        raise ValueError(f"name must be an exercise, one of {sorted(entries)}; got {name!r}")
+    result = check_part(released(name, entries[name]), student, part)
     if not result.passed:
         raise CheckFailed.of(result).with_traceback(None)
     print(result.summary)

@@ -1,9 +1,8 @@
 """The student's workspace and the two JupyterLab roles, student and instructor.
 
-    python -m course_tools.student.workspace lab          # make lab: sync my-work/, JupyterLab on
-    it python -m course_tools.student.workspace instructor   # make instructor: JupyterLab on the
-    course python -m course_tools.student.workspace sync         # only copy what is new into
-    my-work/
+    python -m course_tools.student.workspace lab         # make lab: sync my-work/, JupyterLab
+    python -m course_tools.student.workspace instructor  # make instructor: JupyterLab on the course
+    python -m course_tools.student.workspace sync        # only copy what is new into my-work/
 
 **Student.** The tracked notebooks (``course/*.ipynb``, ``exercises/*/*.ipynb``) are copied once
 into a git-ignored workspace, ``my-work/course/`` and ``my-work/exercises/<assignment>/``, with
@@ -57,8 +56,7 @@ FORMGRADER = "nbgrader-formgrader:nbgrader-formgrader"
 PORTS = {"student": 8888, "instructor": 8890}
 # The workspace's Makefile: the course's self-check from JupyterLab's terminal in the workspace.
 MAKEFILE = """\
-# Written by make lab (course_tools.student.workspace) at each start: the course's self-check from
-here.
+# Written by make lab (course_tools.student.workspace) at each start: the self-check from here.
 #   make check NB=exercises/<assignment>/<notebook>.ipynb
 COURSE := {course}
 
@@ -68,7 +66,7 @@ check:
 .PHONY: check
 """
 # Copied into the workspace: the reading notebooks and the exercise releases, nothing else.
-SOURCES = ("course/*.ipynb", "exercises/*/*.ipynb")
+SOURCES = ("course/*.ipynb", "exercises/*/*.ipynb", "exercises/*/example_checks.json")
 
 
 @dataclass

@@ -8,12 +8,10 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ...checking.cases import named_cases
+from ...checking.cases import angles_equal, named_cases
 from ...checking.model import (
-    ATOL,
     BOOL,
     POINTS_WITH_ROBUST,
-    RTOL,
     Case,
     Exercise,
     Mistake,
@@ -335,12 +333,6 @@ def _ik_reference(p, L1, L2):
     return np.array([theta_pos, theta_neg])
 
 
-def _angles_equal(a, b):
-    """Equal entry by entry up to whole turns: the same configuration of the torus."""
-    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
-    return bool(np.all(np.abs(d) <= ATOL + RTOL * np.abs(np.asarray(a))))
-
-
 def _ik(p, L1, L2, *, order=1, sign=-1.0, atan=False, law=False):
     x, y = (float(c) for c in p)
     num = (x * x + y * y - L1**2 - L2**2) if not law else (x * x + y * y + L1**2 - L2**2)
@@ -415,7 +407,7 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
 """,
     reference=_ik_reference,
     output=array(2, 2),
-    equivalent=_angles_equal,
+    equivalent=angles_equal,
     compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration: the "
     "difference is taken up to whole turns before it is compared.",
     cases={
