@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from course_tools.authoring.bankcheck import namespace_for
+from course_tools.authoring.cases import rotation, unit
 from course_tools.authoring.exercises import ASSIGNMENT_OF, ASSIGNMENTS, EXERCISES
 from course_tools.authoring.instructions import instructions_text
-from course_tools.checking.cases import rotation, unit
 from course_tools.grading.checks import CheckFailed, check
 
 SECTIONS = ("1.5", "1.6", "1.7", "1.8", "1.9")

@@ -6,7 +6,8 @@ declarations; it holds no exercise and no answer.
 - :mod:`.compare`: converting a result and comparing it with the expected one;
 - :mod:`.diagnose`: naming the likely mistake behind a failing part;
 - :mod:`.messages`: how values and failures are worded;
-- :mod:`.cases`: case makers the declarations share;
+- :mod:`.comparators`: the comparators an exercise may declare (answers right in two forms);
+- :mod:`.example_data`: the visible checks as the data a release carries;
 - :mod:`.parts`: running one part, :func:`~.parts.check_part`, which returns a result.
 """
 

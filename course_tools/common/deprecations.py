@@ -49,7 +49,7 @@ MOVED_MODULES = {
     "course_tools.grading.diagnose": "course_tools.checking.diagnose",
     "course_tools.grading.messages": "course_tools.checking.messages",
     "course_tools.grading.parts": "course_tools.checking.parts",
-    "course_tools.grading.cases": "course_tools.checking.cases",
+    "course_tools.grading.cases": "course_tools.authoring.cases",
     "course_tools.checks": "course_tools.grading.checks",
     "course_tools.selfcheck": "course_tools.student.selfcheck",
     "course_tools.workspace": "course_tools.student.workspace",

@@ -10,7 +10,8 @@ import numpy as np
 from modernrobotics_lib.plotting.scene_car import plot_car_scene
 from modernrobotics_lib.plotting.scene_wrench import plot_wrench_scene
 
-from ...checking.cases import (
+from ...checking.model import Case, Exercise, Mistake, array
+from ..cases import (
     adjoint_matrix,
     inverse_transform,
     random_axes,
@@ -19,7 +20,6 @@ from ...checking.cases import (
     transform,
     unit,
 )
-from ...checking.model import Case, Exercise, Mistake, array
 
 
 def _swap_halves(x) -> np.ndarray:

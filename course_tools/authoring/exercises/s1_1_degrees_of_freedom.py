@@ -8,8 +8,8 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.mechanisms import plot_linkage
 
-from ...checking.cases import named_cases
 from ...checking.model import COUNT, Case, Exercise, Mistake, array, choice
+from ..cases import named_cases
 from . import Assignment
 
 # -- the dof of a rigid body --------------------------------------------------------------------

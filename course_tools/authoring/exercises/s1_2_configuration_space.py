@@ -8,8 +8,8 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ...checking.cases import named_cases, random_axes, sphere_point, unit
 from ...checking.model import NUMBER, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
+from ..cases import named_cases, random_axes, sphere_point, unit
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- the latitude-longitude chart of the sphere -------------------------------------------------

@@ -9,7 +9,6 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ...checking.cases import named_cases
 from ...checking.model import (
     BOOL,
     COUNT,
@@ -20,6 +19,7 @@ from ...checking.model import (
     array,
     choice,
 )
+from ..cases import named_cases
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- the four-bar's loop closure ----------------------------------------------------------------

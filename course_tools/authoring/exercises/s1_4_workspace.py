@@ -8,7 +8,7 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ...checking.cases import angles_equal, named_cases
+from ...checking.comparators import angles_equal
 from ...checking.model import (
     BOOL,
     POINTS_WITH_ROBUST,
@@ -18,6 +18,7 @@ from ...checking.model import (
     array,
     choice,
 )
+from ..cases import named_cases
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------

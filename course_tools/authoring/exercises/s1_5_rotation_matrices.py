@@ -9,8 +9,8 @@ import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 from modernrobotics_lib.plotting.scene_orientation import plot_camera_scene
 
-from ...checking.cases import random_rotations, rotation, table_cases, table_rows, unit
 from ...checking.model import BOOL, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
+from ..cases import random_rotations, rotation, table_cases, table_rows, unit
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- is a matrix a rotation? --------------------------------------------------------------------

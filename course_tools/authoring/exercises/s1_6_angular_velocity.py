@@ -8,16 +8,8 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.scene_orientation import plot_wheel_scene
 
-from ...checking.cases import (
-    random_rotations,
-    rotation,
-    skew_matrix,
-    table_cases,
-    table_rows,
-    unit,
-    vee,
-)
 from ...checking.model import Case, Exercise, Mistake, array, choice
+from ..cases import random_rotations, rotation, skew_matrix, table_cases, table_rows, unit, vee
 from . import Assignment
 
 # -- the skew-symmetric matrix of a vector ------------------------------------------------------

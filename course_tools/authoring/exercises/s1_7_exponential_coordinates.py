@@ -9,16 +9,9 @@ import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 from modernrobotics_lib.plotting.scene_exp_coords import plot_turn_scene
 
-from ...checking.cases import (
-    log_accept,
-    random_axes,
-    random_rotations,
-    rotation,
-    skew_matrix,
-    unit,
-    vee,
-)
+from ...checking.comparators import log_accept
 from ...checking.model import POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
+from ..cases import random_axes, random_rotations, rotation, skew_matrix, unit, vee
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------

@@ -9,7 +9,8 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.scene_camera import plot_camera_scene
 
-from ...checking.cases import (
+from ...checking.model import Case, Exercise, Mistake, array, choice
+from ..cases import (
     inverse_transform,
     random_rotations,
     random_transforms,
@@ -18,7 +19,6 @@ from ...checking.cases import (
     transform,
     unit,
 )
-from ...checking.model import Case, Exercise, Mistake, array, choice
 from . import SETUP_WITH_TOLERANCE, TOLERANCE, Assignment
 
 # -- a transform from a rotation and a position -------------------------------------------------

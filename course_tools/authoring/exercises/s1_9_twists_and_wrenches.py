@@ -10,10 +10,11 @@ import numpy as np
 
 import modernrobotics_lib as ml
 
-from ...checking.cases import (
+from ...checking.comparators import log_accept
+from ...checking.model import NUMBER, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array
+from ..cases import (
     adjoint_matrix,
     inverse_transform,
-    log_accept,
     random_axes,
     random_transforms,
     rotation,
@@ -22,7 +23,6 @@ from ...checking.cases import (
     unit,
     vee,
 )
-from ...checking.model import NUMBER, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array
 from . import Assignment
 from ._s1_9_scenes import (
     CAR_BODY_TWIST,

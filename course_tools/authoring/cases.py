@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from modernrobotics_lib import exp_coords_close, rotation_from_axis_angle
+from modernrobotics_lib import rotation_from_axis_angle
 
-from .model import ATOL, RTOL, Case
+from ..checking.model import Case
 
 
 def unit(v) -> np.ndarray:
@@ -78,21 +78,7 @@ def sphere_point(lat_deg, lon_deg) -> np.ndarray:
     return np.array([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)])
 
 
-def log_accept(case, expected, value) -> bool:
-    """An exercise's ``accept`` for logarithms, ω̂θ or Sθ: θ in [0, π], and the expected value
-    or, at θ = π, its mirror (both are logarithms of the same rotation or transform)."""
-    if np.linalg.norm(value[:3]) > np.pi + ATOL:
-        return False
-    return bool(exp_coords_close(value, expected, atol=ATOL, rtol=RTOL))
-
-
 # -- the cases of a choice task -----------------------------------------------------------------
-
-
-def angles_equal(a, b) -> bool:
-    """Equal entry by entry up to whole turns: the same configuration of a torus."""
-    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
-    return bool(np.all(np.abs(d) <= ATOL + RTOL * np.abs(np.asarray(a))))
 
 
 def named_cases(*names: str):
