@@ -27,6 +27,7 @@ import sys
 from pathlib import Path
 
 from course_tools.hub import classroom as hub
+from course_tools.hub import server_sandbox
 
 c = get_config()  # noqa: F821 (provided by JupyterHub when it loads this file)
 
@@ -110,12 +111,24 @@ def configure_role(spawner):
         course = Path(pwd.getpwnam(name).pw_dir) / hub.COURSE_DIR
         paths = [HERE / "jupyter_config" / "instructor", course]
         spawner.default_url = "/lab?formgrader=true"
-    else:
-        paths = [HERE / "jupyter_config" / "student"]
+    else:  # the student side alone, in a sandbox that hides the checkout and the course
+        paths = [settings.student_config]
+        student_bin = settings.student_bin()
+        home = Path(pwd.getpwnam(name).pw_dir)
+        argv = [str(student_bin / "jupyterhub-singleuser")]
+        spawner.cmd = hub.student_server_command(settings, home, argv)
+        spawner.environment = {
+            **spawner.environment,
+            "PATH": f"{student_bin}:/usr/local/bin:/usr/bin:/bin",
+        }
     spawner.environment = {
         **spawner.environment,
         "JUPYTER_CONFIG_PATH": os.pathsep.join(str(p) for p in paths),
     }
+
+
+if server_sandbox.unsandboxed_warning():
+    print(server_sandbox.unsandboxed_warning(), file=sys.stderr, flush=True)
 
 
 c.Spawner.pre_spawn_hook = configure_role

@@ -13,6 +13,7 @@ when the venv changes.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import pwd
@@ -30,7 +31,11 @@ from pathlib import Path
 from course_tools.hub import classroom as hub
 
 ROOT = Path(__file__).resolve().parent.parent
-RUNTIME = Path(tempfile.gettempdir()) / "robot-motion-hub-test-runtime"
+# One per checkout: two checkouts side by side would each make it again for their own venv.
+RUNTIME = (
+    Path(tempfile.gettempdir())
+    / f"robot-motion-hub-test-runtime-{hashlib.sha1(bytes(ROOT)).hexdigest()[:8]}"
+)
 PASSWORD = "robot-motion-test"
 
 

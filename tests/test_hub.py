@@ -8,7 +8,9 @@ be able to do: read another student's files, the instructor's course directory o
 
 from __future__ import annotations
 
+import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -112,3 +114,111 @@ def test_no_student_reads_another_or_the_instructors_files():
         # The instructor's account grades: it runs the course's nbgrader configuration.
         listed = h.nbgrader("db", "student", "list")
         assert listed.returncode == 0 and alice in listed.stdout, listed.stdout + listed.stderr
+
+
+# -- what a student's server can read and import -----------------------------------------------
+
+SCAN = r"""
+import importlib, json, os, pkgutil, subprocess, sys
+report = {"visible": sorted(os.listdir("/")), "checkout": os.path.exists(sys.argv[1])}
+import course_tools, modernrobotics_lib
+modules = [m.name for pkg in (course_tools, modernrobotics_lib)
+           for m in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + ".")]
+for name in modules:
+    importlib.import_module(name)
+report["modules"] = modules
+report["refused"] = []
+for name in ("course_tools.authoring", "course_tools.grading", "course_tools.hub",
+             "course_tools.checks", "course_tools.authoring.exercises"):
+    try:
+        importlib.import_module(name)
+    except ImportError:
+        report["refused"].append(name)
+grep = subprocess.run(
+    ["grep", "-rlsaF", "-f", sys.argv[2], "--exclude-dir=proc", "--exclude-dir=sys",
+     "--exclude-dir=dev", "/"], capture_output=True, text=True)
+report["found"] = [p for p in grep.stdout.splitlines() if p != sys.argv[2]]
+print(json.dumps(report))
+"""
+
+
+def answers(assignment_names, course_home) -> list[str]:
+    """What a student must never read: the distinctive lines of every reference solution (those
+    in neither the releases nor the library, which students read), every hidden test's call and
+    the grading secret."""
+    from course_tools.authoring.exercises import ASSIGNMENTS
+
+    allowed = "\n".join(
+        p.read_text(encoding="utf-8")
+        for p in [
+            *(ROOT / "exercises").rglob("*.ipynb"),
+            *(ROOT / "modernrobotics_lib").rglob("*.py"),
+        ]
+    )
+    found = []
+    for a in ASSIGNMENTS:
+        if a.name not in assignment_names:
+            continue
+        for e in a.exercises:
+            body = e.solution_source().split("### BEGIN SOLUTION", 1)[-1]
+            found += [
+                line.strip()
+                for line in body.splitlines()
+                if len(line.strip()) >= 30 and line.strip() not in allowed
+            ]
+            found += [f'check("{e.name}", {e.name}, "{p}")' for p in e.points if p != "example"]
+    found.append((course_home / hub.SECRET).read_text().strip())
+    return sorted(set(found))
+
+
+@pytest.mark.slow
+@needs_root
+def test_a_hub_student_can_read_or_import_no_answer_and_the_visible_check_works():
+    """As a student, in the sandbox their server runs in: import every module of the course and
+    the library there is, grep every file that can be read for every reference solution's
+    distinctive lines, every hidden test and the grading secret; then run the visible check of
+    a release on a right and a wrong answer."""
+    names = ["1.7-exponential-coordinates", "1.9-twists-and-wrenches"]
+    with ScratchHub(assignments="1.[79]-*") as h:
+        h.setup()
+        alice = h.students[0]
+        home = h.home(alice)
+        account = __import__("pwd").getpwnam(alice)
+        patterns = home / "patterns.txt"
+        lines = answers(names, h.home(h.instructor))
+        assert len(lines) > 100  # the scan looks for something real
+        patterns.write_text("\n".join(lines) + "\n")
+        release = home / names[0]
+        shutil.copytree(ROOT / "exercises" / names[0], release)
+        for path in (patterns, release, *release.iterdir()):
+            os.chown(path, account.pw_uid, account.pw_gid)
+
+        def in_sandbox(*argv: str, cwd=home) -> subprocess.CompletedProcess:
+            python = str(h.settings.student_bin() / "python")
+            command = hub.student_server_command(h.settings, home, [python, *argv])
+            command[command.index("--chdir") + 1] = str(cwd)
+            env = hub.user_env(alice, home, h.settings.student_bin())
+            return subprocess.run(
+                command, env=env, user=account.pw_uid, group=account.pw_gid, extra_groups=[],
+                capture_output=True, text=True, timeout=600,
+            )  # fmt: skip
+
+        scan = in_sandbox("-c", SCAN, str(ROOT), str(patterns))
+        assert scan.returncode == 0, scan.stderr
+        report = json.loads(scan.stdout)
+        assert report["found"] == [], report["found"]
+        assert not report["checkout"] and "home" not in report["visible"], report["visible"]
+        assert "course_tools.student.checks" in report["modules"]
+        assert not [m for m in report["modules"] if ".authoring" in m or ".grading" in m]
+        assert len(report["refused"]) == 5, report["refused"]
+
+        right = "from modernrobotics_lib import rotation_from_axis_angle as rodrigues\n"
+        wrong = (
+            "from modernrobotics_lib import rotation_from_axis_angle\n"
+            "def rodrigues(w, t):\n    return rotation_from_axis_angle(w, t).T\n"
+        )
+        check = "from course_tools.student.checks import check\ncheck('rodrigues', rodrigues)\n"
+        passed = in_sandbox("-c", right + check, cwd=release)
+        assert passed.returncode == 0 and "all 1 example cases passed" in passed.stdout, passed
+        failed = in_sandbox("-c", wrong + check, cwd=release)
+        assert failed.returncode == 1 and "sign of the sin θ term" in failed.stderr, failed

@@ -40,6 +40,8 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import server_sandbox
+
 ROOT = Path(__file__).resolve().parents[2]
 COURSE_ID = "robot-motion"
 ROLES = ("instructor", "student")
@@ -90,6 +92,16 @@ class Settings:
     @property
     def hub_dir(self) -> Path:
         return self.state / "hub"
+
+    @property
+    def student_config(self) -> Path:
+        """The students' servers' Jupyter configuration: a copy of hub/jupyter_config/student,
+        outside the checkout their sandbox hides."""
+        return self.state / "student-config"
+
+    def student_bin(self) -> Path:
+        """The bin folder of the students' Python (:func:`make_student_runtime`)."""
+        return self.runtime / STUDENT_RUNTIME / "bin"
 
     def server_bin(self) -> Path:
         """The bin folder of the Python the members' servers run: the course's venv, or the
@@ -214,20 +226,117 @@ def make_runtime(runtime: Path) -> Path:
     shutil.rmtree(lib / "site-packages")
     site = Path(sys.prefix) / "lib" / version / "site-packages"
     subprocess.run(["cp", "-al", str(site), str(lib)], check=True)
-    shebang = f"#!{venv_bin() / 'python'}"
-    for script in venv_bin().iterdir():
-        target = venv / "bin" / script.name
+    repoint_scripts(venv_bin(), venv / "bin")
+    for folder in ("share", "etc"):
+        (venv / folder).symlink_to(Path(sys.prefix) / folder)
+    (runtime / STAMP).write_text(stamp)
+    return venv / "bin"
+
+
+#: The students' venv, in the runtime folder.
+STUDENT_RUNTIME = "student"
+#: What a student's Python holds of the repository: the library (the course's reading) and the
+#: student side of the course machinery, copied; no declaration, no grader, no path back here.
+STUDENT_SIDE = (
+    "modernrobotics_lib",
+    "course_tools/__init__.py",
+    "course_tools/common",
+    "course_tools/checking",
+    "course_tools/student",
+)
+#: The files of the course's editable install in the venv: they point into the checkout.
+EDITABLE = ("__editable__*", "modernrobotics_lib-*.dist-info")
+
+
+def make_student_runtime(runtime: Path) -> Path:
+    """The students' Python, ``runtime/student``: a venv of the interpreter the instructor's
+    servers run (:func:`make_runtime`'s relocated one where the course venv's is private) with
+    the course venv's third-party packages as hard links, without the course's editable
+    install, and with copies of :data:`STUDENT_SIDE`; its scripts re-pointed at it, its share/
+    and etc/ hard links too (no link into the checkout). Made again at every setup, so that it
+    follows the course's student side. Returns its bin folder."""
+    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    relocated = runtime / "python" / "bin" / version
+    python = relocated if relocated.exists() else Path(sys.base_prefix) / "bin" / version
+    venv = runtime / STUDENT_RUNTIME
+    if venv.exists():
+        shutil.rmtree(venv)
+    runtime.mkdir(parents=True, exist_ok=True)
+    subprocess.run([str(python), "-m", "venv", "--without-pip", str(venv)], check=True)
+    lib = venv / "lib" / version
+    shutil.rmtree(lib / "site-packages")
+    site = Path(sys.prefix) / "lib" / version / "site-packages"
+    subprocess.run(["cp", "-al", str(site), str(lib)], check=True)
+    own = lib / "site-packages"
+    for pattern in EDITABLE:
+        for path in own.glob(pattern):
+            shutil.rmtree(path) if path.is_dir() else path.unlink()
+    for rel in STUDENT_SIDE:
+        source, dest = ROOT / rel, own / rel
+        if source.is_dir():
+            shutil.copytree(source, dest, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(source, dest)
+    subprocess.run(
+        [
+            str(venv / "bin" / "python"),
+            "-m",
+            "compileall",
+            "-q",
+            str(own / "course_tools"),
+            str(own / "modernrobotics_lib"),
+        ],
+        check=True,
+    )
+    repoint_scripts(venv_bin(), venv / "bin")
+    for folder in ("share", "etc"):
+        subprocess.run(["cp", "-al", str(Path(sys.prefix) / folder), str(venv)], check=True)
+    return venv / "bin"
+
+
+def repoint_scripts(source: Path, dest: Path) -> None:
+    """The course venv's scripts (``jupyterhub-singleuser``, ``nbgrader`` ...) in the venv of
+    ``dest``, their shebang pointed at its Python."""
+    shebang = f"#!{source / 'python'}"
+    for script in source.iterdir():
+        target = dest / script.name
         if script.is_file() and not target.exists():
             with open(script, "rb") as f:
                 first = f.readline().decode(errors="replace").rstrip()
             if first == shebang:
                 text = script.read_text()
-                target.write_text(f"#!{venv / 'bin' / 'python'}" + text[len(first) :])
+                target.write_text(f"#!{dest / 'python'}" + text[len(first) :])
                 target.chmod(0o755)
-    for folder in ("share", "etc"):
-        (venv / folder).symlink_to(Path(sys.prefix) / folder)
-    (runtime / STAMP).write_text(stamp)
-    return venv / "bin"
+
+
+def python_home(bindir: Path) -> Path:
+    """The Python installation the venv of ``bindir`` was made from (its pyvenv.cfg's home)."""
+    cfg = (bindir.parent / "pyvenv.cfg").read_text(encoding="utf-8")
+    home = next(
+        line.partition("=")[2].strip() for line in cfg.splitlines() if line.startswith("home")
+    )
+    return Path(home).parent
+
+
+def student_server_command(settings: Settings, home: Path, argv: list[str]) -> list[str]:
+    """``argv`` as a student's server runs it (and so every kernel it starts): in the sandbox
+    of :mod:`.server_sandbox`, with the students' Python, their configuration and the
+    exchange."""
+    bindir = settings.student_bin()
+    readable = [bindir.parent, python_home(bindir), settings.student_config]
+    return server_sandbox.server_command(
+        argv, home=home, readable=readable, writable=[settings.exchange]
+    )
+
+
+def student_config(settings: Settings) -> Path:
+    """The students' Jupyter configuration copied where their sandbox shows it."""
+    dest = settings.student_config
+    if dest.exists():
+        shutil.rmtree(dest)
+    shutil.copytree(ROOT / "hub" / "jupyter_config" / "student", dest)
+    return dest
 
 
 def run_as(name: str, argv: list[str], cwd: Path, bindir: Path | None = None) -> None:
@@ -363,11 +472,14 @@ def setup(settings: Settings) -> list[Member]:
     teacher = instructor(members)
     students = [m for m in members if m.role == "student"]
     if usable_by(teacher.username, venv_bin()):
-        if settings.runtime.exists():
-            shutil.rmtree(settings.runtime)
+        for made in ("venv", "python", STAMP):  # the instructor's bridge, no longer needed
+            path = settings.runtime / made
+            shutil.rmtree(path) if path.is_dir() else path.unlink(missing_ok=True)
         bindir = venv_bin()
     else:
         bindir = make_runtime(settings.runtime)
+    make_student_runtime(settings.runtime)
+    student_config(settings)
     prepare_course(
         teacher,
         homes[teacher.username],
