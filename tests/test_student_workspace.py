@@ -19,7 +19,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_tools.authoring.exercises import ASSIGNMENT_OF
+from course_tools.authoring.exercises import ASSIGNMENT_OF, EXERCISES
+from course_tools.common import cells as nbcells
 from course_tools.common.scratch import ScratchCourse
 from course_tools.grading import feedback
 from course_tools.student import lab_validate, workspace
@@ -156,6 +157,56 @@ def test_nbgrader_validate_says_only_the_visible_tests_ran(tmp_path):
     said = validator.stream.getvalue()
     assert "Success" not in said and "visible tests pass" in said
     assert f"make check NB={path}" in said and "python -m course_tools.student.selfcheck" in said
+
+    lab_validate.install_honest_cli(lab_validate.CLASS_HINT)  # a class: no self-check to offer
+    validator.stream = io.StringIO()
+    validator.validate_and_print(str(path))
+    said = validator.stream.getvalue()
+    assert "Success" not in said and "hidden tests run when your notebook is graded" in said
+    assert "make check" not in said
+    lab_validate.install_honest_cli()
+
+
+def _release_copy(tmp_path: Path, solved: set[str] = frozenset()) -> Path:
+    """A fetched copy of the 1.7 release, with the functions named in ``solved`` written."""
+    assignment = ASSIGNMENT_OF["rodrigues"]
+    folder = tmp_path / assignment.name
+    shutil.copytree(ROOT / "exercises" / assignment.name, folder)
+    path = folder / f"{assignment.notebook}.ipynb"
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        name = nbcells.grade_id(cell).removesuffix("-solution") if nbcells.is_solution(cell) else ""
+        if name in solved:
+            cell.source = EXERCISES[name].solution_source()
+    nbformat.write(nb, path)
+    return path
+
+
+def test_validate_in_a_class_runs_the_visible_tests_and_no_hidden_one(tmp_path):
+    """The hub's Validate: the worked examples only, from the release's data."""
+    solved = {e.name for e in ASSIGNMENT_OF["rodrigues"].exercises}
+    right = lab_validate.validate_visible(_release_copy(tmp_path / "right", solved))
+    assert right == {"success": True, "value": {}}
+    blank = lab_validate.validate_visible(_release_copy(tmp_path / "blank", solved - {"rodrigues"}))
+    failed = blank["value"]["failed"]
+    assert [f["source"] for f in failed] == [
+        'from course_tools.student.checks import check\n\ncheck("rodrigues", rodrigues, "example")'
+    ]
+    assert "NotImplementedError" in failed[0]["raw_error"], failed[0]["raw_error"]
+    for part in ("basic", "random", "edge", "robust"):
+        assert f'"{part}")' not in str(blank)
+
+
+def test_validate_in_a_class_finds_a_deleted_test_cell(tmp_path):
+    path = _release_copy(tmp_path)
+    nb = nbformat.read(path, as_version=4)
+    nb.cells = [c for c in nb.cells if nbcells.grade_id(c) != "rodrigues-edge"]
+    nbformat.write(nb, path)
+    reply = lab_validate.validate_visible(path)
+    assert [f["source"] for f in reply["value"]["failed"]] == ["(the test cell rodrigues-edge)"]
+    (path.parent / "example_checks.json").unlink()
+    reply = lab_validate.validate_visible(path)
+    assert reply["success"] is False and "example_checks.json" in reply["value"]
 
 
 def test_validate_explains_a_notebook_without_tests():

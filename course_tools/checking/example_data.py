@@ -202,5 +202,7 @@ def assignment_data(exercises: list[Exercise]) -> dict:
     worked example."""
     return {
         "format": FORMAT,
+        # Every test cell of the notebook, by grade id: Validate finds one a student deleted.
+        "tests": [f"{e.name}-{part}" for e in exercises for part in e.parts],
         "exercises": {e.name: example_data(e) for e in exercises if "example" in e.points},
     }

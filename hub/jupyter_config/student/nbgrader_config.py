@@ -8,3 +8,8 @@ c = get_config()  # noqa: F821 (provided by nbgrader when it loads this file)
 
 c.Exchange.root = os.environ.get("ROBOT_MOTION_EXCHANGE", "/srv/robot-motion-hub/exchange")
 c.CourseDirectory.course_id = os.environ.get("ROBOT_MOTION_COURSE_ID", "robot-motion")
+
+# `nbgrader validate` says that only the visible tests ran (course_tools/student/lab_validate.py).
+from course_tools.student.lab_validate import CLASS_HINT, install_honest_cli  # noqa: E402
+
+install_honest_cli(CLASS_HINT)
