@@ -13,6 +13,7 @@ when the venv changes.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import pwd
@@ -116,14 +117,23 @@ class ScratchHub:
                 time.sleep(0.3)
         raise AssertionError(f"the hub did not answer:\n{self.log.read_text()[-3000:]}")
 
-    def nbgrader(self, *args: str) -> subprocess.CompletedProcess:
-        """nbgrader's command line as the instructor, in the course directory."""
+    def nbgrader(self, *args: str, user: str | None = None) -> subprocess.CompletedProcess:
+        """nbgrader's command line as the instructor, in the course directory; or as the student
+        ``user``, in their home with their server's configuration (hub/jupyterhub_config.py)."""
+        name = user or self.instructor
         bindir = self.settings.server_bin()
-        account = pwd.getpwnam(self.instructor)
+        account = pwd.getpwnam(name)
+        env = hub.user_env(name, Path(account.pw_dir), bindir)
+        if user is not None:
+            env |= {
+                "JUPYTER_CONFIG_PATH": str(ROOT / "hub" / "jupyter_config" / "student"),
+                "ROBOT_MOTION_EXCHANGE": str(self.settings.exchange),
+                "ROBOT_MOTION_COURSE_ID": hub.COURSE_ID,
+            }
         return subprocess.run(
             [str(bindir / "nbgrader"), *args],
-            cwd=self.course,
-            env=hub.user_env(self.instructor, Path(account.pw_dir), bindir),
+            cwd=self.home(name) if user is not None else self.course,
+            env=env,
             user=account.pw_uid,
             group=account.pw_gid,
             extra_groups=[],
@@ -176,3 +186,31 @@ def points(notebook: Path, prefix: str = "") -> float:
         if c.get("metadata", {}).get("nbgrader", {}).get("grade")
         and c["metadata"]["nbgrader"]["grade_id"].startswith(prefix)
     )
+
+
+def right_answer(function: str) -> str:
+    """A right implementation of ``function`` from its test bank (tests/banks/)."""
+    spec = importlib.util.spec_from_file_location("bank", ROOT / f"tests/banks/{function}.py")
+    bank = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bank)
+    return next(iter(bank.CORRECT.values())).strip() + "\n"
+
+
+def solution_cell(notebook: Path, function: str) -> int:
+    """The index of the solution cell of ``notebook`` that defines ``function``."""
+    cells = json.loads(notebook.read_text())["cells"]
+    return next(
+        i
+        for i, c in enumerate(cells)
+        if c["cell_type"] == "code"
+        and c.get("metadata", {}).get("nbgrader", {}).get("solution")
+        and f"def {function}" in "".join(c["source"])
+    )
+
+
+def solve(notebook: Path, function: str) -> None:
+    """Write the right answer of ``function`` into its solution cell of ``notebook`` (in place:
+    the file keeps its owner)."""
+    nb = json.loads(notebook.read_text())
+    nb["cells"][solution_cell(notebook, function)]["source"] = right_answer(function)
+    notebook.write_text(json.dumps(nb, indent=1))

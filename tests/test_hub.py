@@ -1,21 +1,25 @@
 """The class on JupyterHub (``make hub``): the class list, the authentication rule, and the
 isolation of the accounts ``course_tools.hub setup`` makes.
 
-The isolation test needs root (it creates system users, as ``make hub`` does); it runs the real
-setup on a scratch class (tests/hub_class.py) and tries, as a student, what a student must not
-be able to do: read another student's files, the instructor's course directory or the gradebook.
+The isolation and collect tests need root (they create system users, as ``make hub`` does);
+they run the real setup on a scratch class (tests/hub_class.py) and try, as a student, what a
+student must not be able to do: read another student's files, the instructor's course directory
+or the gradebook, or hand in work under another student's name.
 """
 
 from __future__ import annotations
 
 import os
+import pwd
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
-from hub_class import ROOT, ScratchHub
+from hub_class import ROOT, ScratchHub, grades, points, solve
 
 from course_tools.hub import classroom as hub
+from course_tools.hub import exchange
 
 needs_root = pytest.mark.skipif(os.geteuid() != 0, reason="creates system users: run as root")
 
@@ -112,3 +116,91 @@ def test_no_student_reads_another_or_the_instructors_files():
         # The instructor's account grades: it runs the course's nbgrader configuration.
         listed = h.nbgrader("db", "student", "list")
         assert listed.returncode == 0 and alice in listed.stdout, listed.stdout + listed.stderr
+
+
+def test_a_link_or_a_stranger_in_a_submission_is_refused(tmp_path):
+    """The owner check itself, on folders of this process's own account: a link inside (which
+    the instructor's copy would follow) and a claimed student without an account are refused."""
+    me = pwd.getpwuid(os.getuid()).pw_name
+    entry = tmp_path / f"{me}+a+2026-01-01 00:00:00.000000 UTC+xyz"
+    (entry / "sub").mkdir(parents=True)
+    (entry / "sub" / "work.ipynb").write_text("{}")
+    assert exchange.forgery(str(entry), me) is None
+    assert exchange.forgery(str(entry), "no-such-account-x") == (
+        me,
+        "there is no account named no-such-account-x",
+    )
+    (entry / "answer.ipynb").symlink_to("/etc/passwd")
+    assert exchange.forgery(str(entry), me) == (me, "it holds answer.ipynb, a link or special file")
+
+
+ASSIGNMENT, NOTEBOOK, SOLVED = "1.4-workspace", "workspace.ipynb", "planar_2r_reachable"
+
+
+def submit(h: ScratchHub, student: str, *options: str) -> Path:
+    """``nbgrader submit`` as ``student``; the inbound entry it made."""
+    inbound = h.settings.exchange / hub.COURSE_ID / "inbound"
+    before = set(inbound.iterdir())
+    done = h.nbgrader("submit", ASSIGNMENT, *options, user=student)
+    assert done.returncode == 0, done.stdout + done.stderr
+    (entry,) = set(inbound.iterdir()) - before
+    return entry
+
+
+def aside(h: ScratchHub, entry: Path, owner: str) -> Path:
+    """Where collect sets the refused inbound ``entry`` of ``owner`` aside."""
+    claimed, assignment, stamp, _ = entry.name.rsplit("+", 3)
+    return h.course / exchange.REFUSED / f"{claimed}+{owner}+{assignment}+{stamp}"
+
+
+@pytest.mark.slow
+@needs_root
+def test_a_submission_filed_under_another_students_name_is_refused_at_collect():
+    """bob submits his work; then alice submits her blank copy as bob's, twice, and makes the
+    second entry one the instructor cannot move. Collect refuses both (the first moved into
+    refused/, the second copied there, its original left in the exchange), says so in a line
+    each, collects bob's own, and autograde gives bob his own points; the next collect refuses
+    the second again."""
+    with ScratchHub(ASSIGNMENT) as h:
+        h.setup()
+        alice, bob = h.students
+        assert h.nbgrader("release_assignment", ASSIGNMENT).returncode == 0
+        for student in (alice, bob):
+            fetched = h.nbgrader("fetch_assignment", ASSIGNMENT, user=student)
+            assert fetched.returncode == 0, fetched.stderr
+        solve(h.home(bob) / ASSIGNMENT / NOTEBOOK, SOLVED)
+        own = submit(h, bob)
+        moved = submit(h, alice, f"--student={bob}")
+        stuck = submit(h, alice, f"--student={bob}")
+        assert moved.stat().st_uid == pwd.getpwnam(alice).pw_uid  # filed as bob's, alice's own
+        assert as_user(alice, "chmod", "555", str(stuck)).returncode == 0
+
+        collected = h.nbgrader("collect", ASSIGNMENT)
+        log = collected.stdout + collected.stderr
+        assert collected.returncode == 0, log
+        refusals = [line for line in log.splitlines() if "Refused a submission" in line]
+        assert len(refusals) == 2, log
+        assert all(f"claimed as {bob}'s, owned by {alice}" in line for line in refusals), log
+        assert f"moved aside to {aside(h, moved, alice)}" in log
+        assert f"copied to {aside(h, stuck, alice)}; the original stays in the exchange" in log
+        assert not moved.exists() and stuck.exists()
+        forged_work = (h.home(alice) / ASSIGNMENT / NOTEBOOK).read_bytes()
+        for entry in (moved, stuck):
+            assert (aside(h, entry, alice) / NOTEBOOK).read_bytes() == forged_work
+        submitted = h.course / "submitted" / bob / ASSIGNMENT
+        assert (submitted / "timestamp.txt").read_text() == (own / "timestamp.txt").read_text()
+        assert not (h.course / "submitted" / alice).exists()
+
+        graded = h.nbgrader("autograde", ASSIGNMENT)
+        assert graded.returncode == 0, graded.stdout + graded.stderr
+        assert h.nbgrader("export").returncode == 0
+        scores = grades((h.course / "grades.csv").read_text())
+        assert scores[(ASSIGNMENT, bob)] == points(
+            ROOT / "solutions" / ASSIGNMENT / NOTEBOOK, SOLVED
+        )
+
+        again = h.nbgrader("collect", "--update", ASSIGNMENT)
+        log = again.stdout + again.stderr
+        assert again.returncode == 0, log
+        assert f"left in the exchange; set aside before as {aside(h, stuck, alice)}" in log
+        assert (submitted / "timestamp.txt").read_text() == (own / "timestamp.txt").read_text()

@@ -296,6 +296,9 @@ c.CourseDirectory.course_id = {course_id!r}
 c.OfflineFeedbackExporter.extra_template_basedirs = [{templates!r}] + list(
     c.OfflineFeedbackExporter.extra_template_basedirs
 )
+# Anyone may write into the exchange: collect takes a submission only from its claimed student's
+# own account and moves any other into refused/ here (course_tools/hub/exchange.py).
+c.ExchangeFactory.collect = "course_tools.hub.exchange.OwnerCheckedCollect"
 """
 
 

@@ -1,0 +1,123 @@
+"""Collect on the hub: a submission counts only as its owner's.
+
+nbgrader's filesystem exchange files a submission as ``inbound/<student>+<assignment>+<time>+…``,
+a folder every member may write to, so ``nbgrader submit A --student=bob`` run by alice files
+her work under bob's name. nbgrader's own collect only warns ("claims to be submitted by bob but
+is owned by alice") and collects it as bob's, in place of bob's own. :class:`OwnerCheckedCollect`
+(the hub's ``ExchangeFactory.collect``, course_tools.hub.classroom) sets such an entry apart before
+nbgrader chooses each student's latest submission, so the claimed student's own latest one is
+collected; the refused entry is moved into ``refused/`` of the course directory (never deleted)
+and named in a warning of the log, which formgrader's Collect shows under "Log Output".
+
+An entry is its claimed student's when the system account of that name owns it and everything in
+it, and it holds only folders and plain files: a link would be followed by the instructor's copy
+(to the instructor's own solutions, say), and ``nbgrader submit`` never makes one.
+"""
+
+from __future__ import annotations
+
+import os
+import pwd
+import shutil
+import stat
+
+from nbgrader.exchange.default.collect import ExchangeCollect
+
+REFUSED = "refused"  # the folder of the course directory that receives refused entries
+
+
+def account_name(uid: int) -> str:
+    try:
+        return pwd.getpwuid(uid).pw_name
+    except KeyError:
+        return f"uid {uid}"
+
+
+def forgery(path: str, claimed: str) -> tuple[str, str] | None:
+    """``(real owner, what is wrong)`` when the inbound entry ``path`` is not ``claimed``'s own
+    submission, None when it is."""
+    top = os.lstat(path)
+    owner = account_name(top.st_uid)
+    try:
+        uid = pwd.getpwnam(claimed).pw_uid
+    except KeyError:
+        return owner, f"there is no account named {claimed}"
+    if top.st_uid != uid:
+        return owner, f"its owner is not {claimed}"
+    if not stat.S_ISDIR(top.st_mode):
+        return owner, "it is not a folder"
+    try:
+        for folder, dirs, files in os.walk(path, onerror=raise_it):
+            for name in dirs + files:
+                inner = os.lstat(os.path.join(folder, name))
+                where = os.path.relpath(os.path.join(folder, name), path)
+                if inner.st_uid != uid:
+                    other = account_name(inner.st_uid)
+                    return other, f"it holds {where}, owned by {other}"
+                if not (stat.S_ISDIR(inner.st_mode) or stat.S_ISREG(inner.st_mode)):
+                    return owner, f"it holds {where}, a link or special file"
+    except OSError as e:
+        return owner, f"it cannot be read ({e.strerror}: {e.filename})"
+    return None
+
+
+def raise_it(error: OSError) -> None:
+    raise error
+
+
+def move_aside(src: str, dest: str) -> str:
+    """Move ``src`` to ``dest`` and say where it went. When it cannot be renamed (another
+    filesystem, or an owner who made it immovable) it is copied, then removed as far as the
+    exchange allows: what cannot be removed stays where it was."""
+    if os.path.lexists(dest):
+        return f"left in the exchange; set aside before as {dest}"
+    os.makedirs(os.path.dirname(dest), exist_ok=True)
+    try:
+        os.rename(src, dest)
+        return f"moved aside to {dest}"
+    except OSError:
+        pass
+    try:
+        shutil.copytree(src, dest, symlinks=True)  # never follow the submitter's links
+    except OSError as e:
+        return f"left in the exchange: it could not be copied to {dest} ({e})"
+    try:
+        shutil.rmtree(src)
+    except OSError as e:
+        return f"copied to {dest}; the original stays in the exchange ({e.strerror})"
+    return f"moved aside to {dest}"
+
+
+class OwnerCheckedCollect(ExchangeCollect):
+    """nbgrader's collect, refusing every submission that is not its claimed student's own."""
+
+    def init_src(self):
+        self.refused = []
+        super().init_src()
+        self.src_records = [r for r in self.src_records if r["username"] is not None]
+
+    def _path_to_record(self, path):
+        record = super()._path_to_record(path)
+        found = forgery(path, record["username"])
+        if found:
+            owner, problem = found
+            self.refused.append({**record, "owner": owner, "problem": problem})
+            record["username"] = None  # a group of its own: never the claimed student's latest
+        return record
+
+    def copy_files(self):
+        for record in self.refused:
+            self.log.warning(self.refuse(record))
+        super().copy_files()
+
+    def refuse(self, record: dict) -> str:
+        """Set the refused entry of ``record`` aside; the line that reports it."""
+        claimed, owner = record["username"], record["owner"]
+        stamp = record["filename"].rsplit("+", 3)[2]
+        name = "+".join([claimed, owner, self.coursedir.assignment_id, stamp])
+        dest = os.path.join(self.coursedir.root, REFUSED, name)
+        where = move_aside(os.path.join(self.inbound_path, record["filename"]), dest)
+        return (
+            f"Refused a submission of '{self.coursedir.assignment_id}' claimed as {claimed}'s, "
+            f"owned by {owner}: {record['problem']}; not collected, {where}"
+        )
