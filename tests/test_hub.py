@@ -128,7 +128,7 @@ def test_a_link_or_a_stranger_in_a_submission_is_refused(tmp_path):
     assert exchange.forgery(str(entry), me) is None
     assert exchange.forgery(str(entry), "no-such-account-x") == (
         me,
-        "there is no account named no-such-account-x",
+        "no account is named no-such-account-x",
     )
     (entry / "answer.ipynb").symlink_to("/etc/passwd")
     assert exchange.forgery(str(entry), me) == (me, "it holds answer.ipynb, a link or special file")
@@ -147,10 +147,10 @@ def submit(h: ScratchHub, student: str, *options: str) -> Path:
     return entry
 
 
-def aside(h: ScratchHub, entry: Path, owner: str) -> Path:
-    """Where collect sets the refused inbound ``entry`` of ``owner`` aside."""
+def aside(entry: Path, owner: str) -> str:
+    """Where collect sets the refused inbound ``entry`` of ``owner`` aside, in the course."""
     claimed, assignment, stamp, _ = entry.name.rsplit("+", 3)
-    return h.course / exchange.REFUSED / f"{claimed}+{owner}+{assignment}+{stamp}"
+    return f"{exchange.REFUSED}/{claimed}+{owner}+{assignment}+{stamp}"
 
 
 @pytest.mark.slow
@@ -180,13 +180,13 @@ def test_a_submission_filed_under_another_students_name_is_refused_at_collect():
         assert collected.returncode == 0, log
         refusals = [line for line in log.splitlines() if "Refused a submission" in line]
         assert len(refusals) == 2, log
-        assert all(f"claimed as {bob}'s, owned by {alice}" in line for line in refusals), log
-        assert f"moved aside to {aside(h, moved, alice)}" in log
-        assert f"copied to {aside(h, stuck, alice)}; the original stays in the exchange" in log
+        assert all(f"filed as {bob}'s, owned by {alice}: not collected" in r for r in refusals), log
+        assert f"moved aside to {aside(moved, alice)}" in log
+        assert f"copied to {aside(stuck, alice)}; the original stays in the exchange" in log
         assert not moved.exists() and stuck.exists()
         forged_work = (h.home(alice) / ASSIGNMENT / NOTEBOOK).read_bytes()
         for entry in (moved, stuck):
-            assert (aside(h, entry, alice) / NOTEBOOK).read_bytes() == forged_work
+            assert (h.course / aside(entry, alice) / NOTEBOOK).read_bytes() == forged_work
         submitted = h.course / "submitted" / bob / ASSIGNMENT
         assert (submitted / "timestamp.txt").read_text() == (own / "timestamp.txt").read_text()
         assert not (h.course / "submitted" / alice).exists()
@@ -202,5 +202,5 @@ def test_a_submission_filed_under_another_students_name_is_refused_at_collect():
         again = h.nbgrader("collect", "--update", ASSIGNMENT)
         log = again.stdout + again.stderr
         assert again.returncode == 0, log
-        assert f"left in the exchange; set aside before as {aside(h, stuck, alice)}" in log
+        assert f"left in the exchange; set aside before as {aside(stuck, alice)}" in log
         assert (submitted / "timestamp.txt").read_text() == (own / "timestamp.txt").read_text()

@@ -34,16 +34,16 @@ def account_name(uid: int) -> str:
 
 
 def forgery(path: str, claimed: str) -> tuple[str, str] | None:
-    """``(real owner, what is wrong)`` when the inbound entry ``path`` is not ``claimed``'s own
-    submission, None when it is."""
+    """``(real owner, what else is wrong)`` when the inbound entry ``path`` is not ``claimed``'s
+    own submission (an owner other than ``claimed`` needs no more words), None when it is."""
     top = os.lstat(path)
     owner = account_name(top.st_uid)
     try:
         uid = pwd.getpwnam(claimed).pw_uid
     except KeyError:
-        return owner, f"there is no account named {claimed}"
+        return owner, f"no account is named {claimed}"
     if top.st_uid != uid:
-        return owner, f"its owner is not {claimed}"
+        return owner, ""
     if not stat.S_ISDIR(top.st_mode):
         return owner, "it is not a folder"
     try:
@@ -65,27 +65,27 @@ def raise_it(error: OSError) -> None:
     raise error
 
 
-def move_aside(src: str, dest: str) -> str:
-    """Move ``src`` to ``dest`` and say where it went. When it cannot be renamed (another
-    filesystem, or an owner who made it immovable) it is copied, then removed as far as the
-    exchange allows: what cannot be removed stays where it was."""
+def move_aside(src: str, dest: str, shown: str) -> str:
+    """Move ``src`` to ``dest`` (``shown`` in messages) and say where it went. When it cannot be
+    renamed (another filesystem, or an owner who made it immovable) it is copied, then removed as
+    far as the exchange allows: what cannot be removed stays where it was."""
     if os.path.lexists(dest):
-        return f"left in the exchange; set aside before as {dest}"
+        return f"left in the exchange; set aside before as {shown}"
     os.makedirs(os.path.dirname(dest), exist_ok=True)
     try:
         os.rename(src, dest)
-        return f"moved aside to {dest}"
+        return f"moved aside to {shown}"
     except OSError:
         pass
     try:
         shutil.copytree(src, dest, symlinks=True)  # never follow the submitter's links
     except OSError as e:
-        return f"left in the exchange: it could not be copied to {dest} ({e})"
+        return f"left in the exchange: it could not be copied to {shown} ({e})"
     try:
         shutil.rmtree(src)
     except OSError as e:
-        return f"copied to {dest}; the original stays in the exchange ({e.strerror})"
-    return f"moved aside to {dest}"
+        return f"copied to {shown}; the original stays in the exchange ({e.strerror})"
+    return f"moved aside to {shown}"
 
 
 class OwnerCheckedCollect(ExchangeCollect):
@@ -115,9 +115,12 @@ class OwnerCheckedCollect(ExchangeCollect):
         claimed, owner = record["username"], record["owner"]
         stamp = record["filename"].rsplit("+", 3)[2]
         name = "+".join([claimed, owner, self.coursedir.assignment_id, stamp])
-        dest = os.path.join(self.coursedir.root, REFUSED, name)
-        where = move_aside(os.path.join(self.inbound_path, record["filename"]), dest)
+        shown = os.path.join(REFUSED, name)  # the course directory's, where collect runs
+        dest = os.path.join(self.coursedir.root, shown)
+        where = move_aside(os.path.join(self.inbound_path, record["filename"]), dest, shown)
+        # Who filed it and whose it is first: formgrader's log panel shows a line's start.
+        problem = f" ({record['problem']})" if record["problem"] else ""
         return (
-            f"Refused a submission of '{self.coursedir.assignment_id}' claimed as {claimed}'s, "
-            f"owned by {owner}: {record['problem']}; not collected, {where}"
+            f"Refused a submission filed as {claimed}'s, owned by {owner}{problem}: "
+            f"not collected, {where}"
         )
