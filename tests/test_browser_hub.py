@@ -8,10 +8,13 @@ user who takes it:
 1. the instructor releases the assignment in formgrader (Manage Assignments, Release);
 2. both students log in and fetch it from the Assignment List; the first submits it blank,
    then solves one function in JupyterLab and submits again (the later submission counts); the
-   second submits it blank;
-3. the instructor collects, autogrades each submission (Manage Submissions), grades one cell
-   by hand (Manual Grading: a score typed into the cell of the first student), generates and
-   releases the feedback (Manage Assignments);
+   second submits it blank; then the first files her solved copy as the second's from her
+   command line (``nbgrader submit --student=...``);
+3. the instructor collects (formgrader's dialog shows the forged submission refused, moved
+   into ``refused/`` of the course; the second student's own blank one is collected),
+   autogrades each submission (Manage Submissions), grades one cell by hand (Manual Grading: a
+   score typed into the cell of the first student), generates and releases the feedback
+   (Manage Assignments);
 4. the first student fetches the feedback from the Assignment List and opens the page, with
    every request that leaves this machine aborted: the math is typeset (MathJax from the
    student's own server);
@@ -27,7 +30,6 @@ saved tab, a row of the gradebook), never for a time.
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import json
 import os
 import re
@@ -37,7 +39,7 @@ import urllib.parse
 from pathlib import Path
 
 import pytest
-from hub_class import PASSWORD, ROOT, ScratchHub, grades, points
+from hub_class import PASSWORD, ROOT, ScratchHub, grades, points, right_answer, solution_cell
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from course_tools.hub import classroom as hub
@@ -53,13 +55,6 @@ SOLVED = "planar_2r_reachable"  # the function the first student solves
 MANUAL_CELL, MANUAL_SCORE = "planar_2r_fk-basic", 1.0  # graded by hand for the first student
 SHOTS = ROOT / "tests" / "screenshots"
 TIMINGS: dict[str, float] = {}
-
-
-def right_answer() -> str:
-    spec = importlib.util.spec_from_file_location("bank", ROOT / f"tests/banks/{SOLVED}.py")
-    bank = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bank)
-    return next(iter(bank.CORRECT.values())).strip() + "\n"
 
 
 @pytest.fixture(scope="module")
@@ -134,14 +129,7 @@ class Student(User):
         """Open the fetched notebook (by its /lab/tree URL), type ``code`` into the solution
         cell of the function, save, and check the saved file."""
         copy = self.h.home(self.name) / ASSIGNMENT / NOTEBOOK
-        cells = json.loads(copy.read_text())["cells"]
-        index = next(
-            i
-            for i, c in enumerate(cells)
-            if c["cell_type"] == "code"
-            and c.get("metadata", {}).get("nbgrader", {}).get("solution")
-            and f"def {SOLVED}" in "".join(c["source"])
-        )
+        index = solution_cell(copy, SOLVED)
         self.page.goto(f"{self.h.url}/user/{self.name}/lab/tree/{ASSIGNMENT}/{NOTEBOOK}")
         panel = self.page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
         panel.locator(".jp-MarkdownOutput").first.wait_for()
@@ -203,25 +191,29 @@ class Instructor(User):
             "tr", has=self.formgrader.locator("td.name", has_text=ASSIGNMENT)
         )
 
-    def confirm(self, what: str) -> None:
-        """Wait for formgrader's success dialog of ``what`` and close it (an error dialog
-        fails with its log)."""
+    def confirm(self, what: str, shot: str = "") -> str:
+        """Wait for formgrader's success dialog of ``what``, screenshot it as ``shot`` if named,
+        close it, and return its text (an error dialog fails with its log)."""
         fg = self.formgrader
         fg.locator("#success-modal, #error-modal").first.wait_for(timeout=240_000)
         error = fg.locator("#error-modal")
         assert error.count() == 0, error.inner_text()
         modal = fg.locator("#success-modal")
-        assert what in modal.inner_text()
+        text = modal.inner_text()
+        assert what in text
+        if shot:
+            self.shot(shot)
         modal.locator("button[data-dismiss='modal']").first.click()
         modal.wait_for(state="detached")
+        return text
 
     def manage_assignments(self) -> None:
         self.formgrader.get_by_role("link", name="Manage Assignments").first.click()
         self.row().wait_for()
 
-    def assignment_action(self, column: str, what: str) -> None:
+    def assignment_action(self, column: str, what: str, shot: str = "") -> str:
         self.row().locator(f"td.{column} a").click()
-        self.confirm(what)
+        return self.confirm(what, shot)
 
 
 def gradebook_rows(course: Path, sql: str, *args):
@@ -270,12 +262,29 @@ def test_a_class_from_release_to_feedback(browser, klass):
         bob.fetch()
         alice.submit(1)
         bob.submit(1)
-        alice.solve(right_answer())
+        alice.solve(right_answer(SOLVED))
         alice.submit(2)
+        # alice files her solved copy as bob's from her command line (the Assignment List
+        # cannot), with a cache of its own so that her Assignment List stays as it was.
+        forged = h.nbgrader(
+            "submit",
+            ASSIGNMENT,
+            f"--student={bob_name}",
+            f"--Exchange.cache={h.home(alice_name) / '.forged-cache'}",
+            user=alice_name,
+        )
+        assert forged.returncode == 0, forged.stdout + forged.stderr
         TIMINGS["submitted"] = time.monotonic() - started
 
-        # 3. Collect, autograde, grade by hand, feedback.
-        teacher.assignment_action("collect", "Successfully collected")
+        # 3. Collect (which refuses alice's copy filed as bob's), autograde, grade by hand,
+        # feedback.
+        log = teacher.assignment_action("collect", "Successfully collected", "collect-refused")
+        (refused,) = (h.course / "refused").iterdir()
+        assert refused.name.startswith(f"{bob_name}+{alice_name}+{ASSIGNMENT}+")
+        assert (refused / NOTEBOOK).exists()
+        refusal = f"Refused a submission filed as {bob_name}'s, owned by {alice_name}: "
+        where = f"moved aside to {refused.relative_to(h.course)}"
+        assert f"{refusal}not collected, {where}" in log, log
         teacher.row().locator("td.num-submissions", has_text="2").wait_for()
         teacher.row().locator("td.num-submissions a").click()
         fg = teacher.formgrader
@@ -368,7 +377,7 @@ def test_a_class_from_release_to_feedback(browser, klass):
         solved = points(ROOT / "solutions" / ASSIGNMENT / NOTEBOOK, SOLVED)
         assert solved > 0
         assert scores[(ASSIGNMENT, alice_name)] == solved + MANUAL_SCORE
-        assert scores[(ASSIGNMENT, bob_name)] == 0
+        assert scores[(ASSIGNMENT, bob_name)] == 0  # his own blank copy, not alice's filed as his
     except Exception:
         for who, user in (("instructor", teacher), ("alice", alice), ("bob", bob)):
             with contextlib.suppress(Exception):
