@@ -2,5 +2,6 @@
 
 :mod:`.classroom` reads the class list, makes one system account per member, the shared
 nbgrader exchange and the instructor's course directory; ``python -m course_tools.hub setup``
-(or ``remove``) runs it. ``hub/jupyterhub_config.py`` reads its settings.
+(or ``remove``) runs it. ``hub/jupyterhub_config.py`` reads its settings. :mod:`.exchange` is
+the instructor's collect on the hub, which takes a submission only from its claimed student.
 """

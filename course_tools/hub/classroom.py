@@ -277,7 +277,8 @@ def ensure_account(member: Member, homes: Path) -> Path:
 
 
 def course_config(exchange: Path) -> str:
-    """The instructor's ``nbgrader_config.py`` on the hub: the course's, and the exchange.
+    """The instructor's ``nbgrader_config.py`` on the hub: the course's, the exchange, and
+    the collect that refuses a submission filed under another's name (:mod:`.exchange`).
 
     nbgrader reads a course directory's ``nbgrader_config.py`` after every other configuration
     file, so what the hub adds is written into the copy (rewritten at each setup)."""
