@@ -386,7 +386,8 @@ def ensure_account(member: Member, homes: Path) -> Path:
 
 
 def course_config(exchange: Path) -> str:
-    """The instructor's ``nbgrader_config.py`` on the hub: the course's, and the exchange.
+    """The instructor's ``nbgrader_config.py`` on the hub: the course's, the exchange, and
+    the collect that refuses a submission filed under another's name (:mod:`.exchange`).
 
     nbgrader reads a course directory's ``nbgrader_config.py`` after every other configuration
     file, so what the hub adds is written into the copy (rewritten at each setup)."""
@@ -405,6 +406,9 @@ c.CourseDirectory.course_id = {course_id!r}
 c.OfflineFeedbackExporter.extra_template_basedirs = [{templates!r}] + list(
     c.OfflineFeedbackExporter.extra_template_basedirs
 )
+# Anyone may write into the exchange: collect takes a submission only from its claimed student's
+# own account and moves any other into refused/ here (course_tools/hub/exchange.py).
+c.ExchangeFactory.collect = "course_tools.hub.exchange.OwnerCheckedCollect"
 """
 
 
