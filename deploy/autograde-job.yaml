@@ -27,7 +27,7 @@ spec:
         fsGroup: 100
       containers:
         - name: autograde
-          image: robot-motion-course:0.2.0   # deploy/Dockerfile
+          image: robot-motion-instructor:0.2.0   # deploy/Dockerfile --target instructor
           command: ["python", "-m", "course_tools.grading.grade"]
           args:
             - "$(ASSIGNMENT)"

@@ -3,13 +3,14 @@
 #   kubectl apply -f deploy/volumes.yaml
 #   helm upgrade --install robot-motion jupyterhub/jupyterhub --values deploy/z2jh-values.yaml
 #
-# Every user pod runs the course's image and mounts the nbgrader exchange; the instructors'
-# pods also mount the course directory and run formgrader (nbgrader's documentation: one
+# Every user pod runs the students' image (the student side alone, deploy/Dockerfile) and mounts
+# the nbgrader exchange; the instructors' pods run the instructors' image instead, also mount the
+# course directory and run formgrader (nbgrader's documentation: one
 # instructor grading in their own server; several graders share a JupyterHub service).
 
 singleuser:
   image:
-    name: robot-motion-course   # deploy/Dockerfile, pushed to your cluster's registry
+    name: robot-motion-student   # deploy/Dockerfile --target student, in your cluster's registry
     tag: "0.2.0"
   defaultUrl: /lab
   startTimeout: 300
@@ -54,6 +55,9 @@ hub:
       # autograded/) at ~/course, reads the course's nbgrader_config.py and opens formgrader.
       COURSE_CLAIM = "robot-motion-course"
       COURSE_MOUNT = "/home/jovyan/course"
+      # deploy/Dockerfile --target instructor: the grader and the declarations, which the
+      # students' image leaves out.
+      INSTRUCTOR_IMAGE = "robot-motion-instructor:0.2.0"
 
       def with_item(items, item):
           """KubeSpawner takes volumes (and mounts) as a list, or as a dict by name."""
@@ -77,5 +81,6 @@ hub:
               + COURSE_MOUNT,
           }
           spawner.default_url = "/lab?formgrader=true"
+          spawner.image = INSTRUCTOR_IMAGE
 
       c.KubeSpawner.pre_spawn_hook = robot_motion_instructors

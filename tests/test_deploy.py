@@ -19,6 +19,8 @@ from pathlib import Path
 
 import pytest
 
+from course_tools.hub.classroom import STUDENT_SIDE
+
 yaml = pytest.importorskip("yaml")  # PyYAML, which jupyter_events (JupyterLab) depends on
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -109,6 +111,22 @@ def test_the_dockerfile_installs_the_projects_course_extra(values):
     assert values["singleuser"]["image"]["name"] in next(
         line for line in lines if "docker build" in line
     )
+
+
+def test_the_students_image_holds_the_student_side_alone(values, job):
+    """The students' target copies the library and course_tools' student side, exactly what a
+    hub student's Python holds; the grader and the declarations come in the instructors'."""
+    text = (DEPLOY / "Dockerfile").read_text(encoding="utf-8")
+    student, _, instructor = text.partition("FROM student AS instructor")
+    copied = [line.split()[1] for line in student.splitlines() if line.startswith("COPY ")]
+    course = {c.rstrip("/") for c in copied if c.startswith(("course_tools", "modernrobotics_lib"))}
+    assert course == set(STUDENT_SIDE)
+    assert "COPY course_tools/ course_tools/" in instructor
+    assert "COPY nbgrader_config.py" in instructor and "nbgrader_config.py" not in student
+    hook = values["hub"]["extraConfig"]["robot-motion-instructors"]
+    assert "spawner.image = INSTRUCTOR_IMAGE" in hook and "robot-motion-instructor:" in hook
+    container = job["spec"]["template"]["spec"]["containers"][0]
+    assert container["image"].startswith("robot-motion-instructor:")
 
 
 def test_the_job_runs_a_real_command_of_the_project_per_shard(job, claims):
