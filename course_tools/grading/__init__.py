@@ -6,8 +6,9 @@
 - nbgrader's autograder with verdicts it can trust: the preprocessors of :mod:`.autograde`, the
   sandboxed kernel (:mod:`.kernel`, :mod:`.quiet_cells`), the faster metadata check and score
   saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`);
-- a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), what the judge found
-  (:mod:`.integrity`) and what the class got wrong (:mod:`.report`).
+- a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), the manual scores a
+  resubmission would inherit (:mod:`.manual_scores`), what the judge found (:mod:`.integrity`)
+  and what the class got wrong (:mod:`.report`).
 
 The judge receives the exercises; only :mod:`.autograde` and :mod:`.report` look up their
 declarations. Nothing on the student side imports this package.

@@ -12,11 +12,17 @@ reports the last), so a slow notebook does not hold up a shard.
 The gradebook (SQLite) is shared: the workers take turns at it (:mod:`.gradebook_lock`) while
 their kernels and judges run in parallel.
 
-A student counts as graded when ``autograded/<student>/<assignment>/<notebook>.ipynb`` exists
-and the gradebook has that student's submission with an automatic score for every grade cell.
-Without ``--force`` only the other collected students are graded, so a run that was killed
-(a worker or the whole command) is resumed by running it again; what was half-done is graded
-again from scratch (nbgrader's ``--force`` for that student).
+A student counts as graded when ``autograded/<student>/<assignment>/<notebook>.ipynb`` exists,
+the gradebook has that student's submission with an automatic score for every grade cell, and
+that submission is the one collected: nbgrader's ``submitted/<student>/<assignment>/
+timestamp.txt`` (written by ``nbgrader submit``, copied by ``collect``) has the timestamp that
+autograde recorded in the gradebook. A different timestamp (a newer submission collected with
+``--update``, or an earlier one with ``--before-duedate``) makes the student one to grade again,
+counted as resubmitted. Without ``--force`` only the other collected students are graded, so a
+run that was killed (a worker or the whole command) is resumed by running it again; what was
+half-done is graded again from scratch (nbgrader's ``--force`` for that student). Before it
+grades, the manual scores of the students to grade are written down with the submission they
+were made on (:mod:`.manual_scores`); the summary lists those that now stand on another one.
 
 ``--shard K/N`` (K from 0 to N-1) grades only every N-th collected student, from the K-th in
 their sorted order: N machines, each with its own K (a Kubernetes Indexed Job's completion
@@ -44,6 +50,7 @@ import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
+from datetime import datetime
 from pathlib import Path
 
 from ..common.cached_course import load_course_config, run_converter
@@ -54,6 +61,7 @@ from ..common.scratch import (
     quiet_sqlalchemy,
     read_points,
 )
+from . import manual_scores
 from .gradebook_lock import gradebook_lock, serialise_gradebook
 
 KILL_AFTER = "ROBOT_MOTION_GRADE_KILL_AFTER"
@@ -86,8 +94,30 @@ def shard_of(students: list[str], shard: tuple[int, int] | None) -> list[str]:
     return sorted(students)[k::n]
 
 
-def graded_students(root: Path, assignment: str) -> set[str]:
-    """The students whose ``assignment`` is fully graded (see the module's docstring)."""
+@dataclass
+class GradedState:
+    """Who is graded: on the submission collected now, or on one they have replaced since."""
+
+    current: set[str] = field(default_factory=set)
+    resubmitted: set[str] = field(default_factory=set)
+
+
+def collected_at(root: Path, assignment: str, student: str) -> datetime | str | None:
+    """The UTC time of the collected submission (nbgrader's ``timestamp.txt``), None without
+    one, or the file's text when nbgrader could not read it either (its autograde says why)."""
+    from nbgrader.utils import parse_utc
+
+    path = root / "submitted" / student / assignment / "timestamp.txt"
+    text = path.read_text(encoding="utf-8", errors="replace").strip() if path.is_file() else ""
+    try:
+        return parse_utc(text) if text else None
+    except (ValueError, OverflowError):
+        return text
+
+
+def graded_students(root: Path, assignment: str) -> GradedState:
+    """The students whose ``assignment`` is fully graded, split by whether the graded
+    submission is still the collected one (see the module's docstring)."""
     from nbgrader.api import Gradebook, MissingEntry
 
     nb_name = notebook_name_of(root, assignment)
@@ -96,7 +126,7 @@ def graded_students(root: Path, assignment: str) -> set[str]:
         for s in collected(root, assignment)
         if (root / "autograded" / s / assignment / f"{nb_name}.ipynb").is_file()
     }
-    done = set()
+    state = GradedState()
     with gradebook_lock(root), quiet_sqlalchemy(), Gradebook(db_url(root)) as gb:
         for student in sorted(have):
             try:
@@ -104,9 +134,14 @@ def graded_students(root: Path, assignment: str) -> set[str]:
             except MissingEntry:
                 continue
             grades = list(nb.grades)
-            if grades and all(g.auto_score is not None for g in grades):
-                done.add(student)
-    return done
+            if not grades or any(g.auto_score is None for g in grades):
+                continue
+            stamp = collected_at(root, assignment, student)
+            if stamp is None or stamp == nb.assignment.timestamp:
+                state.current.add(student)
+            else:
+                state.resubmitted.add(student)
+    return state
 
 
 def db_url(root: Path) -> str:
@@ -280,23 +315,36 @@ def grade_class(
     shard: tuple[int, int] | None = None,
 ) -> dict:
     """Grade the class (or one shard of it, see :func:`shard_of`); return {"graded": [...],
-    "failed": {student: reason}, "skipped": n, "seconds": s, "jobs": n}."""
+    "failed": {student: reason}, "skipped": n, "resubmitted": [...], "earlier_manual":
+    [EarlierScore, ...], "seconds": s, "jobs": n}."""
     root = Path(root).resolve()
     check_assignment(root, assignment)
     students = shard_of(collected(root, assignment), shard)
-    already = set() if force else graded_students(root, assignment)
+    state = graded_students(root, assignment)
+    already = set() if force else state.current & set(students)
     todo = [s for s in students if s not in already]
+    resubmitted = sorted(state.resubmitted & set(todo))
     jobs = max(1, min(jobs, len(todo)))
     outcome = {"graded": [], "failed": {}, "skipped": len(already), "jobs": jobs, "seconds": 0.0}
     outcome["lock_wait"] = outcome["lock_held"] = 0.0  # the workers' totals, in seconds
+    outcome["resubmitted"] = resubmitted
     of = f" (shard {shard[0]}/{shard[1]})" if shard else ""
+    again = f" ({len(resubmitted)} resubmitted since graded)" if resubmitted else ""
     stream.write(
         f"{assignment}: {len(students)} submissions collected{of}, {len(already)} already graded, "
-        f"{len(todo)} to grade with {jobs} worker{'s' if jobs > 1 else ''}\n"
+        f"{len(todo)} to grade{again} with {jobs} worker{'s' if jobs > 1 else ''}\n"
     )
     stream.flush()
-    if not todo:
-        return outcome
+    if todo:
+        unfinished = set(todo) - state.current - state.resubmitted
+        manual_scores.record(root, assignment, todo, db_url(root), unfinished)
+        _grade(root, assignment, jobs, todo, outcome, stream)
+    outcome["earlier_manual"] = manual_scores.earlier(root, assignment, db_url(root), students)
+    return outcome
+
+
+def _grade(root: Path, assignment: str, jobs: int, todo: list[str], outcome: dict, stream) -> None:
+    """Grade ``todo`` with ``jobs`` workers, filling in ``outcome``."""
     start = time.perf_counter()
     progress = Progress(len(todo), stream)
     queue = list(reversed(todo))
@@ -355,7 +403,6 @@ def grade_class(
     # Students no worker was left to take (every worker died).
     for student in queue:
         outcome["failed"][student] = "not graded: no worker left"
-    return outcome
 
 
 def _hand_out(w: _Worker, queue: list[str]) -> None:
@@ -388,6 +435,11 @@ def summary(outcome: dict) -> str:
         + (f" ({outcome['seconds'] / graded:.2f} s per notebook)" if graded else "")
         + f" with {outcome['jobs']} worker(s); {outcome['skipped']} already graded before"
     ]
+    resubmitted = [s for s in outcome.get("resubmitted", []) if s in outcome["graded"]]
+    if resubmitted:
+        lines.append(
+            f"{len(resubmitted)} graded again because they resubmitted: {', '.join(resubmitted)}"
+        )
     if graded:
         lines.append(
             f"the gradebook's lock: held {outcome['lock_held']:.1f} s, waited for "
@@ -397,6 +449,13 @@ def summary(outcome: dict) -> str:
         lines.append(f"{len(failed)} failed:")
         lines.extend(f"  {s}: {brief(reason)}" for s, reason in sorted(failed.items()))
         lines.append("run the same command again to grade what is missing")
+    earlier = outcome.get("earlier_manual", [])
+    if earlier:
+        lines.append(
+            f"{len(earlier)} manual score(s) made on an earlier submission, kept and counted: "
+            "confirm (Resolve) or clear each in formgrader's Manual Grading"
+        )
+        lines.extend(f"  {m.describe()}" for m in earlier)
     return "\n".join(lines)
 
 

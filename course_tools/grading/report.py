@@ -10,7 +10,8 @@ task (a graded function): the class's distribution of points, how many passed ea
 named mistakes (the "likely mistake" of the failure messages,
 :func:`course_tools.checking.messages.mistakes_named_in`) with how many students made each, and
 who failed without a named one; then the tasks nobody solved, the integrity findings
-(:mod:`course_tools.grading.integrity`) and the submissions that were not graded.
+(:mod:`course_tools.grading.integrity`), the manual scores made on an earlier submission
+(:mod:`course_tools.grading.manual_scores`) and the submissions that were not graded.
 
 A named mistake counts only when its text is one of the exercise's own mistakes: the message
 also holds what the student's code raised or printed, which may imitate the line. The page is
@@ -39,6 +40,7 @@ from ..checking.diagnose import generic_mistakes
 from ..checking.messages import mistakes_named_in
 from ..common import cells as nbcells
 from ..common.scratch import GradingError, find_course_root, notebook_name_of, quiet_sqlalchemy
+from . import manual_scores
 from .grade import check_assignment, db_url
 from .gradebook_lock import gradebook_lock
 from .integrity import load as load_integrity
@@ -81,6 +83,8 @@ class ClassResults:
     totals: dict[str, float]  # student -> points, graded students only
     not_graded: list[str]
     findings: list[tuple[str, str, str, str, str]]  # integrity.rows of the graded students
+    #: manual scores standing on a submission other than the one they were made on
+    earlier_manual: list[manual_scores.EarlierScore] = field(default_factory=list)
 
     @property
     def max_total(self) -> float:
@@ -186,6 +190,7 @@ def gather(root: Path, assignment: str) -> ClassResults:
         totals,
         sorted(not_graded),
         integrity_rows(reports),
+        manual_scores.earlier(root, assignment, db_url(root)),
     )
 
 
@@ -327,6 +332,27 @@ def task_section(task: Task, count: int) -> str:
     return "\n".join(out)
 
 
+def earlier_manual_section(earlier: list[manual_scores.EarlierScore]) -> str:
+    """The manual scores that stand on a submission other than the one they were made on."""
+    out = ['<h2 id="earlier-manual">Manual scores made on an earlier submission</h2>']
+    if not earlier:
+        out.append('<p class="none">None.</p>')
+        return "\n".join(out)
+    out.append(
+        "<p>Kept and counted in the points above; the student has resubmitted since. Confirm "
+        "each (<em>Resolve</em>) or clear it (empty the score box) in formgrader's "
+        "<em>Manual Grading</em>.</p>"
+    )
+    when = manual_scores.when
+    rows = [
+        [e(m.student), e(m.grade_id), _num(m.manual_score), when(m.made_on), when(m.graded_on)]
+        for m in earlier
+    ]
+    headers = ["student", "grade cell", "manual score", "made on the submission of", "graded now"]
+    out.append(table("Manual scores made on an earlier submission", headers, rows, {2}))
+    return "\n".join(out)
+
+
 def page(results: ClassResults) -> str:
     """The HTML page, its figures inline."""
     count = len(results.totals)
@@ -389,6 +415,7 @@ def page(results: ClassResults) -> str:
         )
     else:
         body.append('<p class="none">None.</p>')
+    body.append(earlier_manual_section(results.earlier_manual))
     if results.not_graded:
         body.append('<h2 id="not-graded">Submissions not graded</h2>')
         body.append(
