@@ -107,3 +107,12 @@ def test_the_students_check_refuses_a_hidden_part():
 
     with pytest.raises(ValueError, match="part must be 'example'.*checked by the grader"):
         check("rodrigues", lambda w, t: None, "edge")
+
+
+def test_a_mistake_that_raised_on_the_example_raises_from_the_data_too():
+    entry = json.loads(json.dumps(example_data(EXERCISES["rodrigues"])))
+    key = next(iter(entry["expected"]))
+    entry["mistakes"] = [{"description": "raised there", "values": {key: {"raises": True}}}]
+    formula = released("rodrigues", entry).mistakes[0].formula
+    with pytest.raises(ValueError, match="rodrigues has no value for these inputs"):
+        formula(*decode(entry["cases"][0]["args"]))

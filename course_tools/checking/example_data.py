@@ -92,7 +92,7 @@ class Table:
 
     def __call__(self, *args):
         value = self._values.get(_key(args), _RAISES)
-        if value is _RAISES:
+        if value == _RAISES:  # no tagged value is this dict: encode() wraps dicts
             raise ValueError(f"{self.__name__} has no value for these inputs")
         return decode(value)
 
@@ -133,7 +133,7 @@ def example_data(exercise: Exercise) -> dict:
     def shows(table: dict[str, Any]) -> bool:
         """Whether the example can show the mistake: it differs from the answer somewhere (a
         mistake it cannot show is never named there, so the data leaves it out)."""
-        return any(v is not _RAISES and not same(decode(v), expected[k]) for k, v in table.items())
+        return any(v != _RAISES and not same(decode(v), expected[k]) for k, v in table.items())
 
     def values(function: Callable, of_expected: bool = False) -> dict[str, Any]:
         table = {}
