@@ -20,6 +20,11 @@ MISTAKE = "likely mistake"
 MISTAKES = "likely mistake, one of these (the cases cannot tell)"
 
 
+#: What a wrong choice says instead of the expected option (see :func:`wrong_choice_text`).
+CHOICE_WITHHELD = (
+    "(wrong for this item; a choice's feedback names the misconception, never the answer)"
+)
+
 #: What a case says of a function that is still the exercise's stub.
 NOT_IMPLEMENTED = (
     "Your function raised NotImplementedError: replace `raise NotImplementedError()` "
@@ -132,6 +137,15 @@ def wrong_value_text(inputs: str, expected: Any, received: Any, trouble: str | N
     if trouble:
         lines.append(trouble)
     return "\n".join(lines)
+
+
+def wrong_choice_text(inputs: str, received: Any, trouble: str | None) -> str:
+    """A wrong choice: the item and the received option, never the expected one. With a few
+    options per item, showing the answer lets a student who returns constants read off every
+    answer in a handful of runs; the named misconception is what teaches."""
+    if trouble:
+        return f"{inputs}\nreceived: {format_value(received)}\n{trouble}"
+    return f"{inputs}\nreceived: {format_value(received)} {CHOICE_WITHHELD}"
 
 
 def part_message(

@@ -13,8 +13,9 @@ It returns a :class:`PartResult`, never prints and never raises for a wrong answ
 notebook-facing :func:`course_tools.student.checks.check` prints a pass and raises
 :class:`CheckFailed`
 for a failure, the judge and the bank read the result. A failure's message starts with a
-failing case: its input, the expected and the received value, and names a likely mistake when
-:mod:`.diagnose` finds one.
+failing case: its input, the expected and the received value (for a choice, the received option
+only: see :func:`.messages.wrong_choice_text`), and names a likely mistake when :mod:`.diagnose`
+finds one.
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ from .messages import (
     inputs_text,
     part_message,
     short,
+    wrong_choice_text,
     wrong_value_text,
 )
 from .model import Case, Exercise
@@ -217,7 +219,10 @@ def _failure(
 
     def wrong_value() -> str:
         try:
-            return wrong_value_text(inputs_text(exercise, case), expected, received, trouble)
+            inputs = inputs_text(exercise, case)
+            if exercise.output.kind == "choice":
+                return wrong_choice_text(inputs, received, trouble)
+            return wrong_value_text(inputs, expected, received, trouble)
         except Exception as exc:  # a value that cannot even be shown
             return with_inputs(_unreadable(exc))()
 

@@ -3,7 +3,8 @@
 It runs the student's function on the cases of one part of the exercise declared under that name
 (see :mod:`course_tools.authoring.exercises`): it prints one line when every case passes, or raises
 :class:`~course_tools.checking.parts.CheckFailed` (an ``AssertionError``) whose message shows the
-input, the expected and the received value and names the likely mistake. Parts, each graded in its
+input, the expected (not for a choice: a few tries would find it) and the received value and
+names the likely mistake. Parts, each graded in its
 own cell for partial credit:
 
 ``"example"``  the worked example of the instructions (the visible test)
