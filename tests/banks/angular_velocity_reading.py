@@ -1,6 +1,6 @@
 WRONG = {
     "swapped": (
-        "ω_s and ω_b swapped",
+        "the space and body frames swapped",
         """
 def angular_velocity_reading(statement):
     return {"a": "omega_b", "b": "omega_s", "c": "omega_s", "d": "omega_b", "e": "omega_s",
@@ -24,7 +24,7 @@ def angular_velocity_reading(statement):
 """,
     ),
     "gyro-in-space": (
-        "ω_s and ω_b swapped",
+        "the space and body frames swapped",
         """
 def angular_velocity_reading(statement):
     return {"a": "omega_s", "b": "omega_b", "c": "omega_s", "d": "omega_b", "e": "omega_b",

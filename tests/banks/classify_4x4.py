@@ -11,7 +11,7 @@ def classify_4x4(M):
 """,
     ),
     "no-determinant": (
-        "a mirror taken for a rotation",
+        "a reflection taken for a rotation",
         """
 def classify_4x4(M):
     A = M[:3, :3]

@@ -39,7 +39,7 @@ WRONG = {
         _changed(("rolling coin", "holonomic"), ("skate", "holonomic"), ("car", "holonomic")),
     ),
     "limits-are-holonomic": (
-        "an inequality taken as holonomic",
+        "a bound taken as holonomic",
         _changed(("joint limit", "holonomic"), ("floor", "holonomic")),
     ),
     "limits-are-velocity-constraints": (
@@ -47,7 +47,7 @@ WRONG = {
         _changed(("joint limit", "nonholonomic"), ("floor", "nonholonomic")),
     ),
     "integrable-velocity-as-inequality": (
-        "an equation on the configuration taken as an inequality",
+        "an equation taken as an inequality",
         _changed(("wheel on a rail", "inequality"), ("product rule", "inequality")),
     ),
     "substring-test": (

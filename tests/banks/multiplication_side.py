@@ -14,7 +14,7 @@ def multiplication_side(sentence):
 """,
     ),
     "swapped": (
-        "pre- and post-multiplication swapped",
+        "the two sides swapped throughout",
         """
 def multiplication_side(sentence):
     fixed = {"a", "c", "f", "g"}

@@ -522,12 +522,12 @@ Write `grubler_verdict(mechanism)`: `mechanism` is one of the names above; retur
         Mistake(
             "the count taken as exact where constraints repeat one another (a third parallel "
             "crank, a second hinge on the same line, parallel axes counted in space): "
-            "Grübler's formula assumes independent constraints, so here it is a lower bound",
+            "Grübler's formula assumes independent constraints, and these are not",
             lambda mechanism: "exact",
         ),
         Mistake(
-            "a lower bound where every constraint removes a freedom of its own (a loop, or "
-            "two parallel cranks, does not by itself repeat a constraint): the count is exact",
+            "a lower bound where every constraint removes a freedom of its own: a loop, or "
+            "two parallel cranks, does not by itself repeat a constraint",
             lambda mechanism: "lower bound",
         ),
         Mistake(

@@ -184,7 +184,7 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
             Case((np.array([1.0, 0, 0]),), "a pole of chart B"),
             Case((np.array([-1.0, 0, 0]),), "the other pole of chart B"),
             Case((sphere_point(45, 30),), "latitude 45°"),
-            Case((np.array([0, 1.0, 0]),), "the y-axis: a pole of neither chart"),
+            Case((np.array([0, 1.0, 0]),), "the y-axis"),
         ],
         "random": _regular_random,
         "edge": lambda rng: [
@@ -192,7 +192,7 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
             Case((np.array([0.6, 0, -0.8]),), "y = 0, away from the poles"),
             Case((np.array([0.6, 0.8, 0]),), "z = 0, away from the poles"),
             Case((np.array([0, -1.0, 0]),), "the negative y-axis"),
-            Case((sphere_point(89.9, 30),), "0.1° from the north pole: both"),
+            Case((sphere_point(89.9, 30),), "0.1° from the north pole"),
         ],
         "robust": lambda rng: [
             Case(
@@ -200,9 +200,9 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
                 "a rounded north pole, 2e-9 from the z-axis",
             ),
             Case((np.array([-1.0, 3e-8, 0]) / np.hypot(3e-8, 1),), "a rounded pole of B"),
-            Case((_off_axis(5e-7, -1),), "5e-7 from the z-axis: within the tolerance"),
-            Case((_off_axis(2e-6, 1),), "2e-6 from the z-axis: outside the tolerance"),
-            Case((_off_axis(8e-7, 1),), "8e-7 from the z-axis: within the tolerance"),
+            Case((_off_axis(5e-7, -1),), "5e-7 from the z-axis"),
+            Case((_off_axis(2e-6, 1),), "2e-6 from the z-axis"),
+            Case((_off_axis(8e-7, 1),), "8e-7 from the z-axis"),
         ],
     },
     points=POINTS_WITH_ROBUST,
@@ -224,7 +224,7 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
         ),
         Mistake(
             "a zero coordinate taken as a pole (np.arctan2(y, x) at x = 0 is fine): a chart "
-            "is singular only on its polar axis, where both other coordinates vanish",
+            "is singular only on its polar axis, where the other two coordinates vanish",
             lambda p: _charts(
                 p,
                 lambda q: abs(q[0]) <= TOLERANCE or abs(q[1]) <= TOLERANCE,
@@ -439,8 +439,8 @@ is `"T^2"` and `serial_chain_topology("RP")` is `"R^1 x S^1"`.
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
-            "the 2R arm's C-space taken for the sphere S^2: two circles make the torus T^2 = "
-            "S^1 x S^1",
+            "the 2R arm's C-space taken for the sphere S^2: each joint that turns freely gives "
+            "a circle of its own, and the sphere is not a product of circles",
             lambda joints: (
                 "S^2"
                 if sorted(joints) == ["R", "R"]
@@ -448,13 +448,13 @@ is `"T^2"` and `serial_chain_topology("RP")` is `"R^1 x S^1"`.
             ),
         ),
         Mistake(
-            "revolute and prismatic swapped: a revolute joint gives a circle S^1, a prismatic "
-            "one a line R^1",
+            "revolute and prismatic swapped: a revolute joint that turns freely gives a "
+            "circle, a prismatic one a line",
             lambda joints: _topology(joints.count("R"), joints.count("P")),
         ),
         Mistake(
             "the revolute joints counted as lines: a revolute joint that turns freely comes back "
-            "to where it started, a circle S^1",
+            "to where it started, which a line never does",
             lambda joints: _topology(len(joints), 0),
         ),
     ],
@@ -557,38 +557,40 @@ Write `robot_cspace(robot)`: `robot` is one of the names above; return one of `"
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
-            "two angles taken for the sphere S^2: two joint angles that each turn freely make "
-            "the torus T^2 = S^1 x S^1 (the sphere's latitude and longitude fail at its poles)",
+            "two angles taken for the sphere S^2: two joint angles that each turn freely give "
+            "a configuration for every pair of values, while the sphere's latitude and "
+            "longitude fail at its poles",
             _misread(**{"2R_arm": "S^2", "U_joint_pendulum": "S^2"}),
         ),
         Mistake(
-            "the sphere taken for a torus: the spherical pendulum's tip points in any direction, "
-            "the sphere S^2; latitude and longitude are a chart of it, not two circles",
+            "the sphere taken for a torus: latitude and longitude only chart the directions the "
+            "tip can point in; they are not two free circles, for at a pole every longitude "
+            "names the same direction",
             _misread(spherical_pendulum="T^2"),
         ),
         Mistake(
-            "three angles taken for the torus T^3: the orientations of a body form SO(3), which "
-            "roll-pitch-yaw angles only chart, with singularities",
+            "three angles taken for the torus: roll-pitch-yaw angles only chart the "
+            "orientations of a body, with singularities; they are not three free circles",
             _misread(rigid_body_in_space="R^3 x T^3", satellite="T^3"),
         ),
         Mistake(
             "an orientation taken for a direction S^2: the turn about the pointing direction is a "
-            "freedom too, and the orientations form SO(3)",
+            "freedom too",
             _misread(satellite="S^2"),
         ),
         Mistake(
             "an angle taken as a line: a heading or a joint that turns freely comes back after "
-            "a full turn, a circle S^1",
+            "a full turn, which a line never does",
             _misread(planar_rigid_body="R^3", knob="R^1"),
         ),
         Mistake(
-            "the base's heading forgotten: the base has x, y and a heading (R^2 x S^1), and its "
-            "arm two more circles: R^2 x T^3",
+            "the base's heading forgotten: a base that drives anywhere and turns freely has a "
+            "heading besides its x and y",
             _misread(mobile_2R="R^2 x T^2"),
         ),
         Mistake(
             "the joint limits forgotten: a joint that stops before a full turn cannot come back "
-            "round, so its C-space is a closed interval, not a circle",
+            "round, so it gives no circle",
             _misread(limited_2R_arm="T^2"),
         ),
     ],

@@ -591,12 +591,12 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
     mistakes=[
         Mistake(
             "rolling without slipping taken as nonholonomic by itself: a wheel on a rail or a "
-            "pair of gears integrates (x - r θ = constant), so it is holonomic",
+            "pair of gears integrates (x - r θ = constant)",
             _misjudged("nonholonomic", "wheel on a rail", "gear pair"),
         ),
         Mistake(
             "a constraint written on velocities taken as nonholonomic: θ2 θ̇1 + θ1 θ̇2 = 0 is "
-            "the time derivative of θ1 θ2 = constant, so it is holonomic",
+            "the time derivative of θ1 θ2 = constant",
             _misjudged("nonholonomic", "product rule"),
         ),
         Mistake(
@@ -605,18 +605,20 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
             _misjudged("holonomic", "rolling coin", "skate", "car"),
         ),
         Mistake(
-            "an inequality taken as holonomic: a joint limit or a floor bounds the C-space but "
-            "does not lower its dimension",
+            "a bound taken as holonomic: a joint limit or a floor bounds the C-space but does "
+            "not lower its dimension",
             _misjudged("holonomic", "joint limit", "floor"),
         ),
         Mistake(
             "a bound on the configuration taken as a velocity constraint: a joint limit or a "
-            "floor says where the robot may be (an inequality), not how it may move",
+            "floor says where the robot may be, not how it may move",
             _misjudged("nonholonomic", "joint limit", "floor"),
         ),
         Mistake(
-            "an equation on the configuration taken as an inequality: it holds with '=', and "
-            "lowers the dimension of the C-space (holonomic)",
+            # One text for every equation: which one the feedback named would tell an
+            # integrable constraint from one that is not.
+            "an equation taken as an inequality: it holds with '=' (on the configuration or on "
+            "the velocities), where an inequality such as z ≥ 0 only bounds",
             _misjudged(
                 "inequality",
                 "four-bar loop",
@@ -624,12 +626,10 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
                 "wheel on a rail",
                 "gear pair",
                 "product rule",
+                "rolling coin",
+                "skate",
+                "car",
             ),
-        ),
-        Mistake(
-            "a velocity constraint taken as an inequality: it is an equation on the velocities, "
-            "A(q) q̇ = 0, that cannot be integrated: nonholonomic",
-            _misjudged("inequality", "rolling coin", "skate", "car"),
         ),
     ],
 )

@@ -549,8 +549,8 @@ Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
-            "the robot's C-space given instead of the task's: the task space describes the "
-            "task (where the pen's tip is, R^2), not the arm's joints (T^2)",
+            "the robot's C-space given instead of the task's: the task space describes what "
+            "the task needs of the tool (where the pen's tip is), not the arm's joints",
             _misfit(**{"2R_pen": "T^2"}),
         ),
         Mistake(
@@ -570,7 +570,8 @@ Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"
         ),
         Mistake(
             "the turn about an axis forgotten: where that turn matters (the image's roll, the "
-            "screw driven, the peg's square) the task needs the whole orientation, SO(3)",
+            "screw driven, the peg's square) the task needs the whole orientation, not only "
+            "a direction",
             _misfit(camera="S^2", screwdriver="R^3 x S^2", peg_in_hole="R^3 x S^2"),
         ),
         Mistake(

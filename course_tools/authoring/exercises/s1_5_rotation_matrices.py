@@ -490,22 +490,22 @@ when the new orientation is $R\,R_{sb}$ and `"post"` when it is $R_{sb}\,R$.
     mistakes=[
         Mistake(
             "an axis of the moving body taken for a fixed one: an axis of {b} (its own z_b, or "
-            "numbers written in {b}) turns with the body, so R multiplies on the right, R_sb R",
+            "numbers written in {b}) turns with the body",
             lambda k: "pre",
         ),
         Mistake(
             "a fixed axis taken for one of the body: an axis of the room {s} stays put however "
-            "the body is turned, so R multiplies on the left, R R_sb",
+            "the body is turned",
             lambda k: "post",
         ),
         Mistake(
-            "pre- and post-multiplication swapped: an axis read in {s} pre-multiplies (R R_sb), "
-            "an axis read in {b} post-multiplies (R_sb R)",
+            "the two sides swapped throughout: an axis read in {s} and an axis read in {b} "
+            "multiply R_sb from opposite sides, each from the side you gave the other",
             lambda k: _other(_side(k)),
         ),
         Mistake(
             "the word 'vertical' read without asking whose: the room's vertical z_s is a fixed "
-            "axis (pre), a tilted body's own vertical z_b is not (post)",
+            "axis, a tilted body's own vertical z_b is not",
             lambda k: _other(_side(k)) if k in _TILTED else _side(k),
         ),
     ],

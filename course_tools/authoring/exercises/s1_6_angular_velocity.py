@@ -583,9 +583,9 @@ Write `angular_velocity_reading(statement)`: `statement` is one of the letters a
     compared="It is compared as a string, exactly.",
     mistakes=[
         Mistake(
-            "ω_s and ω_b swapped: Ṙ R^T = [ω_s] (Ṙ on the left), R^T Ṙ = [ω_b]; a gyroscope "
-            "on the body measures along the body's axes, ω_b; R takes a vector written in {b} "
-            "to {s}",
+            "the space and body frames swapped: the two angular velocities differ by the side "
+            "Ṙ stands on (Ṙ R^T or R^T Ṙ) and by the frame a vector is written in (a gyroscope "
+            "on the body measures along the body's axes; R takes a vector written in {b} to {s})",
             lambda k: _SWAP[_reading(k)],
         ),
         Mistake(
@@ -594,8 +594,8 @@ Write `angular_velocity_reading(statement)`: `statement` is one of the letters a
             lambda k: "omega_s" if _reading(k) == "neither" else _reading(k),
         ),
         Mistake(
-            "a vector changed to the other frame taken for neither: R ω_b is ω_s and R^T ω_s "
-            "is ω_b, the same angular velocity written in the other frame",
+            "a vector changed to the other frame taken for neither: R and R^T take an angular "
+            "velocity from one frame to the other, and it stays an angular velocity",
             lambda k: "neither" if k in _CHANGED_FRAME else _reading(k),
         ),
     ],

@@ -1072,12 +1072,12 @@ within {{tolerance}} of one (the inputs are either that close or at least 0.01 a
     mistakes=[
         Mistake(
             '"none" where sin θ = 0 (θ a multiple of π): the log\'s formula divides by sin θ '
-            "there, but every rotation has a logarithm; the identity's is 0, a half turn's ±ω̂π",
+            "there, but every rotation has a logarithm",
             lambda w: "none" if _near_multiple(w) else "one",
         ),
         Mistake(
             '"infinitely many" for the identity (θ = 0, 2π, ...): its axis is undefined, yet '
-            "every axis times θ = 0 is the one vector 0",
+            "every axis times θ = 0 gives the same vector, 0",
             lambda w: "infinitely many" if _near_multiple(w, odd=False) else _count_reference(w),
         ),
         Mistake(
@@ -1086,23 +1086,22 @@ within {{tolerance}} of one (the inputs are either that close or at least 0.01 a
             lambda w: "one" if _near_multiple(w, odd=False) else "two",
         ),
         Mistake(
-            '"two" for a full turn (θ = 2π, 4π): a full turn is the identity, whose only '
-            "logarithm is 0; only the odd multiples of π are half turns",
+            '"two" for a full turn (θ = 2π, 4π): a full turn is no half turn but the identity; '
+            "only the odd multiples of π are half turns",
             lambda w: "two" if _near_multiple(w) and _norm(w) > 1 else "one",
         ),
         Mistake(
-            '"one" for a half turn: a half turn about ω̂ and about -ω̂ is the same rotation, '
-            "so ω̂π and -ω̂π are both logarithms",
+            '"one" for a half turn: a half turn about ω̂ and a half turn about -ω̂ are the same '
+            "rotation",
             lambda w: "one",
         ),
         Mistake(
-            "θ compared with a multiple of π by ==: rounding leaves ‖v‖ an ulp or two away "
-            "from kπ; compare within TOLERANCE",
+            "θ compared with a multiple of π by ==: rounding leaves ‖v‖ a few ulps away from "
+            "kπ; compare within TOLERANCE",
             lambda w: "two" if _norm(w) % (2 * np.pi) == np.pi else "one",
         ),
         Mistake(
-            "θ not reduced modulo 2π: a turn by 3π (or 5π) is a half turn, with two "
-            "logarithms, ±ω̂π",
+            "θ not reduced modulo 2π: a turn by 3π (or 5π) ends where a half turn does",
             lambda w: "two" if abs(_norm(w) - np.pi) < 1e-6 else "one",
         ),
     ],

@@ -470,7 +470,7 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
             lambda M: _classified(M, orthogonal=False, det=False),
         ),
         Mistake(
-            "a mirror taken for a rotation: orthonormal columns with det R = -1 reflect (a "
+            "a reflection taken for a rotation: orthonormal columns with det R = -1 reflect (a "
             "left-handed frame); a rotation needs det R = +1",
             lambda M: _classified(M, det=False),
         ),
@@ -491,7 +491,7 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
         ),
         Mistake(
             "a twist's matrix [V] not recognised: its last row is (0, 0, 0, 0) and its 3×3 "
-            "block [omega] is skew-symmetric; it lies in se(3), not SE(3)",
+            "block [omega] is skew-symmetric",
             lambda M: _classified(M, twist=False),
         ),
         Mistake(
