@@ -150,9 +150,9 @@ def _off_axis(rho, z_sign):
 def _regular_random(rng):
     cases = [Case((p,), "random point of the sphere") for p in random_axes(rng, 6)]
     for sign in rng.choice([-1.0, 1.0], size=3):
-        cases.append(Case((np.array([0, 0, sign]),), "a pole of chart A"))
+        cases.append(Case((np.array([0, 0, sign]),), "a point of the z-axis"))
     for sign in rng.choice([-1.0, 1.0], size=3):
-        cases.append(Case((np.array([sign, 0, 0]),), "a pole of chart B"))
+        cases.append(Case((np.array([sign, 0, 0]),), "a point of the x-axis"))
     return cases
 
 
@@ -181,8 +181,8 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
         "example": lambda rng: [Case((np.array([0, 0, 1.0]),), "the north pole")],
         "basic": lambda rng: [
             Case((np.array([0, 0, -1.0]),), "the south pole"),
-            Case((np.array([1.0, 0, 0]),), "a pole of chart B"),
-            Case((np.array([-1.0, 0, 0]),), "the other pole of chart B"),
+            Case((np.array([1.0, 0, 0]),), "the x-axis"),
+            Case((np.array([-1.0, 0, 0]),), "the negative x-axis"),
             Case((sphere_point(45, 30),), "latitude 45°"),
             Case((np.array([0, 1.0, 0]),), "the y-axis"),
         ],
@@ -199,7 +199,10 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
                 (np.array([1e-9, -2e-9, 1.0]) / np.linalg.norm([1e-9, -2e-9, 1.0]),),
                 "a rounded north pole, 2e-9 from the z-axis",
             ),
-            Case((np.array([-1.0, 3e-8, 0]) / np.hypot(3e-8, 1),), "a rounded pole of B"),
+            Case(
+                (np.array([-1.0, 3e-8, 0]) / np.hypot(3e-8, 1),),
+                "a rounded point of the x-axis, 3e-8 off it",
+            ),
             Case((_off_axis(5e-7, -1),), "5e-7 from the z-axis"),
             Case((_off_axis(2e-6, 1),), "2e-6 from the z-axis"),
             Case((_off_axis(8e-7, 1),), "8e-7 from the z-axis"),

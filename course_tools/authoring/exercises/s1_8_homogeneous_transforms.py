@@ -434,9 +434,9 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
         "basic": lambda rng: [
             Case(
                 (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
-                "the car's T_sb",
+                "the car example's first matrix",
             ),
-            Case((_twist_matrix([0, 0, 2.0], [-2.0, -4, 0]),), "the car's [V_s]"),
+            Case((_twist_matrix([0, 0, 2.0], [-2.0, -4, 0]),), "the car example's second matrix"),
             Case((transform(np.diag([1.0, 1, -1]), [1.0, 0, 0]),), "z flipped"),
             Case((transform(2 * rotation([1.0, 0, 0], 0.5), [0, 1.0, 0]),), "a rotation times 2"),
             Case(
