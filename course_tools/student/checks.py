@@ -4,10 +4,11 @@ It runs the student's function on the worked example of the instructions, from t
 release carries beside the notebook (:data:`~course_tools.checking.example_data.FILE`: the
 example's inputs and expected values, and what each declared mistake gives there), and prints
 one line when every case passes, or raises :class:`~course_tools.checking.parts.CheckFailed` (an
-``AssertionError``) whose message shows the input, the expected and the received value and names
-the likely mistake. The student's environment needs nothing else: no declaration, no reference
-solution, no hidden case. The hidden parts (textbook, random, edge and robustness cases) are the
-grader's (:mod:`course_tools.grading.checks`); in a graded notebook every verdict is the judge's.
+``AssertionError``) whose message shows the input, the expected (not for a choice: a few tries
+would find it) and the received value and names the likely mistake. The student's environment
+needs nothing else: no declaration, no reference solution, no hidden case. The hidden parts
+(textbook, random, edge and robustness cases) are the grader's
+(:mod:`course_tools.grading.checks`); in a graded notebook every verdict is the judge's.
 
 Checks are deterministic, never write to stderr (warnings of the student's code are captured and
 shown in the failure message) and never modify the student's inputs.
