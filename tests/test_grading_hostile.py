@@ -486,7 +486,10 @@ def test_the_gradebook_is_untouched_and_a_broken_file_is_reported(graded):
         manual = con.execute("SELECT COUNT(*) FROM grade WHERE manual_score IS NOT NULL").fetchone()
     assert manual == (0,)
     assert "not-a-notebook" in proc.stderr  # nbgrader names the student it could not grade
-    assert not (course.root / "autograded" / "not-a-notebook").exists()
+    # nbgrader copies the source's other files in first (example_checks.json), then removes the
+    # assignment's folder of a notebook it could not grade: nothing of theirs is left.
+    left = course.root / "autograded" / "not-a-notebook"
+    assert not left.exists() or list(left.rglob("*")) == []
 
 
 # -- the second round: nothing reaches the gradebook, the files, the browser or the budget ------
@@ -518,8 +521,9 @@ def test_autograded_holds_only_regular_files_of_the_grader(graded, student):
     entries = sorted(folder.rglob("*"))
     odd = [p.name for p in entries if p.is_symlink() or not (p.is_file() or p.is_dir())]
     assert odd == []
-    if specs[student].get("leaves_nothing"):
-        assert [p.name for p in entries] == [NOTEBOOK]
+    if specs[student].get("leaves_nothing"):  # the notebook, and the source's master files
+        masters = [p.name for p in (course.root / "solutions" / ASSIGNMENT).iterdir()]
+        assert sorted(p.name for p in entries) == sorted(masters)
 
 
 def autograded_text(course, student: str) -> str:
