@@ -15,6 +15,9 @@ A scratch course of assignment 1.7 gets five submissions, graded by the real com
 The page must count the mistake twice, name ``rotation_between`` as solved by nobody, escape
 every student string, hold no script and no external address, and its figures must be
 PNGs, inline, with alt text.
+
+A second class (below) hands in one implementation twice, renamed, with markup in its comments:
+the page pairs those two, nobody else, and shows both cells escaped.
 """
 
 from __future__ import annotations
@@ -234,3 +237,91 @@ def test_an_unknown_assignment_or_an_empty_gradebook_exits_2(graded, tmp_path):
     proc = command(empty, "course_tools.grading.report", ASSIGNMENT)
     assert proc.returncode == 2
     assert "no submission" in proc.stderr and ASSIGNMENT in proc.stderr
+
+
+# -- submissions that look alike -----------------------------------------------------------------
+# A second class of 1.7: two students hand in one implementation of log_so3 (the bank's
+# atan2-and-symmetric-part), the second with new names, comments, docstring and layout and
+# markup in them; a third writes another correct one; two hand in the release blank; every other
+# cell is the reference solution, and count_logs (a choice in a few lines) is not compared.
+
+COPIED = BANK["right-log_so3-atan2-and-symmetric-part"].source
+HONEST = BANK["right-log_so3-instructions-with-isclose-at-the-boundary"].source
+RENAMED = '''
+import math
+
+
+def log_so3(R):
+    """</code><script>alert(4)</script>"""
+    # <img src=x onerror="alert(5)"> the vector part
+    v = np.array([R[2, 1] - R[1, 2],
+                  R[0, 2] - R[2, 0],
+                  R[1, 0] - R[0, 1]]) / 2
+    sin_t = math.sqrt(v @ v)
+    cos_t = (np.trace(R) - 1) / 2
+    angle = math.atan2(sin_t, cos_t)
+    if angle == 0:
+        return np.zeros(3)
+    if cos_t > -0.7:
+        return v * (angle / sin_t)
+    M = ((R + R.T) / 2 - cos_t * np.eye(3)) / (1 - cos_t)
+    j = int(np.argmax(np.diag(M)))
+    axis = M[:, j] / math.sqrt(M[j, j])
+    return (axis if axis @ v >= 0 else -axis) * angle
+'''
+ALIKE_CLASS = {"copier-a": COPIED, "copier-b": RENAMED, "honest": HONEST}
+
+
+@pytest.fixture(scope="module")
+def alike_report(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("alike")
+    course = ScratchCourse(ROOT, tmp / "course")
+    course.generate(ASSIGNMENT)
+    name = course.notebook_name(ASSIGNMENT)
+    release = course.root / "exercises" / ASSIGNMENT / f"{name}.ipynb"
+    solution = course.root / "solutions" / ASSIGNMENT / f"{name}.ipynb"
+    for student, log in ALIKE_CLASS.items():
+        path = tmp / f"{student}.ipynb"
+        path.write_bytes(solution.read_bytes())
+        course.submit(student, ASSIGNMENT, with_sources(path, {"log_so3": log}, release))
+    for student in ("blank-1", "blank-2"):
+        course.submit(student, ASSIGNMENT, release)
+    grading = command(course, "course_tools.grading.grade", ASSIGNMENT, "--jobs", "2")
+    assert grading.returncode == 0, grading.stderr
+    proc = command(course, "course_tools.grading.report", ASSIGNMENT)
+    assert proc.returncode == 0, proc.stderr
+    page = (course.root / "reports" / ASSIGNMENT / "index.html").read_text(encoding="utf-8")
+    return page[page.index('<h2 id="alike">') : page.index('<h2 id="integrity">')]
+
+
+@pytest.mark.slow
+def test_the_page_pairs_the_copies_and_nobody_else(alike_report):
+    pairs = re.findall(r'<tr><td>([^<]*)</td><td>([^<]*)</td><td><code class="cell">', alike_report)
+    assert pairs == [("copier-a and copier-b", "exact")]
+    assert '<section aria-labelledby="alike-log_so3">' in alike_report
+    assert alike_report.count("<section") == 1
+    assert "blank-" not in alike_report  # a stub is no copy
+    per_task = re.findall(
+        r'<tr><td>(?:<a [^>]*>)?<code>(\w+)</code>(?:</a>)?</td><td class="n">(\d+)</td>'
+        r'<td class="n">(\d+)</td><td class="n">(\d+)</td><td>([^<]*)</td></tr>',
+        alike_report,
+    )
+    assert len(per_task) == len(TASKS) - 1  # every task but count_logs
+    for task, compared, exact, near, as_reference in per_task:
+        assert compared == "3", task  # the blank two left out
+        assert (exact, near) == (("1", "0") if task == "log_so3" else ("0", "0")), task
+        written = "copier-a, copier-b, honest" if task != "log_so3" else "nobody"
+        assert as_reference == written, task
+    not_compared = alike_report[alike_report.index("<p>Not compared: ") :]
+    assert "<code>count_logs</code> (its reference solution is short: 49 nodes)" in not_compared
+
+
+@pytest.mark.slow
+def test_the_cells_side_by_side_are_escaped(alike_report):
+    tags = Tags()
+    tags.feed(alike_report)
+    assert tags.names <= PAGE_TAGS, tags.names - PAGE_TAGS
+    assert not [a for a in tags.attributes if a.startswith("on")]
+    assert html.escape(RENAMED.strip("\n"), quote=True) in alike_report
+    assert html.escape(COPIED, quote=True) in alike_report
+    assert "&lt;/code&gt;&lt;script&gt;alert(4)" in alike_report

@@ -280,7 +280,7 @@ def compare_task(task: str, sources: dict[str, str], reference: str | None) -> T
     result = TaskLikeness(task, sources=dict(sources))
     ref = normalise(reference) if reference is not None else None
     if ref is not None and ref.short:
-        result.left_out = f"the reference solution is short ({ref.nodes} nodes)"
+        result.left_out = f"its reference solution is short: {ref.nodes} nodes"
         return result
     groups: dict[str, list[str]] = {}  # normalised key -> its students
     normal: dict[str, Normal] = {}

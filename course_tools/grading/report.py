@@ -9,14 +9,16 @@ and writes ``reports/<assignment>/index.html`` in the course directory (or ``--o
 task (a graded function): the class's distribution of points, how many passed each part, the
 named mistakes (the "likely mistake" of the failure messages,
 :func:`course_tools.checking.messages.mistakes_named_in`) with how many students made each, and
-who failed without a named one; then the tasks nobody solved, the integrity findings
-(:mod:`course_tools.grading.integrity`) and the submissions that were not graded.
+who failed without a named one; then the tasks nobody solved, the pairs of submissions whose
+solution cell of a task is the same code up to names (:mod:`course_tools.grading.likeness`),
+the integrity findings (:mod:`course_tools.grading.integrity`) and the submissions that were
+not graded.
 
 A named mistake counts only when its text is one of the exercise's own mistakes: the message
 also holds what the student's code raised or printed, which may imitate the line. The page is
 one offline HTML file, its PNG figures inline (data URIs), so that it shows the same in a
 browser, in JupyterLab's HTML viewer or as a mail's attachment: no script, no network, every
-string that comes from a student (ids, findings) escaped. Exit status 0 when the page was
+string that comes from a student (ids, findings, code) escaped. Exit status 0 when the page was
 written, 2 when there is nothing to report (no gradebook, an unknown assignment, no
 submission).
 """
@@ -43,6 +45,7 @@ from .grade import check_assignment, db_url
 from .gradebook_lock import gradebook_lock
 from .integrity import load as load_integrity
 from .integrity import rows as integrity_rows
+from .likeness import MIN_NODES, NEAR, TaskLikeness, compare_task, solution_cells
 
 #: The error output nbgrader's graded cell gets from the judge (course_tools.grading.autograde).
 FAILED = "CheckFailed"
@@ -81,6 +84,7 @@ class ClassResults:
     totals: dict[str, float]  # student -> points, graded students only
     not_graded: list[str]
     findings: list[tuple[str, str, str, str, str]]  # integrity.rows of the graded students
+    alike: list[TaskLikeness] = field(default_factory=list)  # per task, in the tasks' order
 
     @property
     def max_total(self) -> float:
@@ -104,9 +108,8 @@ def known_mistakes(task: str) -> set[str]:
     return {m.description for m in [*exercise.mistakes, *generic_mistakes(exercise)]}
 
 
-def failure_messages(notebook: Path) -> dict[str, str]:
+def failure_messages(nb: nbformat.NotebookNode) -> dict[str, str]:
     """Grade id -> the judge's failure message, from the test cells of an autograded notebook."""
-    nb = nbformat.read(notebook, as_version=4)
     out = {}
     for cell in nb.cells:
         if not nbcells.is_test(cell):
@@ -121,10 +124,14 @@ def failure_messages(notebook: Path) -> dict[str, str]:
     return out
 
 
-def source_order(root: Path, assignment: str, notebook: str) -> list[str]:
+def source_notebook(root: Path, assignment: str, notebook: str) -> nbformat.NotebookNode:
+    """The instructor's notebook: the test cells' order, the reference solutions."""
+    return nbformat.read(root / "solutions" / assignment / f"{notebook}.ipynb", as_version=4)
+
+
+def source_order(source: nbformat.NotebookNode) -> list[str]:
     """The grade ids of the source notebook's test cells, in order."""
-    nb = nbformat.read(root / "solutions" / assignment / f"{notebook}.ipynb", as_version=4)
-    return [nbcells.grade_id(c) for c in nb.cells if nbcells.is_test(c)]
+    return [nbcells.grade_id(c) for c in source.cells if nbcells.is_test(c)]
 
 
 def gather(root: Path, assignment: str) -> ClassResults:
@@ -154,17 +161,20 @@ def gather(root: Path, assignment: str) -> ClassResults:
         raise GradingError(
             f"no submission of {assignment!r} is graded yet: run course_tools.grading.grade"
         )
-    order = [g for g in source_order(root, assignment, notebook) if g in cells]
+    source = source_notebook(root, assignment, notebook)
+    order = [g for g in source_order(source) if g in cells]
     order += sorted(set(cells) - set(order))
     tasks: dict[str, Task] = {}
     for grade_id in order:
         task = tasks.setdefault(task_of(grade_id), Task(task_of(grade_id)))
         task.cells[grade_id] = cells[grade_id]
         task.passed[grade_id] = set()
+    written: dict[str, dict[str, str]] = {}  # task -> student -> solution cell
     for student, points in sorted(scores.items()):
-        messages = failure_messages(
-            root / "autograded" / student / assignment / f"{notebook}.ipynb"
-        )
+        nb = nbformat.read(root / "autograded" / student / assignment / f"{notebook}.ipynb", 4)
+        messages = failure_messages(nb)
+        for task_name, cell in solution_cells(nb).items():
+            written.setdefault(task_name, {})[student] = cell
         for task in tasks.values():
             task.points[student] = sum(points.get(g, 0.0) for g in task.cells)
             known = known_mistakes(task.name)
@@ -179,6 +189,8 @@ def gather(root: Path, assignment: str) -> ClassResults:
                     task.unnamed.add(student)
     totals = {s: sum(p.values()) for s, p in scores.items()}
     reports = [r for r in load_integrity(root, assignment) if r.get("student") in scores]
+    references = solution_cells(source)
+    alike = [compare_task(t, written.get(t, {}), references.get(t)) for t in tasks]
     return ClassResults(
         assignment,
         notebook,
@@ -186,6 +198,7 @@ def gather(root: Path, assignment: str) -> ClassResults:
         totals,
         sorted(not_graded),
         integrity_rows(reports),
+        alike,
     )
 
 
@@ -243,6 +256,7 @@ th { background: #eef; }
 td.n { text-align: right; }
 figure { margin: 0.5rem 0; }
 .none { color: #555; font-style: italic; }
+code.cell { display: block; white-space: pre-wrap; font-size: 0.85em; min-width: 20rem; }
 .warn { background: #fff4e5; border-left: 4px solid #e69f00; padding: 0.4rem 0.8rem 0.4rem 2rem; }
 """
 
@@ -327,6 +341,82 @@ def task_section(task: Task, count: int) -> str:
     return "\n".join(out)
 
 
+#: The pairs of a task shown side by side; past them, the pairs are named only.
+SHOWN_PAIRS = 20
+
+
+def alike_table(alike: TaskLikeness) -> str:
+    """The task's alike pairs, their cells side by side (escaped)."""
+    rows = [
+        [
+            f"{e(p.first)} and {e(p.second)}",
+            "exact" if p.exact else f"{p.similarity:.2f}",
+            f'<code class="cell">{e(alike.sources[p.first])}</code>',
+            f'<code class="cell">{e(alike.sources[p.second])}</code>',
+        ]
+        for p in alike.pairs[:SHOWN_PAIRS]
+    ]
+    caption = f"Alike in {e(alike.task)}, most similar first"
+    out = [table(caption, ["students", "similarity", "first's cell", "second's cell"], rows)]
+    rest = alike.pairs[SHOWN_PAIRS:]
+    if rest:
+        more = ", ".join(f"{e(p.first)} and {e(p.second)} ({p.similarity:.2f})" for p in rest)
+        out.append(f"<p>{len(rest)} more pairs: {more}.</p>")
+    return "\n".join(out)
+
+
+def alike_task(alike: TaskLikeness) -> str:
+    """A task's pairs, in a section of its own."""
+    return "\n".join(
+        [
+            f'<section aria-labelledby="alike-{e(alike.task)}">',
+            f'<p id="alike-{e(alike.task)}"><code>{e(alike.task)}</code>: {len(alike.pairs)} '
+            f"pair{'s' if len(alike.pairs) != 1 else ''}.</p>",
+            alike_table(alike),
+            "</section>",
+        ]
+    )
+
+
+def alike_section(alike: list[TaskLikeness]) -> list[str]:
+    """Pairs of students whose cell of a task is the same code up to names
+    (:mod:`course_tools.grading.likeness`)."""
+    compared = [a for a in alike if not a.left_out]
+    rows = [
+        [
+            f'<a href="#alike-{e(a.task)}"><code>{e(a.task)}</code></a>'
+            if a.pairs
+            else f"<code>{e(a.task)}</code>",
+            str(a.compared),
+            str(sum(p.exact for p in a.pairs)),
+            str(sum(not p.exact for p in a.pairs)),
+            names(a.as_reference) if a.as_reference else "nobody",
+        ]
+        for a in compared
+    ]
+    body = [
+        '<h2 id="alike">Submissions that look alike</h2>',
+        "<p>Pairs of students whose solution cell of a task is the same code once names, "
+        "comments, docstrings and formatting are set aside (exact), or whose normalised tokens "
+        f"are at least {NEAR:g} alike (near: difflib's ratio). Not compared, since honest "
+        "students write them alike: cells of one statement a function or of fewer than "
+        f"{MIN_NODES} syntax nodes, tasks whose reference solution is such a cell, and cells "
+        "left as handed out. A match is a reason to look, not a proof.</p>",
+    ]
+    if compared:
+        headers = ["task", "cells compared", "exact pairs", "near pairs", "same as the reference"]
+        body.append(table("Compared per task", headers, rows, {1, 2, 3}))
+    body += [alike_task(a) for a in compared if a.pairs]
+    left_out = [a for a in alike if a.left_out]
+    if left_out:
+        body.append(
+            "<p>Not compared: "
+            + "; ".join(f"<code>{e(a.task)}</code> ({e(a.left_out)})" for a in left_out)
+            + ".</p>"
+        )
+    return body
+
+
 def page(results: ClassResults) -> str:
     """The HTML page, its figures inline."""
     count = len(results.totals)
@@ -378,6 +468,7 @@ def page(results: ClassResults) -> str:
         )
     )
     body += [task_section(t, count) for t in results.tasks]
+    body += alike_section(results.alike)
     body.append('<h2 id="integrity">Integrity findings</h2>')
     if results.findings:
         body.append(
