@@ -145,3 +145,36 @@ def test_cells_that_do_not_parse_are_compared_by_their_tokens():
     )
     assert [(p.first, p.second, p.exact) for p in found.pairs] == [("ana", "ben", True)]
     assert found.compared == 3
+
+
+def test_cells_that_break_the_parser_or_are_huge_are_handled():
+    """Nesting too deep for the parser (MemoryError) or for unparsing (RecursionError), a null
+    byte, a cell of 2 MB: compared by tokens or left out, never an exception."""
+    deep_sum = "def rodrigues(omega_hat, theta):\n    return " + "+".join(["theta"] * 3000)
+    hostile = {
+        "deep-unary": "x = " + "-" * 10000 + "1",
+        "deep-sum": deep_sum,
+        "deep-sum-copy": deep_sum.replace("theta", "t"),
+        "null-byte": ORIGINAL + "\x00",
+        "huge": ORIGINAL * 10000,
+        "huge-copy": ORIGINAL * 10000,
+    }
+    found = compare_task("rodrigues", hostile, REFERENCE["rodrigues"])
+    assert [(p.first, p.second) for p in found.pairs] == [("deep-sum", "deep-sum-copy")]
+    assert not normalise(deep_sum).parsed
+
+
+def test_cells_near_the_reference_are_named_so_and_no_near_pair():
+    """Two students who each changed the reference's way in one place share the reference's
+    way, not each other's code; two who hand in one such cell are still an exact pair."""
+    reference = REFERENCE["rodrigues"]
+    identity = reference.replace("np.eye(3)", "np.identity(3)")
+    integers = reference.replace("0.0", "0")
+    renamed = identity.replace("K", "S").replace("theta", "angle")
+    found = compare_task(
+        "rodrigues", {"ana": identity, "ben": integers, "cleo": renamed}, reference
+    )
+    assert found.near_reference == ["ana", "ben", "cleo"]
+    assert [(p.first, p.second, p.exact) for p in found.pairs] == [("ana", "cleo", True)]
+    alone = compare_task("rodrigues", {"ana": identity, "ben": integers}, None)
+    assert [(p.first, p.second, p.exact) for p in alone.pairs] == [("ana", "ben", False)]

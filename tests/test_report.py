@@ -303,15 +303,16 @@ def test_the_page_pairs_the_copies_and_nobody_else(alike_report):
     assert "blank-" not in alike_report  # a stub is no copy
     per_task = re.findall(
         r'<tr><td>(?:<a [^>]*>)?<code>(\w+)</code>(?:</a>)?</td><td class="n">(\d+)</td>'
-        r'<td class="n">(\d+)</td><td class="n">(\d+)</td><td>([^<]*)</td></tr>',
+        r'<td class="n">(\d+)</td><td class="n">(\d+)</td><td>([^<]*)</td><td>([^<]*)</td></tr>',
         alike_report,
     )
     assert len(per_task) == len(TASKS) - 1  # every task but count_logs
-    for task, compared, exact, near, as_reference in per_task:
+    for task, compared, exact, near, as_reference, near_reference in per_task:
         assert compared == "3", task  # the blank two left out
         assert (exact, near) == (("1", "0") if task == "log_so3" else ("0", "0")), task
         written = "copier-a, copier-b, honest" if task != "log_so3" else "nobody"
         assert as_reference == written, task
+        assert near_reference == "nobody", task
     not_compared = alike_report[alike_report.index("<p>Not compared: ") :]
     assert "<code>count_logs</code> (its reference solution is short: 49 nodes)" in not_compared
 

@@ -5,8 +5,9 @@ code cell with nbgrader ``solution`` metadata and grade id ``<function>-solution
 normalised: parsed with :mod:`ast` (comments and formatting go), its docstrings and other bare
 strings dropped, and every name the cell binds (the functions and classes it defines, their
 parameters, assigned names, loop, ``with``, ``except`` and comprehension targets) renamed
-``_0``, ``_1`` ... in the order the tree meets them. Attribute names, imported names and the
-names the cell does not bind stay: ``np.cos``, ``expm``, ``abs``, ``TOLERANCE``. Two cells are
+``_0``, ``_1`` ... by order of first appearance. Attribute names,
+imported names and the names the cell does not bind stay: ``np.cos``, ``expm``, ``abs``,
+``TOLERANCE``. Two cells are
 
 - an **exact** match when their normalised trees are equal;
 - a **near** match when the :class:`difflib.SequenceMatcher` ratio of their normalised tokens
@@ -22,11 +23,14 @@ expression), or fewer than :data:`MIN_NODES` nodes. That leaves out the choice t
 answer is a string or a table of strings (multiplication_side, count_logs) but keeps those
 that compute their choice at length (classify_4x4); it leaves out the release's stub too (a
 docstring and ``raise NotImplementedError()``: 7 nodes), which is no copy. A cell equal to the
-reference solution after normalising is reported as that, not paired with the other such cells.
+reference solution after normalising is reported as that, not paired with the other such
+cells; a cell near it is named as near it, and two cells near it are no near pair: the
+reference's way is what they share (equal, they are an exact pair).
 
 A cell that does not parse is compared by its tokens (up to where tokenising stops, comments
 dropped, every name but keywords, builtins and attributes renamed), with the other cells that
-do not parse only: their tokens are not those of code written back from a tree.
+do not parse only: their tokens are not those of code written back from a tree. A cell longer
+than :data:`MAX_CHARS` is not compared.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from __future__ import annotations
 import ast
 import builtins
 import difflib
+import functools
 import io
 import itertools
 import keyword
@@ -56,6 +61,9 @@ MIN_NODES = 50
 #: are written in (the references' cells have 1.5 tokens a node, the median; four_bar_loop's 48
 #: nodes are 72 tokens, is_rotation's 47 are 67).
 MIN_TOKENS = 70
+#: The longest cell compared: about twenty times the longest reference solution (log_se3, 945
+#: characters), so that no cell makes the quadratic ratio take minutes.
+MAX_CHARS = 20_000
 #: How a normalised name is written: ``_0``, ``_1`` ... (no student writes these).
 CANONICAL = "_{}"
 BUILTINS = frozenset(dir(builtins))
@@ -94,6 +102,7 @@ class TaskLikeness:
     sources: dict[str, str] = field(default_factory=dict)  # student -> cell, as written
     pairs: list[Pair] = field(default_factory=list)  # most similar first
     as_reference: list[str] = field(default_factory=list)
+    near_reference: list[str] = field(default_factory=list)  # a near match of the reference
     compared: int = 0  # cells compared (not short)
 
 
@@ -126,55 +135,56 @@ def is_bare_string(stmt: ast.stmt) -> bool:
     )
 
 
-class Renamer(ast.NodeTransformer):
-    """Renames the cell's own names by first appearance (fields in source order) and drops bare
-    strings from every block."""
-
-    def __init__(self, own: set[str]):
-        self.own, self.names = own, {}
-
-    def name(self, old: str) -> str:
-        if old not in self.own:
-            return old
-        return self.names.setdefault(old, CANONICAL.format(len(self.names)))
-
-    def generic_visit(self, node):
+def drop_bare_strings(tree: ast.AST) -> None:
+    """Drop the docstrings and other bare strings from every block of the tree."""
+    for node in ast.walk(tree):
         for attr in ("body", "orelse", "finalbody"):
             block = getattr(node, attr, None)
             if isinstance(block, list) and block and isinstance(block[0], ast.stmt):
                 kept = [s for s in block if not is_bare_string(s)]
                 setattr(node, attr, kept or ([ast.Pass()] if attr == "body" else []))
-        return super().generic_visit(node)
 
-    def visit_FunctionDef(self, node):
-        node.name = self.name(node.name)
-        return self.generic_visit(node)
 
-    visit_AsyncFunctionDef = visit_ClassDef = visit_FunctionDef
+#: The field that holds a name, per kind of node that may name one of the cell's own names (a
+#: keyword argument: a call of the cell's own function by a parameter's name).
+NAME_FIELD = {
+    ast.FunctionDef: "name",
+    ast.AsyncFunctionDef: "name",
+    ast.ClassDef: "name",
+    ast.arg: "arg",
+    ast.Name: "id",
+    ast.keyword: "arg",
+    ast.ExceptHandler: "name",
+}
 
-    def visit_arg(self, node):
-        node.arg = self.name(node.arg)
-        return self.generic_visit(node)
 
-    def visit_Name(self, node):
-        node.id = self.name(node.id)
-        return node
+def in_order(tree: ast.AST):
+    """The nodes of a tree depth first, each node's fields in order: the order of the source
+    (``x = y`` meets ``x`` first, ``f(a, k=b)`` meets ``f``, ``a``, ``b``), without recursion."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        stack.extend(reversed(list(ast.iter_child_nodes(node))))
 
-    def visit_keyword(self, node):
-        if node.arg is not None:  # a call of the cell's own function by a parameter's name
-            node.arg = self.name(node.arg)
-        return self.generic_visit(node)
 
-    def visit_ExceptHandler(self, node):
-        if node.name:
-            node.name = self.name(node.name)
-        return self.generic_visit(node)
+def rename(tree: ast.AST) -> None:
+    """Rename the cell's own names ``_0``, ``_1`` ... by first appearance, so that two trees
+    equal up to names come out equal, and a statement added at the end renames nothing above
+    it (a breadth-first order would: the near matches need this)."""
+    own, canonical = bound_names(tree), {}
 
-    def visit_Global(self, node):
-        node.names = [self.name(n) for n in node.names]
-        return node
+    def new(old):
+        if old not in own:
+            return old
+        return canonical.setdefault(old, CANONICAL.format(len(canonical)))
 
-    visit_Nonlocal = visit_Global
+    for node in in_order(tree):
+        attr = NAME_FIELD.get(type(node))
+        if attr and getattr(node, attr):
+            setattr(node, attr, new(getattr(node, attr)))
+        elif isinstance(node, (ast.Global, ast.Nonlocal)):
+            node.names = [new(n) for n in node.names]
 
 
 def size(tree: ast.AST) -> int:
@@ -228,17 +238,20 @@ def code_tokens(code: str, rename: bool = False) -> tuple[str, ...]:
     return tuple(out)
 
 
+@functools.lru_cache(maxsize=4096)  # many cells are the same text: the stub, the reference
 def normalise(source: str) -> Normal:
-    """The cell normalised (by its tokens when it does not parse)."""
+    """The cell normalised (by its tokens when it does not parse, or nests too deep for the
+    parser or for :func:`ast.unparse`: ``1+1+...`` 50,000 times)."""
     try:
         tree = ast.parse(source)
-    except (SyntaxError, ValueError):
+        drop_bare_strings(tree)
+        rename(tree)
+        tokens = code_tokens(ast.unparse(without_headers(tree)))
+        key = ast.dump(tree)
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
         return unparsed(source)
-    Renamer(bound_names(tree)).visit(tree)
     nodes = size(tree)
-    short = nodes < MIN_NODES or is_one_statement(tree)
-    tokens = code_tokens(ast.unparse(without_headers(tree)))
-    return Normal(ast.dump(tree), tokens, nodes, True, short)
+    return Normal(key, tokens, nodes, True, nodes < MIN_NODES or is_one_statement(tree))
 
 
 def unparsed(source: str) -> Normal:
@@ -274,29 +287,43 @@ def solution_cells(nb: nbformat.NotebookNode) -> dict[str, str]:
     }
 
 
+def group(result: TaskLikeness, ref: Normal | None) -> dict[str, list[str]]:
+    """The compared cells of ``result.sources`` by normalised key (students in order), the
+    reference's students taken out into ``result.as_reference`` and those near it named in
+    ``result.near_reference``."""
+    groups: dict[str, list[str]] = {}
+    for student, source in sorted(result.sources.items()):
+        if len(source) > MAX_CHARS or normalise(source).short:  # the release's stub is short
+            continue
+        result.compared += 1
+        cell = normalise(source)
+        if ref is not None and cell.key == ref.key:
+            result.as_reference.append(student)
+            continue
+        if ref is not None and similarity(cell, ref) >= NEAR:
+            result.near_reference.append(student)
+        groups.setdefault(cell.key, []).append(student)
+    return groups
+
+
 def compare_task(task: str, sources: dict[str, str], reference: str | None) -> TaskLikeness:
     """The task's pairs of alike cells (``sources``: student -> cell) and the students who
-    wrote the reference solution; nothing when the reference solution is short."""
+    wrote the reference solution or near it; nothing when the reference solution is short.
+    Two cells that are both near the reference are no near pair: the reference's way is what
+    they share (they are an exact pair when they are equal)."""
     result = TaskLikeness(task, sources=dict(sources))
     ref = normalise(reference) if reference is not None else None
     if ref is not None and ref.short:
         result.left_out = f"its reference solution is short: {ref.nodes} nodes"
         return result
-    groups: dict[str, list[str]] = {}  # normalised key -> its students
-    normal: dict[str, Normal] = {}
-    for student, source in sorted(sources.items()):
-        cell = normalise(source)
-        if cell.short:  # the release's stub among them
-            continue
-        result.compared += 1
-        if ref is not None and cell.key == ref.key:
-            result.as_reference.append(student)
-            continue
-        groups.setdefault(cell.key, []).append(student)
-        normal[cell.key] = cell
+    groups = group(result, ref)
+    normal = {key: normalise(result.sources[students[0]]) for key, students in groups.items()}
+    near_ref = set(result.near_reference)
     for students in groups.values():
         result.pairs += [Pair(a, b, 1.0) for a, b in itertools.combinations(students, 2)]
     for ka, kb in itertools.combinations(groups, 2):
+        if groups[ka][0] in near_ref and groups[kb][0] in near_ref:
+            continue
         ratio = similarity(normal[ka], normal[kb])
         if ratio >= NEAR:
             result.pairs += [Pair(*sorted((a, b)), ratio) for a in groups[ka] for b in groups[kb]]

@@ -45,7 +45,7 @@ from .grade import check_assignment, db_url
 from .gradebook_lock import gradebook_lock
 from .integrity import load as load_integrity
 from .integrity import rows as integrity_rows
-from .likeness import MIN_NODES, NEAR, TaskLikeness, compare_task, solution_cells
+from .likeness import MAX_CHARS, MIN_NODES, NEAR, TaskLikeness, compare_task, solution_cells
 
 #: The error output nbgrader's graded cell gets from the judge (course_tools.grading.autograde).
 FAILED = "CheckFailed"
@@ -341,8 +341,9 @@ def task_section(task: Task, count: int) -> str:
     return "\n".join(out)
 
 
-#: The pairs of a task shown side by side; past them, the pairs are named only.
+#: The pairs of a task shown side by side; past them, NAMED_PAIRS more are named, the rest counted.
 SHOWN_PAIRS = 20
+NAMED_PAIRS = 100
 
 
 def alike_table(alike: TaskLikeness) -> str:
@@ -360,8 +361,11 @@ def alike_table(alike: TaskLikeness) -> str:
     out = [table(caption, ["students", "similarity", "first's cell", "second's cell"], rows)]
     rest = alike.pairs[SHOWN_PAIRS:]
     if rest:
-        more = ", ".join(f"{e(p.first)} and {e(p.second)} ({p.similarity:.2f})" for p in rest)
-        out.append(f"<p>{len(rest)} more pairs: {more}.</p>")
+        more = ", ".join(
+            f"{e(p.first)} and {e(p.second)} ({p.similarity:.2f})" for p in rest[:NAMED_PAIRS]
+        )
+        past = f", and {len(rest) - NAMED_PAIRS} more" if len(rest) > NAMED_PAIRS else ""
+        out.append(f"<p>{len(rest)} more pairs: {more}{past}.</p>")
     return "\n".join(out)
 
 
@@ -391,6 +395,7 @@ def alike_section(alike: list[TaskLikeness]) -> list[str]:
             str(sum(p.exact for p in a.pairs)),
             str(sum(not p.exact for p in a.pairs)),
             names(a.as_reference) if a.as_reference else "nobody",
+            names(a.near_reference) if a.near_reference else "nobody",
         ]
         for a in compared
     ]
@@ -398,13 +403,16 @@ def alike_section(alike: list[TaskLikeness]) -> list[str]:
         '<h2 id="alike">Submissions that look alike</h2>',
         "<p>Pairs of students whose solution cell of a task is the same code once names, "
         "comments, docstrings and formatting are set aside (exact), or whose normalised tokens "
-        f"are at least {NEAR:g} alike (near: difflib's ratio). Not compared, since honest "
-        "students write them alike: cells of one statement a function or of fewer than "
-        f"{MIN_NODES} syntax nodes, tasks whose reference solution is such a cell, and cells "
-        "left as handed out. A match is a reason to look, not a proof.</p>",
+        f"are at least {NEAR:g} alike (near: difflib's ratio); two cells both near the "
+        "reference solution are no near pair, since that is what they share. Not compared, "
+        "since honest students write them alike: cells of one statement a function or of "
+        f"fewer than {MIN_NODES} syntax nodes, tasks whose reference solution is such a cell, "
+        f"and cells left as handed out; nor cells of over {MAX_CHARS:,} characters. A match is "
+        "a reason to look, not a proof.</p>",
     ]
     if compared:
-        headers = ["task", "cells compared", "exact pairs", "near pairs", "same as the reference"]
+        headers = ["task", "cells compared", "exact pairs", "near pairs"]
+        headers += ["same as the reference", "near the reference"]
         body.append(table("Compared per task", headers, rows, {1, 2, 3}))
     body += [alike_task(a) for a in compared if a.pairs]
     left_out = [a for a in alike if a.left_out]
