@@ -41,6 +41,8 @@ from course_tools.checking.messages import mistakes_named_in, part_message
 from course_tools.checking.model import Case
 from course_tools.common import cells as nbcells
 from course_tools.common.scratch import ScratchCourse
+from course_tools.grading.likeness import Pair, compare_task
+from course_tools.grading.report import NAMED_PAIRS, SHOWN_PAIRS, alike_section, similarity_text
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.7-exponential-coordinates"
@@ -326,3 +328,23 @@ def test_the_cells_side_by_side_are_escaped(alike_report):
     assert html.escape(RENAMED.strip("\n"), quote=True) in alike_report
     assert html.escape(COPIED, quote=True) in alike_report
     assert "&lt;/code&gt;&lt;script&gt;alert(4)" in alike_report
+
+
+def test_the_section_shows_some_pairs_side_by_side_names_more_and_counts_the_rest():
+    """30 students with one cell make 435 pairs: 20 side by side, 100 more named, the rest
+    counted; student ids with markup are escaped there too."""
+    cells = {f"<i>s{k:02}</i>": COPIED for k in range(30)}
+    body = "\n".join(alike_section([compare_task("log_so3", cells, None)]))
+    assert body.count('<code class="cell">') == 2 * SHOWN_PAIRS
+    rest = 435 - SHOWN_PAIRS
+    assert f"<p>{rest} more pairs: &lt;i&gt;s00&lt;/i&gt; and " in body
+    assert f", and {rest - NAMED_PAIRS} more.</p>" in body
+    assert "<i>" not in body
+    tags = Tags()
+    tags.feed(body)
+    assert tags.names <= PAGE_TAGS
+
+
+def test_a_near_similarity_is_rounded_down():
+    assert similarity_text(Pair("a", "b", 0.996)) == "0.99"
+    assert similarity_text(Pair("a", "b", 1.0)) == "exact"

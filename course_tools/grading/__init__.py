@@ -7,7 +7,8 @@
   sandboxed kernel (:mod:`.kernel`, :mod:`.quiet_cells`), the faster metadata check and score
   saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`);
 - a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), what the judge found
-  (:mod:`.integrity`) and what the class got wrong (:mod:`.report`).
+  (:mod:`.integrity`), what the class got wrong (:mod:`.report`) and which submissions look
+  alike (:mod:`.likeness`).
 
 The judge receives the exercises; only :mod:`.autograde` and :mod:`.report` look up their
 declarations. Nothing on the student side imports this package.

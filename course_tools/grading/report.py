@@ -29,6 +29,7 @@ import argparse
 import base64
 import html
 import io
+import math
 import sys
 from collections import Counter
 from dataclasses import dataclass, field
@@ -45,7 +46,7 @@ from .grade import check_assignment, db_url
 from .gradebook_lock import gradebook_lock
 from .integrity import load as load_integrity
 from .integrity import rows as integrity_rows
-from .likeness import MAX_CHARS, MIN_NODES, NEAR, TaskLikeness, compare_task, solution_cells
+from .likeness import MAX_CHARS, MIN_NODES, NEAR, Pair, TaskLikeness, compare_task, solution_cells
 
 #: The error output nbgrader's graded cell gets from the judge (course_tools.grading.autograde).
 FAILED = "CheckFailed"
@@ -344,6 +345,20 @@ def task_section(task: Task, count: int) -> str:
 #: The pairs of a task shown side by side; past them, NAMED_PAIRS more are named, the rest counted.
 SHOWN_PAIRS = 20
 NAMED_PAIRS = 100
+ALIKE_INTRO = (
+    "<p>Pairs of students whose solution cell of a task is the same code once names, comments, "
+    "docstrings and formatting are set aside (exact), or whose normalised tokens are at least "
+    f"{NEAR:g} alike (near: difflib's ratio); two cells both near the reference solution are no "
+    "near pair, since that is what they share. Not compared, since honest students write them "
+    f"alike: cells of one statement a function or of fewer than {MIN_NODES} syntax nodes, tasks "
+    "whose reference solution is such a cell, and cells left as handed out; nor cells of over "
+    f"{MAX_CHARS:,} characters. A match is a reason to look, not a proof.</p>"
+)
+
+
+def similarity_text(pair: Pair) -> str:
+    """ "exact", or the similarity rounded down (0.996 is no 1.00)."""
+    return "exact" if pair.exact else f"{math.floor(pair.similarity * 100) / 100:.2f}"
 
 
 def alike_table(alike: TaskLikeness) -> str:
@@ -351,7 +366,7 @@ def alike_table(alike: TaskLikeness) -> str:
     rows = [
         [
             f"{e(p.first)} and {e(p.second)}",
-            "exact" if p.exact else f"{p.similarity:.2f}",
+            similarity_text(p),
             f'<code class="cell">{e(alike.sources[p.first])}</code>',
             f'<code class="cell">{e(alike.sources[p.second])}</code>',
         ]
@@ -362,7 +377,7 @@ def alike_table(alike: TaskLikeness) -> str:
     rest = alike.pairs[SHOWN_PAIRS:]
     if rest:
         more = ", ".join(
-            f"{e(p.first)} and {e(p.second)} ({p.similarity:.2f})" for p in rest[:NAMED_PAIRS]
+            f"{e(p.first)} and {e(p.second)} ({similarity_text(p)})" for p in rest[:NAMED_PAIRS]
         )
         past = f", and {len(rest) - NAMED_PAIRS} more" if len(rest) > NAMED_PAIRS else ""
         out.append(f"<p>{len(rest)} more pairs: {more}{past}.</p>")
@@ -371,21 +386,20 @@ def alike_table(alike: TaskLikeness) -> str:
 
 def alike_task(alike: TaskLikeness) -> str:
     """A task's pairs, in a section of its own."""
+    count = len(alike.pairs)
     return "\n".join(
         [
             f'<section aria-labelledby="alike-{e(alike.task)}">',
-            f'<p id="alike-{e(alike.task)}"><code>{e(alike.task)}</code>: {len(alike.pairs)} '
-            f"pair{'s' if len(alike.pairs) != 1 else ''}.</p>",
+            f'<p id="alike-{e(alike.task)}"><code>{e(alike.task)}</code>: {count} '
+            f"pair{'s' if count != 1 else ''}.</p>",
             alike_table(alike),
             "</section>",
         ]
     )
 
 
-def alike_section(alike: list[TaskLikeness]) -> list[str]:
-    """Pairs of students whose cell of a task is the same code up to names
-    (:mod:`course_tools.grading.likeness`)."""
-    compared = [a for a in alike if not a.left_out]
+def alike_summary(compared: list[TaskLikeness]) -> str:
+    """One row a compared task: its cells, its pairs, who wrote the reference or near it."""
     rows = [
         [
             f'<a href="#alike-{e(a.task)}"><code>{e(a.task)}</code></a>'
@@ -399,29 +413,23 @@ def alike_section(alike: list[TaskLikeness]) -> list[str]:
         ]
         for a in compared
     ]
-    body = [
-        '<h2 id="alike">Submissions that look alike</h2>',
-        "<p>Pairs of students whose solution cell of a task is the same code once names, "
-        "comments, docstrings and formatting are set aside (exact), or whose normalised tokens "
-        f"are at least {NEAR:g} alike (near: difflib's ratio); two cells both near the "
-        "reference solution are no near pair, since that is what they share. Not compared, "
-        "since honest students write them alike: cells of one statement a function or of "
-        f"fewer than {MIN_NODES} syntax nodes, tasks whose reference solution is such a cell, "
-        f"and cells left as handed out; nor cells of over {MAX_CHARS:,} characters. A match is "
-        "a reason to look, not a proof.</p>",
-    ]
-    if compared:
-        headers = ["task", "cells compared", "exact pairs", "near pairs"]
-        headers += ["same as the reference", "near the reference"]
-        body.append(table("Compared per task", headers, rows, {1, 2, 3}))
-    body += [alike_task(a) for a in compared if a.pairs]
+    headers = ["task", "cells compared", "exact pairs", "near pairs"]
+    headers += ["same as the reference", "near the reference"]
+    return table("Compared per task", headers, rows, {1, 2, 3})
+
+
+def alike_section(alike: list[TaskLikeness]) -> list[str]:
+    """Pairs of students whose cell of a task is the same code up to names
+    (:mod:`course_tools.grading.likeness`)."""
+    compared = [a for a in alike if not a.left_out]
     left_out = [a for a in alike if a.left_out]
+    body = ['<h2 id="alike">Submissions that look alike</h2>', ALIKE_INTRO]
+    if compared:
+        body.append(alike_summary(compared))
+    body += [alike_task(a) for a in compared if a.pairs]
     if left_out:
-        body.append(
-            "<p>Not compared: "
-            + "; ".join(f"<code>{e(a.task)}</code> ({e(a.left_out)})" for a in left_out)
-            + ".</p>"
-        )
+        reasons = "; ".join(f"<code>{e(a.task)}</code> ({e(a.left_out)})" for a in left_out)
+        body.append(f"<p>Not compared: {reasons}.</p>")
     return body
 
 
