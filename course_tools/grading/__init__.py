@@ -6,9 +6,9 @@
 - nbgrader's autograder with verdicts it can trust: the preprocessors of :mod:`.autograde`, the
   sandboxed kernel (:mod:`.kernel`, :mod:`.quiet_cells`), the faster metadata check and score
   saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`);
-- a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), what the judge found
-  (:mod:`.integrity`), what the class got wrong (:mod:`.report`) and which submissions look
-  alike (:mod:`.likeness`).
+- a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), the manual scores a
+  resubmission would inherit (:mod:`.manual_scores`), what the judge found (:mod:`.integrity`),
+  what the class got wrong (:mod:`.report`) and which submissions look alike (:mod:`.likeness`).
 
 The judge receives the exercises; only :mod:`.autograde` and :mod:`.report` look up their
 declarations. Nothing on the student side imports this package.

@@ -8,18 +8,17 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 
-from ...checking.cases import named_cases
+from ...checking.comparators import angles_equal
 from ...checking.model import (
-    ATOL,
     BOOL,
     POINTS_WITH_ROBUST,
-    RTOL,
     Case,
     Exercise,
     Mistake,
     array,
     choice,
 )
+from ..cases import named_cases
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------
@@ -335,12 +334,6 @@ def _ik_reference(p, L1, L2):
     return np.array([theta_pos, theta_neg])
 
 
-def _angles_equal(a, b):
-    """Equal entry by entry up to whole turns: the same configuration of the torus."""
-    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
-    return bool(np.all(np.abs(d) <= ATOL + RTOL * np.abs(np.asarray(a))))
-
-
 def _ik(p, L1, L2, *, order=1, sign=-1.0, atan=False, law=False):
     x, y = (float(c) for c in p)
     num = (x * x + y * y - L1**2 - L2**2) if not law else (x * x + y * y + L1**2 - L2**2)
@@ -415,7 +408,7 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
 """,
     reference=_ik_reference,
     output=array(2, 2),
-    equivalent=_angles_equal,
+    equivalent=angles_equal,
     compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration: the "
     "difference is taken up to whole turns before it is compared.",
     cases={
@@ -549,8 +542,8 @@ Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
-            "the robot's C-space given instead of the task's: the task space describes the "
-            "task (where the pen's tip is, R^2), not the arm's joints (T^2)",
+            "the robot's C-space given instead of the task's: the task space describes what "
+            "the task needs of the tool (where the pen's tip is), not the arm's joints",
             _misfit(**{"2R_pen": "T^2"}),
         ),
         Mistake(
@@ -570,7 +563,8 @@ Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"
         ),
         Mistake(
             "the turn about an axis forgotten: where that turn matters (the image's roll, the "
-            "screw driven, the peg's square) the task needs the whole orientation, SO(3)",
+            "screw driven, the peg's square) the task needs the whole orientation, not only "
+            "a direction",
             _misfit(camera="S^2", screwdriver="R^3 x S^2", peg_in_hole="R^3 x S^2"),
         ),
         Mistake(

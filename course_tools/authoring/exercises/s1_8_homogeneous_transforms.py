@@ -9,7 +9,8 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.scene_camera import plot_camera_scene
 
-from ...checking.cases import (
+from ...checking.model import Case, Exercise, Mistake, array, choice
+from ..cases import (
     inverse_transform,
     random_rotations,
     random_transforms,
@@ -18,7 +19,6 @@ from ...checking.cases import (
     transform,
     unit,
 )
-from ...checking.model import Case, Exercise, Mistake, array, choice
 from . import SETUP_WITH_TOLERANCE, TOLERANCE, Assignment
 
 # -- a transform from a rotation and a position -------------------------------------------------
@@ -434,9 +434,9 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
         "basic": lambda rng: [
             Case(
                 (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
-                "the car's T_sb",
+                "the car example's first matrix",
             ),
-            Case((_twist_matrix([0, 0, 2.0], [-2.0, -4, 0]),), "the car's [V_s]"),
+            Case((_twist_matrix([0, 0, 2.0], [-2.0, -4, 0]),), "the car example's second matrix"),
             Case((transform(np.diag([1.0, 1, -1]), [1.0, 0, 0]),), "z flipped"),
             Case((transform(2 * rotation([1.0, 0, 0], 0.5), [0, 1.0, 0]),), "a rotation times 2"),
             Case(
@@ -470,7 +470,7 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
             lambda M: _classified(M, orthogonal=False, det=False),
         ),
         Mistake(
-            "a mirror taken for a rotation: orthonormal columns with det R = -1 reflect (a "
+            "a reflection taken for a rotation: orthonormal columns with det R = -1 reflect (a "
             "left-handed frame); a rotation needs det R = +1",
             lambda M: _classified(M, det=False),
         ),
@@ -491,7 +491,7 @@ tolerance {{tolerance}}: every case is either exact or off by much more.
         ),
         Mistake(
             "a twist's matrix [V] not recognised: its last row is (0, 0, 0, 0) and its 3×3 "
-            "block [omega] is skew-symmetric; it lies in se(3), not SE(3)",
+            "block [omega] is skew-symmetric",
             lambda M: _classified(M, twist=False),
         ),
         Mistake(
