@@ -146,10 +146,10 @@ print(json.dumps(report))
 """
 
 
-def answers(assignment_names, course_home) -> list[str]:
-    """What a student must never read: the distinctive lines of every reference solution (those
-    in neither the releases nor the library, which students read), every hidden test's call and
-    the grading secret."""
+def answers(course_home) -> list[str]:
+    """What a student must never read: the distinctive lines of every reference solution of the
+    course (those in neither the releases nor the library, which students read), every hidden
+    test's call and the grading secret."""
     from course_tools.authoring.exercises import ASSIGNMENTS
 
     allowed = "\n".join(
@@ -161,8 +161,6 @@ def answers(assignment_names, course_home) -> list[str]:
     )
     found = []
     for a in ASSIGNMENTS:
-        if a.name not in assignment_names:
-            continue
         for e in a.exercises:
             body = e.solution_source().split("### BEGIN SOLUTION", 1)[-1]
             found += [
@@ -224,8 +222,8 @@ def test_a_hub_student_can_read_or_import_no_answer_and_the_visible_check_works(
         home = h.home(alice)
         account = pwd.getpwnam(alice)
         patterns = home / "patterns.txt"
-        lines = answers(names, h.home(h.instructor))
-        assert len(lines) > 100  # the scan looks for something real
+        lines = answers(h.home(h.instructor))
+        assert len(lines) > 300  # the scan looks for something real (383 today)
         patterns.write_text("\n".join(lines) + "\n")
         release = home / names[0]
         shutil.copytree(ROOT / "exercises" / names[0], release)
