@@ -267,32 +267,28 @@ def make_student_runtime(runtime: Path) -> Path:
     shutil.rmtree(lib / "site-packages")
     site = Path(sys.prefix) / "lib" / version / "site-packages"
     subprocess.run(["cp", "-al", str(site), str(lib)], check=True)
-    own = lib / "site-packages"
+    install_student_side(lib / "site-packages")
+    repoint_scripts(venv_bin(), venv / "bin")
+    for folder in ("share", "etc"):
+        subprocess.run(["cp", "-al", str(Path(sys.prefix) / folder), str(venv)], check=True)
+    return venv / "bin"
+
+
+def install_student_side(site: Path) -> None:
+    """The course's editable install taken out of ``site`` (a venv's site-packages) and
+    :data:`STUDENT_SIDE` copied in, compiled."""
     for pattern in EDITABLE:
-        for path in own.glob(pattern):
+        for path in site.glob(pattern):
             shutil.rmtree(path) if path.is_dir() else path.unlink()
     for rel in STUDENT_SIDE:
-        source, dest = ROOT / rel, own / rel
+        source, dest = ROOT / rel, site / rel
         if source.is_dir():
             shutil.copytree(source, dest, ignore=shutil.ignore_patterns("__pycache__"))
         else:
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(source, dest)
-    subprocess.run(
-        [
-            str(venv / "bin" / "python"),
-            "-m",
-            "compileall",
-            "-q",
-            str(own / "course_tools"),
-            str(own / "modernrobotics_lib"),
-        ],
-        check=True,
-    )
-    repoint_scripts(venv_bin(), venv / "bin")
-    for folder in ("share", "etc"):
-        subprocess.run(["cp", "-al", str(Path(sys.prefix) / folder), str(venv)], check=True)
-    return venv / "bin"
+    packages = [str(site / "course_tools"), str(site / "modernrobotics_lib")]
+    subprocess.run([sys.executable, "-m", "compileall", "-q", *packages], check=True)
 
 
 def repoint_scripts(source: Path, dest: Path) -> None:
