@@ -21,6 +21,7 @@ from __future__ import annotations
 import csv
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -189,3 +190,24 @@ def test_a_shard_grades_only_its_students(runs):
         [*argv[:-4], "--shard", "2/2"], cwd=ROOT, capture_output=True, text=True, check=False
     )
     assert bad.returncode == 2 and "--shard" in bad.stderr
+
+
+def test_a_folder_whose_name_is_no_student_id_is_reported_and_the_class_goes_on(tmp_path):
+    """Folders an unzipped download leaves (a name that is not UTF-8, one with an escape
+    sequence or a line break) are each reported, escaped, and the others are graded."""
+    course = ScratchCourse(ROOT, tmp_path / "course")
+    course.generate(ASSIGNMENT)
+    name = course.notebook_name(ASSIGNMENT)
+    solved = course.root / "solutions" / ASSIGNMENT / f"{name}.ipynb"
+    course.submit("honest", ASSIGNMENT, solved)
+    for raw in (b"caf\xe9", b"red\x1b[31m", b"two\nlines"):
+        folder = os.path.join(os.fsencode(course.root / "submitted"), raw, ASSIGNMENT.encode())
+        os.makedirs(folder)
+        shutil.copyfile(solved, os.path.join(folder, f"{name}.ipynb".encode()))
+    proc = run(course)
+    assert proc.returncode == 1, proc.stderr
+    assert graded_in(proc) == ["honest"], proc.stderr
+    assert "3 folders whose names are no student id" in proc.stderr
+    for escaped in (r"caf\udce9", r"red\x1b[31m", r"two\nlines"):
+        assert f"  {escaped}: not graded: the folder's name is not a student id" in proc.stderr
+    assert "\x1b" not in proc.stderr and "two\nlines" not in proc.stderr

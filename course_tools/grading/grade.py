@@ -78,6 +78,26 @@ def collected(root: Path, assignment: str) -> list[str]:
     return sorted(p.name for p in base.iterdir() if (p / assignment).is_dir())
 
 
+#: Why a folder of submitted/ whose name cannot be a student id is not graded.
+ODD_NAME = (
+    "not graded: the folder's name is not a student id (it is not valid UTF-8, or holds a line "
+    "break or a control character); rename the folder to the student's id and grade again"
+)
+
+
+def is_student_id(name: str) -> bool:
+    """Whether a folder name of submitted/ can be a student id: nbgrader keeps ids in the
+    gradebook as UTF-8 text and the workers receive them one a line. A name that is not valid
+    UTF-8 reaches Python with surrogate escapes, which are not printable either."""
+    return name.isprintable()
+
+
+def shown(name: str) -> str:
+    """A student id or folder name as a log line shows it: printable characters as they are,
+    the others escaped, so that a name cannot break the line or reach the terminal."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in name)
+
+
 def parse_shard(text: str) -> tuple[int, int]:
     """``"K/N"`` -> (K, N), with 0 <= K < N."""
     k, slash, n = text.partition("/")
@@ -264,7 +284,7 @@ class Progress:
             else:
                 what = "FAILED: " + brief(reply["error"])
             self.stream.write(
-                f"[{self.done}/{self.total}] {student}: {what} ({reply['seconds']:.1f} s)\n"
+                f"[{self.done}/{self.total}] {shown(student)}: {what} ({reply['seconds']:.1f} s)\n"
             )
         self.stream.flush()
 
@@ -319,7 +339,8 @@ def grade_class(
     [EarlierScore, ...], "seconds": s, "jobs": n}."""
     root = Path(root).resolve()
     check_assignment(root, assignment)
-    students = shard_of(collected(root, assignment), shard)
+    folders = shard_of(collected(root, assignment), shard)
+    students = [s for s in folders if is_student_id(s)]
     state = graded_students(root, assignment)
     already = set() if force else state.current & set(students)
     todo = [s for s in students if s not in already]
@@ -328,10 +349,13 @@ def grade_class(
     outcome = {"graded": [], "failed": {}, "skipped": len(already), "jobs": jobs, "seconds": 0.0}
     outcome["lock_wait"] = outcome["lock_held"] = 0.0  # the workers' totals, in seconds
     outcome["resubmitted"] = resubmitted
+    outcome["failed"].update({s: ODD_NAME for s in folders if not is_student_id(s)})
     of = f" (shard {shard[0]}/{shard[1]})" if shard else ""
     again = f" ({len(resubmitted)} resubmitted since graded)" if resubmitted else ""
+    odd = f" ({len(folders) - len(students)} folders whose names are no student id)"
     stream.write(
-        f"{assignment}: {len(students)} submissions collected{of}, {len(already)} already graded, "
+        f"{assignment}: {len(students)} submissions collected{of}"
+        f"{odd if len(folders) > len(students) else ''}, {len(already)} already graded, "
         f"{len(todo)} to grade{again} with {jobs} worker{'s' if jobs > 1 else ''}\n"
     )
     stream.flush()
@@ -438,7 +462,8 @@ def summary(outcome: dict) -> str:
     resubmitted = [s for s in outcome.get("resubmitted", []) if s in outcome["graded"]]
     if resubmitted:
         lines.append(
-            f"{len(resubmitted)} graded again because they resubmitted: {', '.join(resubmitted)}"
+            f"{len(resubmitted)} graded again because they resubmitted: "
+            + ", ".join(map(shown, resubmitted))
         )
     if graded:
         lines.append(
@@ -447,7 +472,7 @@ def summary(outcome: dict) -> str:
         )
     if failed:
         lines.append(f"{len(failed)} failed:")
-        lines.extend(f"  {s}: {brief(reason)}" for s, reason in sorted(failed.items()))
+        lines.extend(f"  {shown(s)}: {brief(reason)}" for s, reason in sorted(failed.items()))
         lines.append("run the same command again to grade what is missing")
     earlier = outcome.get("earlier_manual", [])
     if earlier:
