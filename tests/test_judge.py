@@ -15,6 +15,7 @@ import pytest
 
 from course_tools.authoring.exercises import EXERCISES
 from course_tools.checking.model import NUMBER, Case, Exercise, Mistake
+from course_tools.checking.parts import check_part
 from course_tools.grading import judge, remote, sandbox
 from course_tools.grading.cgroup import MemoryGroup
 from course_tools.grading.session import Budget
@@ -462,3 +463,42 @@ def test_every_judged_process_has_a_memory_group_of_its_own_that_goes_with_it():
     finally:
         runner.close()
     assert not runner.group.folder.exists()
+
+
+@pytest.mark.parametrize(
+    "returned",
+    ["np.asarray(R, dtype=np.longdouble)", "np.array(R.tolist(), dtype=object)"],
+    ids=["float128", "object-array"],
+)
+def test_the_judge_grades_numbers_of_any_width_as_the_notebook_does(returned):
+    """Right values in numpy's other widths, or as an object array of floats, pass the
+    notebook's own check: the judge, which receives them from the student's process, agrees."""
+    source = RIGHT.replace("    return np.eye(3)", "    R = np.eye(3)") + f"    return {returned}\n"
+    namespace = {"np": np}
+    exec(source, namespace)
+    parts = ("example", "basic", "edge")
+    in_kernel = [check_part(EXERCISES["rodrigues"], namespace["rodrigues"], p) for p in parts]
+    assert all(r.passed for r in in_kernel), [r.message for r in in_kernel]
+    tests = [("rodrigues", p) for p in parts]
+    result = judge.judge(
+        notebook(source, tests=tests), "s", "1.7-exponential-coordinates", exercises=EXERCISES
+    )
+    assert all(v.passed for v in result.verdicts.values()), {
+        k: v.message for k, v in result.verdicts.items()
+    }
+
+
+def test_a_cell_that_calls_display_without_an_import_defines_its_functions_as_in_a_kernel():
+    helper = (
+        "display('the axis, skewed')\n\n"
+        "def skew(w):\n"
+        "    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])\n"
+    )
+    uses = RIGHT.replace("    w1, w2, w3 = omega_hat\n", "").replace(
+        "np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])", "skew(omega_hat)"
+    )
+    assert "skew(omega_hat)" in uses
+    result = judge.judge(
+        notebook(helper, uses), "s", "1.7-exponential-coordinates", exercises=EXERCISES
+    )
+    assert result.verdicts["rodrigues-example"].passed, result.verdicts["rodrigues-example"]

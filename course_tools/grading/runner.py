@@ -18,6 +18,7 @@ import difflib
 import io
 import json
 import math
+import numbers
 import os
 import sys
 import warnings
@@ -104,7 +105,7 @@ def encode(x, depth=0):
         import numpy as np
 
         if isinstance(x, (np.ndarray, np.generic)):
-            a = np.asarray(x)
+            a = _plain_numbers(np.asarray(x))
             if a.dtype.kind in "biufc":
                 return {"__ndarray__": encode(a.tolist(), depth + 1), "dtype": a.dtype.kind}
     except Exception:
@@ -114,6 +115,20 @@ def encode(x, depth=0):
     except Exception:
         text = "?"
     return {"__object__": type(x).__name__, "repr": text}
+
+
+def _plain_numbers(a):
+    """``a`` with the numbers a notebook's check accepts as such in numpy's standard widths:
+    ``float128`` (and ``complex256``) to 64 bits, whose ``tolist`` keeps numpy scalars, and an
+    object array of numbers to the numeric array numpy makes of it; anything else unchanged."""
+    import numpy as np
+
+    if a.dtype.kind in "fc" and a.dtype.itemsize > (8 if a.dtype.kind == "f" else 16):
+        return a.astype(np.float64 if a.dtype.kind == "f" else np.complex128)
+    if a.dtype.kind == "O" and a.size and all(isinstance(e, numbers.Number) for e in a.flat):
+        with contextlib.suppress(ValueError, TypeError, OverflowError):
+            return _plain_numbers(np.array(a.tolist()))
+    return a
 
 
 def decode(x):
@@ -165,6 +180,9 @@ def main():
     namespace = {"__name__": "__main__"}
     shell = _Shell(namespace)
     namespace["get_ipython"] = lambda: shell
+    # IPython puts display() in a kernel's namespace, no import needed; its output is the
+    # kernel's business, not the verdict's.
+    namespace["display"] = lambda *objects, **options: None
     for line in requests:
         request = json.loads(line)
         del _findings[:]
