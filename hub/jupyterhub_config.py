@@ -127,8 +127,8 @@ def configure_role(spawner):
     }
 
 
-if server_sandbox.unsandboxed_warning():
-    print(server_sandbox.unsandboxed_warning(), file=sys.stderr, flush=True)
+if warning := server_sandbox.unsandboxed_warning():
+    print(warning, file=sys.stderr, flush=True)
 
 
 c.Spawner.pre_spawn_hook = configure_role

@@ -126,21 +126,21 @@ def example_data(exercise: Exercise) -> dict:
     what each declared mistake gives there."""
     cases = exercise.cases_of("example")
     inputs = [{"args": encode(tuple(c.args)), "note": c.note} for c in cases]
-
+    keys = [_key(c.args) for c in cases]
+    expected = {k: exercise.reference(*copy.deepcopy(c.args)) for k, c in zip(keys, cases)}
     same = comparator(exercise)
-    expected = {_key(c.args): exercise.reference(*copy.deepcopy(c.args)) for c in cases}
 
     def shows(table: dict[str, Any]) -> bool:
         """Whether the example can show the mistake: it differs from the answer somewhere (a
         mistake it cannot show is never named there, so the data leaves it out)."""
         return any(v != _RAISES and not same(decode(v), expected[k]) for k, v in table.items())
 
-    def values(function: Callable, of_expected: bool = False) -> dict[str, Any]:
+    def values(mistake: Mistake) -> dict[str, Any]:
         table = {}
-        for case in cases:
-            expected = exercise.reference(*copy.deepcopy(case.args))
-            value = quiet_value(function, (expected,) if of_expected else copy.deepcopy(case.args))
-            table[_key(case.args)] = _RAISES if value is None else encode(value)
+        for key, case in zip(keys, cases):
+            given = (expected[key],) if mistake.of_expected else case.args
+            value = quiet_value(mistake.formula, copy.deepcopy(given))
+            table[key] = _RAISES if value is None else encode(value)
         return table
 
     out = exercise.output
@@ -151,18 +151,18 @@ def example_data(exercise: Exercise) -> dict:
             "shape": list(out.shape),
             "group": out.group,
             "options": list(out.options),
-        },  # fmt: skip
+        },
         "atol": exercise.atol,
         "rtol": exercise.rtol,
         "accept": _named(exercise.accept),
         "equivalent": _named(exercise.equivalent),
         "points": exercise.points["example"],
         "cases": inputs,
-        "expected": values(exercise.reference),
+        "expected": {k: encode(v) for k, v in expected.items()},
         "mistakes": [
             {"description": m.description, "values": table}
             for m in exercise.mistakes
-            if shows(table := values(m.formula, m.of_expected))
+            if shows(table := values(m))
         ],
     }
 

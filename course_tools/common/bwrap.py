@@ -7,6 +7,10 @@ import functools
 import shutil
 import subprocess
 
+#: The system folders a sandboxed process sees, read-only, where they exist (the grader's
+#: sandbox and a hub student's server alike).
+SYSTEM_DIRS = ("/usr", "/lib", "/lib32", "/lib64", "/bin", "/sbin", "/etc")
+
 
 @functools.cache
 def bwrap_works() -> bool:

@@ -341,21 +341,22 @@ def grade_class(
     check_assignment(root, assignment)
     folders = shard_of(collected(root, assignment), shard)
     students = [s for s in folders if is_student_id(s)]
+    odd = [s for s in folders if not is_student_id(s)]
     state = graded_students(root, assignment)
     already = set() if force else state.current & set(students)
     todo = [s for s in students if s not in already]
     resubmitted = sorted(state.resubmitted & set(todo))
     jobs = max(1, min(jobs, len(todo)))
-    outcome = {"graded": [], "failed": {}, "skipped": len(already), "jobs": jobs, "seconds": 0.0}
+    outcome = {"graded": [], "failed": dict.fromkeys(odd, ODD_NAME), "skipped": len(already)}
+    outcome |= {"jobs": jobs, "seconds": 0.0}
     outcome["lock_wait"] = outcome["lock_held"] = 0.0  # the workers' totals, in seconds
     outcome["resubmitted"] = resubmitted
-    outcome["failed"].update({s: ODD_NAME for s in folders if not is_student_id(s)})
     of = f" (shard {shard[0]}/{shard[1]})" if shard else ""
     again = f" ({len(resubmitted)} resubmitted since graded)" if resubmitted else ""
-    odd = f" ({len(folders) - len(students)} folders whose names are no student id)"
+    named = f" ({len(odd)} folders whose names are no student id)" if odd else ""
     stream.write(
-        f"{assignment}: {len(students)} submissions collected{of}"
-        f"{odd if len(folders) > len(students) else ''}, {len(already)} already graded, "
+        f"{assignment}: {len(students)} submissions collected{of}{named}, "
+        f"{len(already)} already graded, "
         f"{len(todo)} to grade{again} with {jobs} worker{'s' if jobs > 1 else ''}\n"
     )
     stream.flush()

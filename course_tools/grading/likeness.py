@@ -287,22 +287,24 @@ def solution_cells(nb: nbformat.NotebookNode) -> dict[str, str]:
     }
 
 
-def group(result: TaskLikeness, ref: Normal | None) -> dict[str, list[str]]:
-    """The compared cells of ``result.sources`` by normalised key (students in order), the
-    reference's students taken out into ``result.as_reference`` and those near it named in
-    ``result.near_reference``."""
-    groups: dict[str, list[str]] = {}
+def group(result: TaskLikeness, ref: Normal | None) -> dict[str, tuple[Normal, list[str]]]:
+    """The compared cells of ``result.sources`` by normalised key: the normal form and the
+    students (in order); the reference's students taken out into ``result.as_reference`` and
+    those near it named in ``result.near_reference``."""
+    groups: dict[str, tuple[Normal, list[str]]] = {}
     for student, source in sorted(result.sources.items()):
-        if len(source) > MAX_CHARS or normalise(source).short:  # the release's stub is short
+        if len(source) > MAX_CHARS:
+            continue
+        cell = normalise(source)
+        if cell.short:  # the release's stub is short
             continue
         result.compared += 1
-        cell = normalise(source)
         if ref is not None and cell.key == ref.key:
             result.as_reference.append(student)
             continue
         if ref is not None and similarity(cell, ref) >= NEAR:
             result.near_reference.append(student)
-        groups.setdefault(cell.key, []).append(student)
+        groups.setdefault(cell.key, (cell, []))[1].append(student)
     return groups
 
 
@@ -316,16 +318,15 @@ def compare_task(task: str, sources: dict[str, str], reference: str | None) -> T
     if ref is not None and ref.short:
         result.left_out = f"its reference solution is short: {ref.nodes} nodes"
         return result
-    groups = group(result, ref)
-    normal = {key: normalise(result.sources[students[0]]) for key, students in groups.items()}
+    groups = list(group(result, ref).values())
     near_ref = set(result.near_reference)
-    for students in groups.values():
+    for _, students in groups:
         result.pairs += [Pair(a, b, 1.0) for a, b in itertools.combinations(students, 2)]
-    for ka, kb in itertools.combinations(groups, 2):
-        if groups[ka][0] in near_ref and groups[kb][0] in near_ref:
+    for (na, sa), (nb, sb) in itertools.combinations(groups, 2):
+        if sa[0] in near_ref and sb[0] in near_ref:
             continue
-        ratio = similarity(normal[ka], normal[kb])
+        ratio = similarity(na, nb)
         if ratio >= NEAR:
-            result.pairs += [Pair(*sorted((a, b)), ratio) for a in groups[ka] for b in groups[kb]]
+            result.pairs += [Pair(*sorted((a, b)), ratio) for a in sa for b in sb]
     result.pairs.sort(key=lambda p: (-p.similarity, p.first, p.second))
     return result

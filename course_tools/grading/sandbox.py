@@ -25,7 +25,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ..common.bwrap import NOT_SANDBOXED, bwrap_works
+from ..common.bwrap import NOT_SANDBOXED, SYSTEM_DIRS, bwrap_works
 
 #: Memory a graded process may map: numpy and a notebook's arrays fit in far less. It also
 #: bounds the memory of a judged process's whole tree where control groups can be made
@@ -35,8 +35,6 @@ MEMORY_LIMIT = 2 * 1024**3
 CPU_LIMIT = 60
 #: Largest file a graded process may write.
 FILE_LIMIT = 16 * 1024**2
-#: The system folders a sandboxed process sees, read-only, where they exist.
-SYSTEM_DIRS = ("/usr", "/lib", "/lib32", "/lib64", "/bin", "/sbin", "/etc")
 #: Processes and threads one sandbox may run at once when it has a user id of its own: the
 #: runner needs one; a kernel a dozen threads. A fork bomb stops here.
 PROCESS_LIMIT = 64

@@ -183,8 +183,7 @@ def relocated_python(base: Path, dest: Path) -> Path:
     interpreter looks for it under its build prefix by an absolute RUNPATH, patched here to
     ``$ORIGIN/../lib`` (shorter, padded with NULs). Returns the interpreter."""
     subprocess.run(["cp", "-al", str(base), str(dest)], check=True)
-    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
-    exe = dest / "bin" / version
+    exe = dest / "bin" / PYTHON
     data = exe.read_bytes()
     old, new = str(base / "lib").encode() + b"\0", b"$ORIGIN/../lib\0"
     if old in data and len(new) <= len(old):
@@ -196,12 +195,14 @@ def relocated_python(base: Path, dest: Path) -> Path:
 
 
 STAMP = "made-from"
+#: The interpreter's folder name under lib/ (and its executable's name under bin/).
+PYTHON = f"python{sys.version_info.major}.{sys.version_info.minor}"
 
 
 def runtime_stamp() -> str:
     """What the runtime was made from: the interpreter, and when the venv's packages changed."""
-    site = Path(sys.prefix) / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}"
-    return f"{sys.base_prefix} {(site / 'site-packages').stat().st_mtime_ns}\n"
+    site = Path(sys.prefix) / "lib" / PYTHON / "site-packages"
+    return f"{sys.base_prefix} {site.stat().st_mtime_ns}\n"
 
 
 def make_runtime(runtime: Path) -> Path:
@@ -220,17 +221,25 @@ def make_runtime(runtime: Path) -> Path:
     runtime.mkdir(parents=True)
     python = relocated_python(Path(sys.base_prefix), runtime / "python")
     venv = runtime / "venv"
-    subprocess.run([str(python), "-m", "venv", "--without-pip", str(venv)], check=True)
-    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
-    lib = venv / "lib" / version
-    shutil.rmtree(lib / "site-packages")
-    site = Path(sys.prefix) / "lib" / version / "site-packages"
-    subprocess.run(["cp", "-al", str(site), str(lib)], check=True)
-    repoint_scripts(venv_bin(), venv / "bin")
+    linked_venv(python, venv)
     for folder in ("share", "etc"):
         (venv / folder).symlink_to(Path(sys.prefix) / folder)
     (runtime / STAMP).write_text(stamp)
     return venv / "bin"
+
+
+def linked_venv(python: Path, venv: Path) -> Path:
+    """A venv of ``python`` at ``venv`` whose site-packages are the course venv's, as hard links,
+    and whose scripts are the course venv's, re-pointed at it. Returns its site-packages."""
+    subprocess.run([str(python), "-m", "venv", "--without-pip", str(venv)], check=True)
+    lib = venv / "lib" / PYTHON
+    shutil.rmtree(lib / "site-packages")
+    subprocess.run(
+        ["cp", "-al", str(Path(sys.prefix) / "lib" / PYTHON / "site-packages"), str(lib)],
+        check=True,
+    )
+    repoint_scripts(venv_bin(), venv / "bin")
+    return lib / "site-packages"
 
 
 #: The students' venv, in the runtime folder.
@@ -255,20 +264,13 @@ def make_student_runtime(runtime: Path) -> Path:
     install, and with copies of :data:`STUDENT_SIDE`; its scripts re-pointed at it, its share/
     and etc/ hard links too (no link into the checkout). Made again at every setup, so that it
     follows the course's student side. Returns its bin folder."""
-    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
-    relocated = runtime / "python" / "bin" / version
-    python = relocated if relocated.exists() else Path(sys.base_prefix) / "bin" / version
+    relocated = runtime / "python" / "bin" / PYTHON
+    python = relocated if relocated.exists() else Path(sys.base_prefix) / "bin" / PYTHON
     venv = runtime / STUDENT_RUNTIME
     if venv.exists():
         shutil.rmtree(venv)
     runtime.mkdir(parents=True, exist_ok=True)
-    subprocess.run([str(python), "-m", "venv", "--without-pip", str(venv)], check=True)
-    lib = venv / "lib" / version
-    shutil.rmtree(lib / "site-packages")
-    site = Path(sys.prefix) / "lib" / version / "site-packages"
-    subprocess.run(["cp", "-al", str(site), str(lib)], check=True)
-    install_student_side(lib / "site-packages")
-    repoint_scripts(venv_bin(), venv / "bin")
+    install_student_side(linked_venv(python, venv))
     for folder in ("share", "etc"):
         subprocess.run(["cp", "-al", str(Path(sys.prefix) / folder), str(venv)], check=True)
     return venv / "bin"

@@ -18,10 +18,7 @@ import os
 import shutil
 from pathlib import Path
 
-from ..common.bwrap import bwrap_works
-
-#: The system folders a student's server sees, read-only, where they exist.
-SYSTEM_DIRS = ("/usr", "/lib", "/lib32", "/lib64", "/bin", "/sbin", "/etc")
+from ..common.bwrap import SYSTEM_DIRS, bwrap_works
 
 
 def server_command(

@@ -27,7 +27,6 @@ worked examples. It shows what those tests say and no hidden case (there is none
 from __future__ import annotations
 
 import asyncio
-import copy
 import html
 import io
 import json
@@ -130,8 +129,7 @@ def validate(notebook: Path, course_root: Path) -> dict:
                 f"-> {cell.grade_id}: {_points(cell.score, cell.max_score)} (self-check with "
                 f"the hidden tests: {_points(result.score, result.max_score)} for the notebook)"
             )
-            message = cell.message or "no message"
-            failed.append({"source": source, "error": html.escape(message), "raw_error": message})
+            failed.append(_failure(source, cell.message or "no message"))
     return {"success": True, "value": {"failed": failed}}
 
 
@@ -201,9 +199,8 @@ def validate_visible(notebook: Path) -> dict:
     ]  # fmt: skip
     if missing:
         return {"success": True, "value": {"failed": missing}}
-    executed = copy.deepcopy(nb)
     client = NotebookClient(
-        executed,
+        nb,
         timeout=CELL_SECONDS,
         kernel_name="python3",
         allow_errors=True,
@@ -212,7 +209,7 @@ def validate_visible(notebook: Path) -> dict:
     client.execute()
     failed = [
         _failure(c.source.strip(), _error_text(c))
-        for c in executed.cells
+        for c in nb.cells
         if nbcells.is_graded(c) and any(o.get("output_type") == "error" for o in c.outputs)
     ]
     return {"success": True, "value": {"failed": failed} if failed else {}}
