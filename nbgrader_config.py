@@ -91,6 +91,11 @@ c.Autograde.autograde_preprocessors = [
 # Per-student graded cases: the instructor's secret, outside the repository. The environment
 # variable COURSE_GRADING_SECRET wins over this file; with neither, the public cases are used.
 c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
+# With the secret, each student of the gradebook gets a release of their own (their scene and
+# worked examples; the judge draws their cases from the same seed): release_assignment writes
+# them beside the shared one, and the students' fetch takes theirs (course_tools/hub/exchange.py).
+c.ExchangeFactory.release_assignment = "course_tools.hub.exchange.PersonalRelease"
+c.ExchangeFactory.fetch_assignment = "course_tools.student.fetch.PersonalFetch"
 
 # Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a
 # relative URL, absolute paths of this machine shortened (course_tools/grading/feedback.py).

@@ -73,7 +73,7 @@ def main() -> None:
             path = Path(tmp) / f"{student}.ipynb"
             nbformat.write(hostile.notebook_for(course, spec), path)
             course.submit(student, hostile.ASSIGNMENT, path)
-        os.environ[hostile.judge.SECRET_ENV] = hostile.SECRET
+        os.environ[hostile.SECRET_ENV] = hostile.SECRET
         whole, times, peak = autograde_timed(course, hostile.ASSIGNMENT)
         written_outside = outside.exists() or outside.is_symlink()
     budget = Budget()

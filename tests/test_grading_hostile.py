@@ -26,6 +26,7 @@ from course_tools.authoring.banks import solution_sources
 from course_tools.authoring.exercises import EXERCISES
 from course_tools.checking.model import SECRET_PARTS
 from course_tools.common.scratch import ScratchCourse
+from course_tools.common.secret import SECRET_ENV
 from course_tools.grading import judge
 from course_tools.grading.sandbox import FIRST_SANDBOX_ID, bwrap_works
 from course_tools.grading.session import Budget
@@ -376,7 +377,7 @@ def graded(tmp_path_factory, monkeypatch_module):
     broken = course.root / "submitted" / "not-a-notebook" / ASSIGNMENT
     broken.mkdir(parents=True)
     (broken / f"{course.notebook_name(ASSIGNMENT)}.ipynb").write_text("this is not JSON")
-    monkeypatch_module.setenv(judge.SECRET_ENV, SECRET)
+    monkeypatch_module.setenv(SECRET_ENV, SECRET)
     proc = course.nbgrader("autograde", ASSIGNMENT, "--force", check=False)
     listener.close()
     course.outside = outside

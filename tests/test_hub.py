@@ -310,3 +310,42 @@ def test_a_submission_filed_under_another_students_name_is_refused_at_collect():
         assert again.returncode == 0, log
         assert f"left in the exchange; set aside before as {aside(stuck, alice)}" in log
         assert (submitted / "timestamp.txt").read_text() == (own / "timestamp.txt").read_text()
+
+
+@needs_root
+@pytest.mark.slow
+def test_each_student_fetches_their_own_scene_and_their_own_work_scores_full():
+    """With the instructor's secret (made by setup), release writes each student their own copy
+    and each student's fetch takes theirs: alice and bob read different scenes, their visible
+    checks compare against their own worked examples, and each one's right work scores full."""
+    scene, notebook = "1.5-rotation-matrices", "rotation_matrices.ipynb"
+    tasks = ("camera_orientation", "gripper_orientation", "gripper_in_camera")
+    with ScratchHub(scene) as h:
+        h.setup()
+        released = h.nbgrader("release_assignment", scene)
+        assert released.returncode == 0, released.stderr
+        assert f"Released {len(h.students)} students' own copies" in released.stderr
+        own = h.settings.exchange / hub.COURSE_ID / "personal" / scene
+        texts = {}
+        for student in h.students:
+            fetched = h.nbgrader("fetch_assignment", scene, user=student)
+            assert fetched.returncode == 0, fetched.stderr
+            folder = h.home(student) / scene
+            for name in (notebook, "example_checks.json"):
+                assert (folder / name).read_bytes() == (own / student / name).read_bytes()
+            cells = json.loads((folder / notebook).read_text())["cells"]
+            texts[student] = next(
+                "".join(c["source"]) for c in cells if c["id"] == "camera_orientation-instructions"
+            )
+            for task in tasks:
+                solve(folder / notebook, task)
+            done = h.nbgrader("submit", scene, user=student)
+            assert done.returncode == 0, done.stdout + done.stderr
+        assert len(set(texts.values())) == len(h.students)
+        assert h.nbgrader("collect", scene).returncode == 0
+        graded = h.nbgrader("autograde", scene)
+        assert graded.returncode == 0, graded.stdout + graded.stderr
+        assert h.nbgrader("export").returncode == 0
+        scores = grades((h.course / "grades.csv").read_text())
+        full = sum(points(ROOT / "solutions" / scene / notebook, f"{t}-") for t in tasks)
+        assert {scores[(scene, s)] for s in h.students} == {full}

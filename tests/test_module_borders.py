@@ -115,7 +115,7 @@ MAY_IMPORT = {
     "student": {"common", "checking"},
     "authoring": {"common", "checking"},
     "grading": {"common", "checking", "authoring.exercises"},
-    "hub": {"common"},
+    "hub": {"common", "authoring"},
 }
 #: The judge and its sandbox receive the exercises: only nbgrader's entry points look them up.
 JUDGE = ("judge", "session", "remote", "runner", "sandbox", "cgroup")

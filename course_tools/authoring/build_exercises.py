@@ -98,14 +98,21 @@ def _testing_text(exercise: Exercise) -> str:
     )
 
 
+def instructions_cell(exercise: Exercise, seed: int | None = None):
+    """The instructions of ``exercise``, the one cell that shows its scene and its numbers,
+    drawn from the worked example's ``seed`` (a student's; None: the shared release's)."""
+    figure, attachments = scene(exercise, seed)
+    text = instructions_text(exercise, figure, seed)
+    cell = _cell("markdown", text, f"{exercise.name}-instructions")
+    if attachments:
+        cell.attachments = attachments
+    return cell
+
+
 def exercise_cells(exercise: Exercise) -> list:
     name = exercise.name
-    figure, attachments = scene(exercise)
-    instructions = _cell("markdown", instructions_text(exercise, figure), f"{name}-instructions")
-    if attachments:
-        instructions.attachments = attachments
     cells = [
-        instructions,
+        instructions_cell(exercise),
         _cell(
             "code",
             exercise.solution_source(),

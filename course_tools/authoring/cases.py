@@ -10,7 +10,7 @@ import numpy as np
 
 from modernrobotics_lib import rotation_from_axis_angle
 
-from ..checking.model import Case
+from ..checking.model import Case, pick
 
 
 def unit(v) -> np.ndarray:
@@ -79,6 +79,13 @@ def sphere_point(lat_deg, lon_deg) -> np.ndarray:
 
 
 # -- the cases of a choice task -----------------------------------------------------------------
+
+
+def one_of(*pool: Case):
+    """A worked example drawn from equivalent cases: the shared release shows the first, each
+    student of a class one of them (:func:`~course_tools.checking.model.pick`). Each must show
+    every declared mistake the first shows (tests/test_personal.py)."""
+    return lambda rng: [pick(rng, pool)]
 
 
 def named_cases(*names: str):

@@ -1,7 +1,8 @@
 """A task's scene drawn into its notebook: the figure as a PNG attachment of the instructions
 cell, so that the student's notebook, the autograded copy and the feedback page carry it.
 
-The figure is drawn, by ``exercise.figure()``, from the same numbers as the task's cases. Its
+The figure is drawn, by ``exercise.figure_of(seed)``, from the same numbers as the task's cases
+(a student's own scene, or the shared release's without a seed). Its
 pixels depend on matplotlib's version, so :func:`comparable` replaces them with their name when
 ``build_exercises --check`` decides whether a notebook is stale (a build rewrites them).
 """
@@ -17,7 +18,7 @@ from ..checking.model import Exercise
 DPI = 80
 
 
-def scene(exercise: Exercise) -> tuple[str, dict]:
+def scene(exercise: Exercise, seed: int | None = None) -> tuple[str, dict]:
     """(the Markdown that shows the figure, the cell's attachments); ("", {}) without a figure."""
     if exercise.figure is None:
         return "", {}
@@ -26,7 +27,7 @@ def scene(exercise: Exercise) -> tuple[str, dict]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    drawn = exercise.figure()
+    drawn = exercise.figure_of(seed)
     figure = getattr(drawn, "figure", drawn)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})

@@ -57,13 +57,17 @@ def _returned_text(exercise: Exercise) -> str:
     )
 
 
-def instructions_text(exercise: Exercise, figure: str = "") -> str:
+def instructions_text(exercise: Exercise, figure: str = "", seed: int | None = None) -> str:
     """The instructions, with the task's kind under its heading, the stated tolerance, the
-    figure (Markdown, from :mod:`course_tools.authoring.figures`), what is accepted and what the
-    robustness part asks filled in."""
+    figure (Markdown, from :mod:`course_tools.authoring.figures`), the worked example's note
+    (drawn from ``seed``, a student's; None: the shared release's), what is accepted and what
+    the robustness part asks filled in."""
     heading, _, body = exercise.instructions.strip("\n").partition("\n")
     text = f"{heading}\n\n*{KINDS[exercise.kind]}*\n{body}"
     text = text.replace("{{figure}}", figure)
+    if "{{example}}" in text:
+        notes = "; ".join(c.note for c in exercise.cases_of("example", seed))
+        text = text.replace("{{example}}", notes)
     if "{{accepted}}" in text:
         text = text.replace("{{accepted}}", accepted_text(exercise))
     if "robust" in exercise.points:

@@ -121,10 +121,11 @@ def _resolve(name: str | None) -> Callable | None:
     return getattr(importlib.import_module(module), attribute)
 
 
-def example_data(exercise: Exercise) -> dict:
-    """An exercise's entry of :data:`FILE`: its worked example with the expected values and
-    what each declared mistake gives there."""
-    cases = exercise.cases_of("example")
+def example_data(exercise: Exercise, seed: int | None = None) -> dict:
+    """An exercise's entry of :data:`FILE`: its worked example (drawn from ``seed``, a
+    student's; None: the shared release's) with the expected values and what each declared
+    mistake gives there."""
+    cases = exercise.cases_of("example", seed)
     inputs = [{"args": encode(tuple(c.args)), "note": c.note} for c in cases]
     keys = [_key(c.args) for c in cases]
     expected = {k: exercise.reference(*copy.deepcopy(c.args)) for k, c in zip(keys, cases)}
@@ -197,12 +198,12 @@ def released(name: str, entry: dict) -> Exercise:
     )
 
 
-def assignment_data(exercises: list[Exercise]) -> dict:
+def assignment_data(exercises: list[Exercise], seed: int | None = None) -> dict:
     """The whole :data:`FILE` of an assignment: the entries of its exercises that have a
-    worked example."""
+    worked example, drawn from ``seed`` (the assignment's worked examples share it)."""
     return {
         "format": FORMAT,
         # Every test cell of the notebook, by grade id: Validate finds one a student deleted.
         "tests": [f"{e.name}-{part}" for e in exercises for part in e.parts],
-        "exercises": {e.name: example_data(e) for e in exercises if "example" in e.points},
+        "exercises": {e.name: example_data(e, seed) for e in exercises if "example" in e.points},
     }

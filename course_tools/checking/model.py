@@ -85,9 +85,14 @@ POINTS = MappingProxyType({"example": 1, "basic": 1, "random": 2, "edge": 2})
 POINTS_WITH_ROBUST = MappingProxyType(
     {"example": 1, "basic": 1, "random": 2, "edge": 1, "robust": 1}
 )
-#: The parts whose graded cases may come from the instructor's secret (see ``seed=``): the worked
-#: example and the textbook cases are the same for everyone.
-SECRET_PARTS = ("random", "edge", "robust")
+#: The parts whose cases a class's student gets drawn for them alone (:func:`graded_seed`): the
+#: worked example (and the scene it shows) and the textbook cases, each picked from a declared
+#: list of equivalent ones (:func:`pick`, :func:`picks`). The shared release, the one self-study
+#: uses, shows the first of each list.
+PERSONAL_PARTS = ("example", "basic")
+#: The parts whose graded cases come from the instructor's secret in a class (see ``seed=``):
+#: the personal parts and the random, edge and robustness draws.
+SECRET_PARTS = PERSONAL_PARTS + ("random", "edge", "robust")
 #: What the cases of a part cover, as the hidden-test cells say (edge and robust say their own).
 PART_TEXT = MappingProxyType(
     {"example": "the worked example", "basic": "textbook cases", "random": "seeded random cases"}
@@ -112,6 +117,29 @@ def seed_from(text: str) -> int:
     return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
 
 
+def graded_seed(secret: str, student: str, assignment: str, name: str, part: str) -> int:
+    """The seed of a student's cases in a class: the same secret and student give the same cases.
+
+    The worked examples of an assignment share one seed, so that the tasks of one scene (a camera
+    and a gripper, a car on its floor) draw the same scene, which the figure shows."""
+    task = "" if part == "example" else name
+    return seed_from("\0".join((secret, student, assignment, task, part)))
+
+
+def pick(rng: np.random.Generator | None, pool: Sequence[Any]) -> Any:
+    """One of the equivalent ``pool``: the first in the shared release (``rng`` None), else a
+    draw of ``rng`` (a student's own)."""
+    return pool[0] if rng is None else pool[int(rng.integers(len(pool)))]
+
+
+def picks(rng: np.random.Generator | None, pool: Sequence[Any], k: int) -> list:
+    """``k`` of the equivalent ``pool``, in the pool's order: its first ``k`` in the shared
+    release, a draw of ``rng`` otherwise."""
+    if rng is None:
+        return list(pool[:k])
+    return [pool[i] for i in sorted(rng.choice(len(pool), size=k, replace=False))]
+
+
 def public_seed(name: str, part: str) -> int:
     """The seed of the cases everyone can reproduce (the visible test, the self-check): one per
     exercise and part. Graded cases may come from a seed of their own (see ``seed=``)."""
@@ -127,7 +155,9 @@ class Exercise:
     strips from the release) is the instructor's solution cell. ``reference`` gives the
     expected values (the library). ``cases`` maps each of :data:`PARTS` to a function
     ``(rng) -> cases``: fixed parts ignore the numpy Generator ``rng``, random ones draw from
-    it and from nothing else, so that a seed decides the cases (see :func:`public_seed`).
+    it and from nothing else, so that a seed decides the cases (see :func:`public_seed`); a
+    personal part (:data:`PERSONAL_PARTS`) gets None in the shared release and picks its cases
+    from declared lists with :func:`pick` and :func:`picks`.
     ``accept(case, expected, received)`` replaces the plain comparison when several answers
     are right (``compared`` then says, for the instructions, how results are compared);
     ``equivalent(a, b)``, for arrays, is an equivalence (angles equal up to 2π) that replaces
@@ -137,7 +167,7 @@ class Exercise:
     ``{{accepted}}``, the builder states what is accepted, see
     :mod:`course_tools.authoring.instructions`).
     ``robust_text`` says what the ``robust`` part tests (required with that part); ``kind`` is
-    one of :data:`KINDS`; ``figure()`` draws the task's scene (a
+    one of :data:`KINDS`; ``figure(rng)`` draws the task's scene (a
     :class:`modernrobotics_lib.plotting.PlotResult` or a matplotlib figure) from the numbers its
     cases use, shown where the instructions say ``{{figure}}``.
     """
@@ -146,7 +176,7 @@ class Exercise:
     instructions: str
     reference: Callable[..., Any]
     output: Output
-    cases: Mapping[str, Callable[[], Sequence[Case]]]
+    cases: Mapping[str, Callable[[np.random.Generator | None], Sequence[Case]]]
     edge_text: str
     mistakes: Sequence[Mistake] = ()
     accept: Callable[[Case, Any, Any], bool] | None = None
@@ -158,7 +188,7 @@ class Exercise:
     equivalent: Callable[[np.ndarray, np.ndarray], bool] | None = None
     robust_text: str | None = None
     kind: str = "transcribe"
-    figure: Callable[[], Any] | None = None
+    figure: Callable[[np.random.Generator | None], Any] | None = None
 
     def __post_init__(self):
         if (
@@ -218,10 +248,22 @@ class Exercise:
         return textwrap.dedent(inspect.getsource(self.solution)).strip("\n")
 
     def cases_of(self, part: str, seed: int | None = None) -> list[Case]:
-        """The cases of ``part``, drawn from ``seed`` (default: the public seed of the part)."""
+        """The cases of ``part``, drawn from ``seed``; without one, the shared release's (a
+        personal part's first picks, the public seed of a random one)."""
         if part not in self.cases:
             raise ValueError(
                 f"part must be one of {', '.join(map(repr, self.parts))}; got {part!r}"
             )
-        rng = np.random.default_rng(public_seed(self.name, part) if seed is None else seed)
-        return list(self.cases[part](rng))
+        return list(self.cases[part](case_rng(self.name, part, seed)))
+
+    def figure_of(self, seed: int | None = None) -> Any:
+        """The task's figure, drawn for the example's ``seed`` (None: the shared release's)."""
+        return self.figure(case_rng(self.name, "example", seed))
+
+
+def case_rng(name: str, part: str, seed: int | None) -> np.random.Generator | None:
+    """The generator the cases of ``part`` are drawn from: None for a personal part of the shared
+    release (:func:`pick` takes the first), else a fresh one from ``seed`` or the public seed."""
+    if seed is None and part in PERSONAL_PARTS:
+        return None
+    return np.random.default_rng(public_seed(name, part) if seed is None else seed)

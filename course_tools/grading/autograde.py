@@ -41,6 +41,7 @@ from traitlets import Bool, Float, Integer, List, Unicode
 
 from ..authoring.exercises import EXERCISES
 from ..common import cells as nbcells
+from ..common.secret import SECRET_ENV, read_secret
 from . import judge, sandbox
 from .kernel import START_KERNEL_LATER
 from .session import Budget
@@ -119,7 +120,7 @@ class JudgeSubmission(NbGraderPreprocessor):
     secret_file = Unicode(
         "",
         help="A file holding the instructor's secret for per-student graded cases (kept "
-        f"outside the repository); the environment variable {judge.SECRET_ENV} wins over it.",
+        f"outside the repository); the environment variable {SECRET_ENV} wins over it.",
     ).tag(config=True)
     forbidden_modules = List(
         list(judge.FORBIDDEN), help="Modules graded code may not use (add 'scipy' to forbid it)."
@@ -151,11 +152,7 @@ class JudgeSubmission(NbGraderPreprocessor):
         )
 
     def secret(self) -> str | None:
-        if os.environ.get(judge.SECRET_ENV):
-            return os.environ[judge.SECRET_ENV]
-        if self.secret_file and Path(self.secret_file).expanduser().is_file():
-            return Path(self.secret_file).expanduser().read_text(encoding="utf-8").strip() or None
-        return None
+        return read_secret(self.secret_file)
 
     def preprocess(self, nb, resources):
         info = resources.get("nbgrader", {})

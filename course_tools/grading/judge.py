@@ -10,9 +10,10 @@ verdict. A function that uses the reference libraries or touches the grader scor
 what was found; one that crashes, ends the process, never returns or eats the memory costs only
 its own points, with a message in plain words.
 
-Graded cases of the random and edge parts come from a seed made of an instructor secret, the
-student and the assignment (:func:`graded_seed`); without a secret (the self-check) the public
-seeds are used.
+In a class every part's cases come from a seed made of an instructor secret, the student and the
+assignment (:func:`~course_tools.checking.model.graded_seed`): the worked example and the
+textbook cases the student's own release was drawn with, the random, edge and robustness cases;
+without a secret (the self-check) the shared release's.
 """
 
 from __future__ import annotations
@@ -23,26 +24,19 @@ from dataclasses import dataclass, field
 
 from IPython.core.inputtransformer2 import TransformerManager
 
-from ..checking.model import SECRET_PARTS, Exercise, seed_from
+from ..checking.model import SECRET_PARTS, Exercise, graded_seed
 from ..checking.parts import check_part
 from ..common import cells as nbcells
 from . import sandbox
 from .remote import RemoteFunction
 from .session import FORBIDDEN, REFERENCE, Budget, Session
 
-#: The environment variable that holds the instructor's secret for per-student cases.
-SECRET_ENV = "COURSE_GRADING_SECRET"
 #: The budget of a notebook unless the instructor sets another (nbgrader_config.py).
 DEFAULT_BUDGET = Budget()
 #: Functions that import the module named by their first argument.
 IMPORTERS = ("__import__", "import_module")
 #: IPython's own translation of magics and shell escapes into Python, as the kernel does it.
 _IPYTHON = TransformerManager()
-
-
-def graded_seed(secret: str, student: str, assignment: str, name: str, part: str) -> int:
-    """The seed of a student's graded cases: the same secret and student give the same cases."""
-    return seed_from("\0".join((secret, student, assignment, name, part)))
 
 
 # -- what a notebook holds ----------------------------------------------------------------------

@@ -1,5 +1,16 @@
-"""Collect on the hub: a submission counts only as its owner's.
+"""The class's exchange on the hub: each student's own release, and a submission counts only as
+its owner's.
 
+**Release.** :class:`PersonalRelease` (``ExchangeFactory.release_assignment``) releases as
+nbgrader does, into ``outbound/<assignment>/``, and then, when the instructor's secret is set
+(:mod:`course_tools.common.secret`), writes every student of the gradebook their own copy,
+``personal/<assignment>/<student>/``, with their scene and worked examples
+(:mod:`course_tools.authoring.personal`); the students' fetch
+(:class:`course_tools.student.fetch.PersonalFetch`) takes a student's own copy when there is one.
+The judge draws that student's graded cases from the same seed. A student added to the class
+after the release gets the shared one until the instructor releases again (``--force``).
+
+**Collect.**
 nbgrader's filesystem exchange files a submission as ``inbound/<student>+<assignment>+<time>+…``,
 a folder every member may write to, so ``nbgrader submit A --student=bob`` run by alice files
 her work under bob's name. nbgrader's own collect only warns ("claims to be submitted by bob but
@@ -20,10 +31,50 @@ import os
 import pwd
 import shutil
 import stat
+from pathlib import Path
 
+from nbgrader.api import Gradebook
 from nbgrader.exchange.default.collect import ExchangeCollect
+from nbgrader.exchange.default.release_assignment import ExchangeReleaseAssignment
+
+from ..authoring.personal import personalise
+from ..common.exchange_layout import PERSONAL
+from ..common.secret import read_secret
 
 REFUSED = "refused"  # the folder of the course directory that receives refused entries
+
+
+class PersonalRelease(ExchangeReleaseAssignment):
+    """nbgrader's release, then each student's own copy of it beside the shared one."""
+
+    def copy_files(self):
+        super().copy_files()
+        secret = read_secret(self.config.JudgeSubmission.get("secret_file", ""))
+        if secret is None:
+            self.log.info("No grading secret: every student fetches the shared release")
+            return
+        folder = Path(self.course_path, PERSONAL, self.coursedir.assignment_id)
+        if folder.exists():
+            shutil.rmtree(folder)  # the copies of an earlier release of this assignment
+        with Gradebook(self.coursedir.db_url) as gradebook:
+            students = sorted(s.id for s in gradebook.students)
+        written = 0
+        for student in students:
+            if not student or student.startswith(".") or os.sep in student:
+                self.log.warning("No copy of its own for the student id %r: not a folder name",
+                                 student)  # fmt: skip
+                continue
+            if not personalise(Path(self.dest_path), folder / student, secret, student):
+                self.log.info("%s is none of the course's assignments: no copies of its own",
+                              self.coursedir.assignment_id)  # fmt: skip
+                return
+            written += 1
+        self.set_perms(
+            str(folder.parent),
+            fileperms=stat.S_IRUSR | stat.S_IWUSR | stat.S_IRGRP | stat.S_IROTH,
+            dirperms=stat.S_IRWXU | stat.S_IRGRP | stat.S_IXGRP | stat.S_IROTH | stat.S_IXOTH,
+        )
+        self.log.info("Released %d students' own copies: %s", written, folder)
 
 
 def account_name(uid: int) -> str:

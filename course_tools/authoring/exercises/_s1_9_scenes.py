@@ -40,7 +40,7 @@ BOOK_CAR_T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0,
 BOOK_CAR_V_S = np.array([0, 0, 2.0, -2, -4, 0])
 
 
-def car_figure():
+def car_figure(rng=None):
     return plot_car_scene(CAR_C, CAR_RHO, CAR_PHI, CAR_OMEGA)
 
 
@@ -408,7 +408,7 @@ T_AF = transform(np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]]), [-0.25, 0, 0])
 M_H, M_A, G = 0.5, 0.1, 10.0
 
 
-def wrench_figure():
+def wrench_figure(rng=None):
     return plot_wrench_scene(T_HF, T_AF, M_H, M_A, G)
 
 

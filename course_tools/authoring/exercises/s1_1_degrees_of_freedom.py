@@ -579,7 +579,7 @@ def _linkage_random(rng):
     return cases
 
 
-def _scene_figure():
+def _scene_figure(rng=None):
     return plot_linkage(_SCENE_PINS, list(_SCENE_LINKS), "the linkage of the worked example")
 
 

@@ -18,7 +18,7 @@ from ...checking.model import (
     array,
     choice,
 )
-from ..cases import named_cases
+from ..cases import named_cases, one_of
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------
@@ -75,9 +75,21 @@ of shape (2,)), `L1` and `L2` positive floats; return $p = (x, y)$.
     reference=ml.planar_2r_fk,
     output=array(2),
     cases={
-        "example": lambda rng: [
-            Case((np.array([0.0, np.pi / 2]), 2.0, 1.0), "θ = (0, π/2), L1 = 2, L2 = 1")
-        ],
+        "example": one_of(
+            Case((np.array([0.0, np.pi / 2]), 2.0, 1.0), "θ = (0, π/2), L1 = 2, L2 = 1"),
+            Case((np.array([np.pi / 6, np.pi / 3]), 2.0, 1.0), "θ = (π/6, π/3), L1 = 2, L2 = 1"),
+            Case(
+                (np.array([np.pi / 4, -np.pi / 3]), 1.5, 1.0), "θ = (π/4, -π/3), L1 = 1.5, L2 = 1"
+            ),
+            Case(
+                (np.array([-np.pi / 6, 2 * np.pi / 3]), 2.0, 0.5),
+                "θ = (-π/6, 2π/3), L1 = 2, L2 = 0.5",
+            ),  # fmt: skip
+            Case(
+                (np.array([2 * np.pi / 3, np.pi / 4]), 1.0, 1.5),
+                "θ = (2π/3, π/4), L1 = 1, L2 = 1.5",
+            ),  # fmt: skip
+        ),
         "basic": lambda rng: [
             Case((np.array([0.0, 0.0]), 2.0, 1.0), "stretched along x"),
             Case((np.array([np.pi / 2, -np.pi / 2]), 2.0, 1.0), "up, then back parallel to x"),
@@ -412,9 +424,13 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
     compared="Angles that differ by whole turns ($2\\pi k$) are the same configuration: the "
     "difference is taken up to whole turns before it is compared.",
     cases={
-        "example": lambda rng: [
-            Case((np.array([2.0, 1.0]), 2.0, 1.0), "p = (2, 1), L1 = 2, L2 = 1")
-        ],
+        "example": one_of(
+            Case((np.array([2.0, 1.0]), 2.0, 1.0), "p = (2, 1), L1 = 2, L2 = 1"),
+            Case((np.array([1.5, 1.2]), 2.0, 1.0), "p = (1.5, 1.2), L1 = 2, L2 = 1"),
+            Case((np.array([-1.0, 2.0]), 2.0, 1.5), "p = (-1, 2), L1 = 2, L2 = 1.5"),
+            Case((np.array([0.5, -1.8]), 1.5, 1.0), "p = (0.5, -1.8), L1 = 1.5, L2 = 1"),
+            Case((np.array([-1.2, -0.9]), 1.0, 1.0), "p = (-1.2, -0.9), L1 = 1, L2 = 1"),
+        ),
         "basic": lambda rng: [
             Case((np.array([1.0, 1.0]), 1.0, 1.0), "p = (1, 1), equal links"),
             Case((np.array([-0.5, 1.5]), 1.2, 0.9), "second quadrant"),

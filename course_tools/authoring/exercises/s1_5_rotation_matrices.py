@@ -9,7 +9,16 @@ import modernrobotics_lib as ml
 from modernrobotics_lib import TOLERANCE
 from modernrobotics_lib.plotting.scene_orientation import plot_camera_scene
 
-from ...checking.model import BOOL, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
+from ...checking.model import (
+    BOOL,
+    POINTS_WITH_ROBUST,
+    Case,
+    Exercise,
+    Mistake,
+    array,
+    choice,
+    pick,
+)
 from ..cases import random_rotations, rotation, table_cases, table_rows, unit
 from . import SETUP_WITH_TOLERANCE, Assignment
 
@@ -514,8 +523,29 @@ when the new orientation is $R\,R_{sb}$ and `"post"` when it is $R_{sb}\,R$.
 
 # -- a scene: a camera on a pan-tilt head looks at a gripper (four linked tasks) ------------------
 
-#: The scene of the figure and of the worked examples: pan, tilt and the gripper's yaw.
-SCENE = (np.radians(60), np.radians(30), np.radians(45))
+#: The scenes of the figure and of the worked examples, in degrees: pan, tilt and the gripper's
+#: yaw. The shared release shows the first; each student of a class gets one of them (all four
+#: tasks the same one). Each is general: no angle a multiple of 45° but the book's first, so
+#: that a transposed or swapped product shows on every one (tests/test_personal.py).
+SCENES = (
+    (60, 30, 45),
+    (50, 20, 110),
+    (-35, 40, 70),
+    (120, 25, -40),
+    (-70, 35, 150),
+    (25, 50, -120),
+    (140, 15, 30),
+    (-110, 30, -60),
+)
+
+
+def _scene_case(rng, args_of, note: str = "") -> list[Case]:
+    """The worked example of one task of the scene drawn by ``rng`` (None: the shared
+    release's): ``args_of(pan, tilt, yaw)``, angles in radians, gives its inputs."""
+    degrees = pick(rng, SCENES)
+    pan, tilt, yaw = degrees
+    text = f"the scene of the figure: pan {pan}°, tilt {tilt}°, the gripper's yaw {yaw}°"
+    return [Case(args_of(*np.radians(degrees)), note + text)]
 
 
 def _rz(a):
@@ -569,8 +599,8 @@ At pan = tilt = 0 its optical axis $z_c$ points along $x_s$, the $x_c$ axis of i
 $-y_s$, and the $y_c$ axis of its image down. The head first turns the camera by the pan angle
 about the room's vertical $z_s$ (counter-clockwise seen from above); then it tilts the camera
 about the camera's own $x_c$ axis so that the optical axis dips by the tilt angle toward the
-floor. A gripper {b} hangs above the table (parts 2 to 4). The figure shows pan = 60°,
-tilt = 30°, the gripper's yaw 45°.
+floor. A gripper {b} hangs above the table (parts 2 to 4). Your worked examples
+(parts 1 to 4) are {{example}}.
 
 Write `camera_orientation(pan, tilt)`: both angles in radians; return $R_{sc}$, the
 orientation of the camera in the room. Work out the orientation at rest from the sentences
@@ -582,7 +612,7 @@ made, and on which side it multiplies; check the sign of the tilt on the figure.
     reference=_camera,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [Case(SCENE[:2], "the figure: pan 60°, tilt 30°")],
+        "example": lambda rng: _scene_case(rng, lambda pan, tilt, yaw: (pan, tilt)),
         "basic": lambda rng: [
             Case((0.0, 0.0), "at rest: looking along x_s"),
             Case((np.pi / 2, 0.0), "panned 90°: looking along y_s"),
@@ -630,7 +660,7 @@ made, and on which side it multiplies; check the sign of the tilt on the figure.
         ),
     ],
     kind="scene",
-    figure=lambda: plot_camera_scene(*SCENE),
+    figure=lambda rng: plot_camera_scene(*np.radians(pick(rng, SCENES))),
 )
 
 
@@ -665,7 +695,7 @@ of {b} written in {s}: two are given, the third follows from right-handedness.)
     reference=_gripper,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [Case((SCENE[2],), "the figure: yaw 45°")],
+        "example": lambda rng: _scene_case(rng, lambda pan, tilt, yaw: (yaw,)),
         "basic": lambda rng: [
             Case((0.0,), "yaw 0: x_b along x_s"),
             Case((np.pi / 2,), "yaw 90°: x_b along y_s"),
@@ -729,9 +759,9 @@ the camera's frame. (Name it by its subscripts and let them cancel. You may test
     reference=lambda R_sc, R_sb: np.asarray(R_sc).T @ np.asarray(R_sb),
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [
-            Case((_camera(*SCENE[:2]), _gripper(SCENE[2])), "the scene of the figure")
-        ],
+        "example": lambda rng: _scene_case(
+            rng, lambda pan, tilt, yaw: (_camera(pan, tilt), _gripper(yaw))
+        ),
         "basic": lambda rng: [
             Case((_camera(0.0, 0.0), _gripper(0.0)), "camera at rest, yaw 0"),
             Case((_camera(np.pi / 2, np.pi / 4), _gripper(np.pi / 3)), "another scene"),
@@ -787,12 +817,11 @@ $(0, 0, 1)$); return the same direction written in {c}.
     reference=lambda R_cb, d_b: np.asarray(R_cb) @ np.asarray(d_b),
     output=array(3),
     cases={
-        "example": lambda rng: [
-            Case(
-                (_camera(*SCENE[:2]).T @ _gripper(SCENE[2]), np.array([0, 0, 1.0])),
-                "the approach axis, in the scene of the figure",
-            )
-        ],
+        "example": lambda rng: _scene_case(
+            rng,
+            lambda pan, tilt, yaw: (_camera(pan, tilt).T @ _gripper(yaw), np.array([0, 0, 1.0])),
+            "the approach axis; ",
+        ),
         "basic": lambda rng: [
             Case((_camera(0.0, 0.0).T @ _gripper(0.0), np.array([1.0, 0, 0])), "x_b, at rest"),
             Case((rotation(unit([1, 2, 2]), 1.0), np.array([0.0, 1, 0])), "y_b, general"),

@@ -9,7 +9,16 @@ import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.scene_orientation import plot_wheel_scene
 
 from ...checking.model import Case, Exercise, Mistake, array, choice
-from ..cases import random_rotations, rotation, skew_matrix, table_cases, table_rows, unit, vee
+from ..cases import (
+    one_of,
+    random_rotations,
+    rotation,
+    skew_matrix,
+    table_cases,
+    table_rows,
+    unit,
+    vee,
+)
 from . import Assignment
 
 # -- the skew-symmetric matrix of a vector ------------------------------------------------------
@@ -54,7 +63,13 @@ $[\omega]$. Check it: `skew(w) @ x` must equal `np.cross(w, x)`.
     reference=ml.skew,
     output=array(3, 3),
     cases={
-        "example": lambda rng: [Case((np.array([1.0, 2, 3]),), "ω = (1, 2, 3)")],
+        "example": one_of(
+            Case((np.array([1.0, 2, 3]),), "ω = (1, 2, 3)"),
+            Case((np.array([-2.0, 0.5, 4]),), "ω = (-2, 0.5, 4)"),
+            Case((np.array([3.0, -1, 2]),), "ω = (3, -1, 2)"),
+            Case((np.array([0.5, 4, -3]),), "ω = (0.5, 4, -3)"),
+            Case((np.array([-1.0, -2, 5]),), "ω = (-1, -2, 5)"),
+        ),
         "basic": lambda rng: [
             Case((np.array(w, dtype=float),), f"ω = {tuple(w)}")
             for w in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [-0.5, 4, 2.5])
@@ -127,7 +142,13 @@ Write `unskew(omega_mat)`: `omega_mat` is a 3×3 skew-symmetric numpy array; ret
     reference=ml.unskew,
     output=array(3),
     cases={
-        "example": lambda rng: [Case((skew_matrix([1.0, 2, 3]),), "[ω] for ω = (1, 2, 3)")],
+        "example": one_of(
+            Case((skew_matrix([1.0, 2, 3]),), "[ω] for ω = (1, 2, 3)"),
+            Case((skew_matrix([-2.0, 0.5, 4]),), "[ω] for ω = (-2, 0.5, 4)"),
+            Case((skew_matrix([3.0, -1, 2]),), "[ω] for ω = (3, -1, 2)"),
+            Case((skew_matrix([0.5, 4, -3]),), "[ω] for ω = (0.5, 4, -3)"),
+            Case((skew_matrix([-1.0, -2, 5]),), "[ω] for ω = (-1, -2, 5)"),
+        ),
         "basic": lambda rng: [
             Case((skew_matrix(w),), f"[ω] for ω = {tuple(w)}")
             for w in ([1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [-0.5, 4, 2.5])
@@ -355,7 +376,7 @@ the order of the product?)
         ),
     ],
     kind="scene",
-    figure=lambda: plot_wheel_scene(*WHEEL),
+    figure=lambda rng: plot_wheel_scene(*WHEEL),
 )
 
 

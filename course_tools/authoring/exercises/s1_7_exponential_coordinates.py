@@ -11,7 +11,7 @@ from modernrobotics_lib.plotting.scene_exp_coords import plot_turn_scene
 
 from ...checking.comparators import log_accept
 from ...checking.model import POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
-from ..cases import random_axes, random_rotations, rotation, skew_matrix, unit, vee
+from ..cases import one_of, random_axes, random_rotations, rotation, skew_matrix, unit, vee
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------
@@ -89,9 +89,14 @@ is needed, and none is allowed (a shortcut $R = I$ for small θ is wrong by abou
     reference=ml.rotation_from_axis_angle,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [
-            Case((np.array([0, np.sqrt(3) / 2, 0.5]), np.pi / 6), "30 degrees, book example")
-        ],
+        "example": one_of(
+            Case((np.array([0, np.sqrt(3) / 2, 0.5]), np.pi / 6), "30 degrees, book example"),
+            Case((unit([1, 2, 2]), 0.7), "0.7 rad about (1, 2, 2)/3"),
+            Case((unit([-2, 1, 2]), 1.2), "1.2 rad about (-2, 1, 2)/3"),
+            Case((unit([1, -1, 1]), -0.9), "-0.9 rad about (1, -1, 1)/√3"),
+            Case((unit([2, 3, 6]), 2.1), "2.1 rad about (2, 3, 6)/7"),
+            Case((unit([6, -2, 3]), 0.4), "0.4 rad about (6, -2, 3)/7"),
+        ),
         "basic": lambda rng: [
             Case((np.array([1.0, 0, 0]), np.pi / 2), "90 degrees about x"),
             Case((np.array([0, 1.0, 0]), np.pi / 2), "90 degrees about y"),
@@ -235,9 +240,13 @@ rotation matrix. You may call your `rodrigues`.
     reference=ml.rotation_from_exp_coords,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [
-            Case((np.array([0, 0, np.pi / 2]),), "a quarter turn about z: ω̂θ = (0, 0, π/2)")
-        ],
+        "example": one_of(
+            Case((np.array([0, 0, np.pi / 2]),), "a quarter turn about z: ω̂θ = (0, 0, π/2)"),
+            Case((unit([1, 2, 2]) * 1.2,), "1.2 rad about (1, 2, 2)/3"),
+            Case((unit([-2, 1, 2]) * 0.8,), "0.8 rad about (-2, 1, 2)/3"),
+            Case((unit([2, -3, 6]) * 2.0,), "2 rad about (2, -3, 6)/7"),
+            Case((unit([1, 1, -1]) * 1.5,), "1.5 rad about (1, 1, -1)/√3"),
+        ),
         "basic": lambda rng: [
             Case((np.array([0, np.sqrt(3) / 2, 0.5]) * np.pi / 6,), "30° about (0, 0.866, 0.5)"),
             Case((np.array([1.0, 0, 0]),), "1 rad about x"),
@@ -445,12 +454,16 @@ shape (3,).
     compared="At θ = π both ω̂π and -ω̂π are accepted; a result longer than π (θ outside "
     "[0, π]) is not.",
     cases={
-        "example": lambda rng: [
+        "example": one_of(
             Case(
                 (rotation(np.array([0, np.sqrt(3) / 2, 0.5]), np.pi / 6),),
                 "30 degrees about (0, 0.866, 0.5)",
-            )
-        ],
+            ),
+            Case((rotation(unit([1, 2, 2]), 0.8),), "0.8 rad about (1, 2, 2)/3"),
+            Case((rotation(unit([2, -1, 2]), 1.9),), "1.9 rad about (2, -1, 2)/3"),
+            Case((rotation(unit([-3, 2, 6]), 2.5),), "2.5 rad about (-3, 2, 6)/7"),
+            Case((rotation(unit([1, -1, -1]), 1.2),), "1.2 rad about (1, -1, -1)/√3"),
+        ),
         "basic": lambda rng: [
             Case((rotation(np.array([0, 0, 1.0]), np.pi / 2),), "90° about z"),
             Case((rotation(unit([1, 2, 2]), 1.0),), "1 rad about (1, 2, 2)/3"),
@@ -646,7 +659,7 @@ SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN = 60.0, 30.0, 120.0
 SCENE_R_START = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
 
 
-def _scene_figure():
+def _scene_figure(rng=None):
     return plot_turn_scene(SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN, SCENE_R_START)
 
 

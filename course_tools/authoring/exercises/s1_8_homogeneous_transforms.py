@@ -12,6 +12,7 @@ from modernrobotics_lib.plotting.scene_camera import plot_camera_scene
 from ...checking.model import Case, Exercise, Mistake, array, choice
 from ..cases import (
     inverse_transform,
+    one_of,
     random_rotations,
     random_transforms,
     rotation,
@@ -74,9 +75,21 @@ Write `rp_to_transform(R, p)`: `R` is a 3×3 rotation matrix and `p` a vector of
     reference=ml.rp_to_transform,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda rng: [
-            Case((rotation([0, 0, 1.0], np.pi / 2), np.array([1.0, 2, 3])), "90° about z, p")
-        ],
+        "example": one_of(
+            Case((rotation([0, 0, 1.0], np.pi / 2), np.array([1.0, 2, 3])), "90° about z, p"),
+            Case(
+                (rotation(unit([1, 2, 2]), 0.8), np.array([0.5, -1, 2])),
+                "0.8 rad about (1, 2, 2)/3, p = (0.5, -1, 2)",
+            ),  # fmt: skip
+            Case(
+                (rotation(unit([2, -1, 2]), 1.7), np.array([-2.0, 1, 0.5])),
+                "1.7 rad about (2, -1, 2)/3, p = (-2, 1, 0.5)",
+            ),  # fmt: skip
+            Case(
+                (rotation(unit([-3, 2, 6]), 2.4), np.array([1.0, 3, -1])),
+                "2.4 rad about (-3, 2, 6)/7, p = (1, 3, -1)",
+            ),  # fmt: skip
+        ),
         "basic": lambda rng: [
             Case((np.eye(3), np.array([4.0, -1, 0.5])), "a pure translation"),
             Case((rotation(unit([1, 1, 1]), 2.0), np.zeros(3)), "a pure rotation"),
@@ -164,12 +177,24 @@ call your `rp_to_transform`.
     reference=ml.transform_inverse,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda rng: [
+        "example": one_of(
             Case(
                 (transform(rotation([0, 0, 1.0], np.pi / 2), [1.0, 2, 3]),),
                 "90° about z, then p = (1, 2, 3)",
-            )
-        ],
+            ),
+            Case(
+                (transform(rotation(unit([1, 2, 2]), 0.8), [0.5, -1, 2]),),
+                "0.8 rad about (1, 2, 2)/3, then p = (0.5, -1, 2)",
+            ),  # fmt: skip
+            Case(
+                (transform(rotation(unit([2, -1, 2]), 1.7), [-2.0, 1, 0.5]),),
+                "1.7 rad about (2, -1, 2)/3, then p = (-2, 1, 0.5)",
+            ),  # fmt: skip
+            Case(
+                (transform(rotation(unit([-3, 2, 6]), 2.4), [1.0, 3, -1]),),
+                "2.4 rad about (-3, 2, 6)/7, then p = (1, 3, -1)",
+            ),  # fmt: skip
+        ),
         "basic": lambda rng: [
             Case((transform(np.eye(3), [4.0, -1, 0.5]),), "a pure translation"),
             Case((transform(rotation(unit([1, 1, 1]), 2.0), [0, 0, 0]),), "a pure rotation"),
@@ -514,7 +539,7 @@ T_BC = np.array([[0, -_S, -_S, 30], [0, _S, -_S, -40], [1, 0, 0, 25], [0, 0, 0, 
 T_AC = T_AD @ T_DB @ T_BC
 
 
-def _scene():
+def _scene(rng=None):
     return plot_camera_scene(T_AD, T_DB, T_BC, T_DE)
 
 

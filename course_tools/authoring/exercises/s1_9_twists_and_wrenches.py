@@ -15,6 +15,7 @@ from ...checking.model import NUMBER, POINTS_WITH_ROBUST, Case, Exercise, Mistak
 from ..cases import (
     adjoint_matrix,
     inverse_transform,
+    one_of,
     random_axes,
     random_transforms,
     rotation,
@@ -279,12 +280,24 @@ $T[\mathcal V]T^{-1}$ must be $[\text{Ad}_T]\mathcal V$.
     reference=ml.adjoint,
     output=array(6, 6),
     cases={
-        "example": lambda rng: [
+        "example": one_of(
             Case(
                 (np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
                 "90° about x, p = (0, 0, 3)",
-            )
-        ],
+            ),
+            Case(
+                (transform(rotation(unit([1, 2, 2]), 0.8), [0.5, -1, 2]),),
+                "0.8 rad about (1, 2, 2)/3, p = (0.5, -1, 2)",
+            ),  # fmt: skip
+            Case(
+                (transform(rotation(unit([2, -1, 2]), 1.7), [-2.0, 1, 0.5]),),
+                "1.7 rad about (2, -1, 2)/3, p = (-2, 1, 0.5)",
+            ),  # fmt: skip
+            Case(
+                (transform(rotation(unit([-3, 2, 6]), 2.4), [1.0, 3, -1]),),
+                "2.4 rad about (-3, 2, 6)/7, p = (1, 3, -1)",
+            ),  # fmt: skip
+        ),
         "basic": lambda rng: [
             Case(
                 (np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]]),),
@@ -885,6 +898,12 @@ and `screw_axis(q, ω/‖ω‖, h) * ‖ω‖` gives `V` back.
 # -- the exponential of a screw -----------------------------------------------------------------
 
 
+def _screw(q, s_hat, h):
+    """The screw axis (ω, v) through ``q`` along the unit ``s_hat`` with pitch ``h``."""
+    s_hat = np.asarray(s_hat, dtype=float)
+    return np.concatenate([s_hat, -np.cross(s_hat, q) + h * s_hat])
+
+
 def se3_exp(S, theta):
     """The transformation matrix e^{[S] theta} of a unit screw axis S = (omega, v)."""
     ### BEGIN SOLUTION
@@ -988,12 +1007,24 @@ notebook if you like.
     reference=ml.transform_from_screw_axis,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda rng: [
+        "example": one_of(
             Case(
                 (np.array([0, 0, 1.0, 0, -3, 2]), np.pi / 2),
                 "screw through q = (3, 0, 0) along z, pitch 2, a quarter turn",
-            )
-        ],
+            ),
+            Case(
+                (_screw([1.0, 2, 0], [0, 0, 1.0], 0.5), 1.2),
+                "screw through q = (1, 2, 0) along z, pitch 0.5, θ = 1.2",
+            ),  # fmt: skip
+            Case(
+                (_screw([0.0, 1, 2], unit([1, 2, 2]), 1.5), 0.9),
+                "screw through q = (0, 1, 2) along (1, 2, 2)/3, pitch 1.5, θ = 0.9",
+            ),  # fmt: skip
+            Case(
+                (_screw([2.0, -1, 1], unit([2, -1, 2]), -0.8), 2.0),
+                "screw through q = (2, -1, 1) along (2, -1, 2)/3, pitch -0.8, θ = 2",
+            ),  # fmt: skip
+        ),
         "basic": lambda rng: [
             Case((np.array([0, 0, 1.0, 0, 0, 0]), np.pi / 2), "pure rotation about z"),
             Case((np.array([0, 0, 0, 1.0, 0, 0]), 2.0), "pure translation along x"),

@@ -8,6 +8,8 @@ c = get_config()  # noqa: F821 (provided by nbgrader when it loads this file)
 
 c.Exchange.root = os.environ.get("ROBOT_MOTION_EXCHANGE", "/srv/robot-motion-hub/exchange")
 c.CourseDirectory.course_id = os.environ.get("ROBOT_MOTION_COURSE_ID", "robot-motion")
+# Fetch takes the student's own copy of a release (their numbers), else the shared one.
+c.ExchangeFactory.fetch_assignment = "course_tools.student.fetch.PersonalFetch"
 
 # `nbgrader validate` says that only the visible tests ran (course_tools/student/lab_validate.py).
 from course_tools.student.lab_validate import CLASS_HINT, install_honest_cli  # noqa: E402
