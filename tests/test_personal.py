@@ -12,6 +12,7 @@ import copy
 import getpass
 import json
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -19,9 +20,15 @@ import nbformat
 import pytest
 
 from course_tools.authoring.exercises import ASSIGNMENTS, EXERCISES
-from course_tools.authoring.personal import assignment_named, example_seed, personalise
+from course_tools.authoring.personal import (
+    assignment_named,
+    example_seed,
+    personal_notebook,
+    personalise,
+)
 from course_tools.checking.example_data import FILE, decode, example_data
 from course_tools.checking.model import PERSONAL_PARTS, graded_seed
+from course_tools.checking.parts import check_part
 from course_tools.common.exchange_layout import PERSONAL
 from course_tools.common.scratch import ScratchCourse
 from course_tools.common.secret import SECRET_ENV
@@ -192,3 +199,54 @@ def test_release_writes_each_students_copy_and_fetch_takes_ones_own(tmp_path, mo
     assert cells_by_id(home / SCENE) == cells_by_id(folder / me)
     assert cells_by_id(home / SCENE) != cells_by_id(folder / "bob")
     assert (home / SCENE / FILE).read_text() == (folder / me / FILE).read_text()
+
+
+def listed_tasks(student: str) -> dict[str, str]:
+    """The tasks ``student``'s 1.4 notebook lists for task_space, with their answers."""
+    exercise = EXERCISES["task_space"]
+    tasks = {}
+    for part in exercise.parts:
+        seed = graded_seed(SECRET, student, "1.4-workspace", "task_space", part)
+        for case in exercise.cases_of(part, seed):
+            tasks[case.args[0]] = exercise.reference(*case.args)
+    return tasks
+
+
+def test_a_choice_tasks_items_are_drawn_per_student_and_listed_in_their_text():
+    lists = {s: listed_tasks(s) for s in CLASS}
+    assert len({tuple(sorted(t)) for t in lists.values()}) > len(CLASS) // 2
+    nb = personal_notebook(
+        assignment_named("1.4-workspace"),
+        nbformat.read(ROOT / "exercises/1.4-workspace/workspace.ipynb", as_version=4),
+        SECRET,
+        "student00",
+    )
+    (text,) = [c.source for c in nb.cells if c.id == "task_space-instructions"]
+    listed = set(re.findall(r'^- `"([^"]+)"`', text, re.M))
+    assert listed == set(lists["student00"])
+
+
+def test_a_classmates_table_of_choices_loses_where_their_items_differ():
+    """A function that answers alice's listed tasks from a table (her answers) scores full as
+    alice and loses, as bob, the parts where bob's tasks differ."""
+    exercise = EXERCISES["task_space"]
+    table = listed_tasks("alice")
+
+    def copied(task):
+        return table[task]
+
+    def score(student):
+        return sum(
+            exercise.points[part]
+            for part in exercise.parts
+            if check_part(
+                exercise,
+                copied,
+                part,
+                graded_seed(SECRET, student, "1.4-workspace", "task_space", part),
+            ).passed
+        )
+
+    assert score("alice") == exercise.max_score
+    assert set(listed_tasks("bob")) != set(table)
+    assert score("bob") < exercise.max_score

@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import nbformat
@@ -25,7 +26,7 @@ from ..checking.example_data import FILE, assignment_data
 from ..checking.model import Exercise
 from .exercises import ASSIGNMENTS, Assignment
 from .figures import comparable, scene
-from .instructions import instructions_text
+from .instructions import instructions_text, shared
 
 ROOT = Path(__file__).resolve().parents[2]
 SOLUTIONS = ROOT / "solutions"
@@ -98,11 +99,12 @@ def _testing_text(exercise: Exercise) -> str:
     )
 
 
-def instructions_cell(exercise: Exercise, seed: int | None = None):
+def instructions_cell(exercise: Exercise, seed_of: Callable[[str], int | None] = shared):
     """The instructions of ``exercise``, the one cell that shows its scene and its numbers,
-    drawn from the worked example's ``seed`` (a student's; None: the shared release's)."""
-    figure, attachments = scene(exercise, seed)
-    text = instructions_text(exercise, figure, seed)
+    each part's drawn from ``seed_of(part)`` (a student's seeds; by default the shared
+    release's)."""
+    figure, attachments = scene(exercise, seed_of("example"))
+    text = instructions_text(exercise, figure, seed_of)
     cell = _cell("markdown", text, f"{exercise.name}-instructions")
     if attachments:
         cell.attachments = attachments

@@ -5,6 +5,8 @@ needed) filled in, all derived from the declaration."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ..checking.model import KINDS, Exercise
 
 
@@ -57,17 +59,28 @@ def _returned_text(exercise: Exercise) -> str:
     )
 
 
-def instructions_text(exercise: Exercise, figure: str = "", seed: int | None = None) -> str:
+def shared(part: str) -> None:
+    """The seed of every part in the shared release: none."""
+    return None
+
+
+def instructions_text(
+    exercise: Exercise, figure: str = "", seed_of: Callable[[str], int | None] = shared
+) -> str:
     """The instructions, with the task's kind under its heading, the stated tolerance, the
-    figure (Markdown, from :mod:`course_tools.authoring.figures`), the worked example's note
-    (drawn from ``seed``, a student's; None: the shared release's), what is accepted and what
-    the robustness part asks filled in."""
+    figure (Markdown, from :mod:`course_tools.authoring.figures`), the worked example's note and
+    the items a choice task lists (each part's cases drawn from ``seed_of(part)``: a student's
+    seeds, or the shared release's), what is accepted and what the robustness part asks filled
+    in."""
     heading, _, body = exercise.instructions.strip("\n").partition("\n")
     text = f"{heading}\n\n*{KINDS[exercise.kind]}*\n{body}"
     text = text.replace("{{figure}}", figure)
     if "{{example}}" in text:
-        notes = "; ".join(c.note for c in exercise.cases_of("example", seed))
+        notes = "; ".join(c.note for c in exercise.cases_of("example", seed_of("example")))
         text = text.replace("{{example}}", notes)
+    if exercise.listed is not None:
+        drawn = {part: exercise.cases_of(part, seed_of(part)) for part in exercise.parts}
+        text = text.replace("{{items}}", exercise.listed(drawn))
     if "{{accepted}}" in text:
         text = text.replace("{{accepted}}", accepted_text(exercise))
     if "robust" in exercise.points:

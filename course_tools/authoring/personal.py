@@ -36,11 +36,19 @@ def example_seed(secret: str, student: str, assignment: str) -> int:
     return graded_seed(secret, student, assignment, "", "example")
 
 
-def personal_notebook(assignment: Assignment, released, seed: int):
-    """The released notebook ``released`` (nbformat) with each task's instructions drawn from
-    ``seed``; every other cell as released."""
+def personal_notebook(assignment: Assignment, released, secret: str, student: str):
+    """The released notebook ``released`` (nbformat) with each task's instructions drawn for
+    ``student``, from the seeds the judge draws their cases from; every other cell as
+    released."""
     nb = nbformat.from_dict(json.loads(json.dumps(released)))
-    fresh = {f"{e.name}-instructions": instructions_cell(e, seed) for e in assignment.exercises}
+
+    def instructions(exercise):
+        def seed_of(part: str) -> int:
+            return graded_seed(secret, student, assignment.name, exercise.name, part)
+
+        return instructions_cell(exercise, seed_of)
+
+    fresh = {f"{e.name}-instructions": instructions(e) for e in assignment.exercises}
     for index, cell in enumerate(nb.cells):
         if cell.get("id") in fresh:
             nb.cells[index] = fresh[cell.id]
@@ -53,14 +61,14 @@ def personalise(release: Path, dest: Path, secret: str, student: str) -> bool:
     assignment = assignment_named(release.name)
     if assignment is None:
         return False
-    seed = example_seed(secret, student, assignment.name)
     if dest.exists():
         shutil.rmtree(dest)
     shutil.copytree(release, dest)
     notebook = dest / f"{assignment.notebook}.ipynb"
     if notebook.exists():
         released = nbformat.read(notebook, as_version=4)
-        nbformat.write(personal_notebook(assignment, released, seed), notebook)
+        nbformat.write(personal_notebook(assignment, released, secret, student), notebook)
+    seed = example_seed(secret, student, assignment.name)
     data = assignment_data(list(assignment.exercises), seed)
     (dest / FILE).write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
     return True

@@ -169,7 +169,12 @@ class Exercise:
     ``robust_text`` says what the ``robust`` part tests (required with that part); ``kind`` is
     one of :data:`KINDS`; ``figure(rng)`` draws the task's scene (a
     :class:`modernrobotics_lib.plotting.PlotResult` or a matplotlib figure) from the numbers its
-    cases use, shown where the instructions say ``{{figure}}``.
+    cases use, shown where the instructions say ``{{figure}}``; ``listed(cases)`` writes the
+    items a choice task lists where its instructions say ``{{items}}``, from the cases of every
+    part (by part): a student whose items are drawn from a pool reads their own. ``drawn``
+    names the parts that pick their cases from declared lists (:func:`pick`), which get None
+    in the shared release: :data:`PERSONAL_PARTS` unless a task draws more (a choice task's
+    edge items).
     """
 
     solution: Callable[..., Any]
@@ -189,6 +194,8 @@ class Exercise:
     robust_text: str | None = None
     kind: str = "transcribe"
     figure: Callable[[np.random.Generator | None], Any] | None = None
+    listed: Callable[[Mapping[str, Sequence[Case]]], str] | None = None
+    drawn: tuple[str, ...] = PERSONAL_PARTS
 
     def __post_init__(self):
         if (
@@ -213,6 +220,8 @@ class Exercise:
             raise ValueError(f"{self.name}: kind must be one of {tuple(KINDS)}; got {self.kind!r}")
         if ("{{figure}}" in self.instructions) != (self.figure is not None):
             raise ValueError(f"{self.name}: a figure and its {{{{figure}}}} place go together")
+        if ("{{items}}" in self.instructions) != (self.listed is not None):
+            raise ValueError(f"{self.name}: listed items and their {{{{items}}}} place go together")
 
     @property
     def name(self) -> str:
@@ -254,16 +263,16 @@ class Exercise:
             raise ValueError(
                 f"part must be one of {', '.join(map(repr, self.parts))}; got {part!r}"
             )
-        return list(self.cases[part](case_rng(self.name, part, seed)))
+        return list(self.cases[part](self.case_rng(part, seed)))
 
     def figure_of(self, seed: int | None = None) -> Any:
         """The task's figure, drawn for the example's ``seed`` (None: the shared release's)."""
-        return self.figure(case_rng(self.name, "example", seed))
+        return self.figure(self.case_rng("example", seed))
 
-
-def case_rng(name: str, part: str, seed: int | None) -> np.random.Generator | None:
-    """The generator the cases of ``part`` are drawn from: None for a personal part of the shared
-    release (:func:`pick` takes the first), else a fresh one from ``seed`` or the public seed."""
-    if seed is None and part in PERSONAL_PARTS:
-        return None
-    return np.random.default_rng(public_seed(name, part) if seed is None else seed)
+    def case_rng(self, part: str, seed: int | None) -> np.random.Generator | None:
+        """The generator the cases of ``part`` are drawn from: None for a part of
+        :attr:`drawn` in the shared release (:func:`pick` takes the first), else a fresh one
+        from ``seed`` or the public seed."""
+        if seed is None and part in self.drawn:
+            return None
+        return np.random.default_rng(public_seed(self.name, part) if seed is None else seed)

@@ -17,8 +17,9 @@ from ...checking.model import (
     Mistake,
     array,
     choice,
+    pick,
 )
-from ..cases import named_cases, one_of
+from ..cases import one_of
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------
@@ -477,16 +478,95 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
 # -- which task space fits a task? --------------------------------------------------------------
 
 #: The task space of each task the instructions describe.
-_TASK_SPACES = {
-    "whiteboard": "R^2",
-    "peg in hole": "R^3 x SO(3)",
-    "laser": "S^2",
-    "tabletop part": "R^2 x S^1",
-    "spot welding": "R^3",
-    "spray nozzle": "R^3 x S^2",
-    "camera": "SO(3)",
-    "2R pen": "R^2",
-    "screwdriver": "R^3 x SO(3)",
+#: Each task the instructions may list: its text and its task space. A student of a class gets
+#: one task of each slot below (the shared release the first of each), so that two students'
+#: lists differ while testing the same ideas.
+_TASKS = {
+    "whiteboard": ("writing on a whiteboard: where the marker's tip is on the board", "R^2"),
+    "plotter": ("a pen plotter drawing on a sheet: where the pen's tip is on the sheet", "R^2"),
+    "peg in hole": (
+        "inserting a square peg into a square hole: the peg's position and its whole orientation",
+        "R^3 x SO(3)",
+    ),
+    "key in lock": (
+        "inserting a flat key into a lock: the key's position and its whole orientation",
+        "R^3 x SO(3)",
+    ),
+    "laser": (
+        "aiming a laser pointer on a fixed mount at a star: only where the beam points "
+        "(turning the pointer about its beam changes nothing)",
+        "S^2",
+    ),
+    "searchlight": (
+        "a searchlight on a fixed tower lighting a boat: only where the beam points (turning "
+        "the lamp about its beam changes nothing)",
+        "S^2",
+    ),
+    "tabletop part": (
+        "pushing a flat part across a table to a given place, turned to a given angle",
+        "R^2 x S^1",
+    ),
+    "parking robot": (
+        "parking a wheeled robot at a given spot of the floor, facing a given way",
+        "R^2 x S^1",
+    ),
+    "spot welding": ("a welding gun's tip at a point of a car body, its orientation free", "R^3"),
+    "glue dot": ("a glue gun's tip placing a dot at a point of a box, its orientation free", "R^3"),
+    "spray nozzle": (
+        "a paint nozzle at a point, spraying along a direction (turning it about the spray's "
+        "axis changes nothing)",
+        "R^3 x S^2",
+    ),
+    "drill": (
+        "drilling a hole: the bit's tip at a point, along a direction (the bit spins, so its "
+        "turn about its own axis is free)",
+        "R^3 x S^2",
+    ),
+    "camera": (
+        "a camera on a gimbal at a fixed point, turned to any orientation (the image's roll "
+        "about the lens axis matters)",
+        "SO(3)",
+    ),
+    "sky camera": (
+        "a camera on a telescope's mount, at a fixed point, turned to any orientation (the "
+        "image must be upright: its roll about the lens axis matters)",
+        "SO(3)",
+    ),
+    "2R pen": (
+        "a planar 2R arm drawing with a pen on a sheet under it: where the pen's tip is",
+        "R^2",
+    ),
+    "2R suction cup": (
+        "a planar 2R arm moving a suction cup over a tray in its plane: where the cup is",
+        "R^2",
+    ),
+    "screwdriver": (
+        "driving a screw: the tip at the screw, the shaft along its axis, and the turn about "
+        "the shaft, which drives it",
+        "R^3 x SO(3)",
+    ),
+    "socket wrench": (
+        "tightening a nut with a socket wrench: the socket on the nut, along its axis, and the "
+        "turn about it, which tightens it",
+        "R^3 x SO(3)",
+    ),
+}
+_TASK_SPACES = {task: space for task, (_, space) in _TASKS.items()}
+#: The slots of each part: a student gets one task of each.
+_SLOTS = {
+    "example": (("whiteboard", "plotter"),),
+    "basic": (
+        ("peg in hole", "key in lock"),
+        ("laser", "searchlight"),
+        ("tabletop part", "parking robot"),
+        ("spot welding", "glue dot"),
+    ),
+    "edge": (
+        ("spray nozzle", "drill"),
+        ("camera", "sky camera"),
+        ("2R pen", "2R suction cup"),
+        ("screwdriver", "socket wrench"),
+    ),
 }
 
 
@@ -495,16 +575,41 @@ def task_space(task):
     ### BEGIN SOLUTION
     return {
         "whiteboard": "R^2",
+        "plotter": "R^2",
         "peg in hole": "R^3 x SO(3)",
+        "key in lock": "R^3 x SO(3)",
         "laser": "S^2",
+        "searchlight": "S^2",
         "tabletop part": "R^2 x S^1",
+        "parking robot": "R^2 x S^1",
         "spot welding": "R^3",
+        "glue dot": "R^3",
         "spray nozzle": "R^3 x S^2",
+        "drill": "R^3 x S^2",
         "camera": "SO(3)",
+        "sky camera": "SO(3)",
         "2R pen": "R^2",
+        "2R suction cup": "R^2",
         "screwdriver": "R^3 x SO(3)",
+        "socket wrench": "R^3 x SO(3)",
     }[task]
     ### END SOLUTION
+
+
+def _slotted(part: str):
+    """The cases of ``part``: one task of each of its slots (the first in the shared release)."""
+    return lambda rng: [Case((t,), f"the {t}") for t in (pick(rng, s) for s in _SLOTS[part])]
+
+
+def _task_list(drawn) -> str:
+    """The tasks a student's text lists: theirs, in the order of the parts."""
+    lines = []
+    for part in ("example", "basic", "edge"):
+        for case in drawn[part]:
+            (task,) = case.args
+            shown = f' (the worked example: `"{_TASK_SPACES[task]}"`)' if part == "example" else ""
+            lines.append(f'- `"{task}"`: {_TASKS[task][0]}{shown};')
+    return "\n".join(lines)[:-1] + "."
 
 
 def _misfit(**wrong):
@@ -523,35 +628,19 @@ needs, whatever robot does it (its C-space is another matter). The options: $\ma
 point of a plane, $\mathbb{R}^3$ a point in space, $S^1$ an angle, $S^2$ a direction in space,
 $SO(3)$ an orientation, $T^2$ two angles, and products of these written with `" x "`.
 
-- `"whiteboard"`: writing on a whiteboard: where the marker's tip is on the board (the worked
-  example: `"R^2"`);
-- `"peg in hole"`: inserting a square peg into a square hole: the peg's position and its whole
-  orientation;
-- `"laser"`: aiming a laser pointer on a fixed mount at a star: only where the beam points
-  (turning the pointer about its beam changes nothing);
-- `"tabletop part"`: pushing a flat part across a table to a given place, turned to a given
-  angle;
-- `"spot welding"`: a welding gun's tip at a point of a car body, its orientation free;
-- `"spray nozzle"`: a paint nozzle at a point, spraying along a direction (turning it about the
-  spray's axis changes nothing);
-- `"camera"`: a camera on a gimbal at a fixed point, turned to any orientation (the image's roll
-  about the lens axis matters);
-- `"2R pen"`: a planar 2R arm drawing with a pen on a sheet under it: where the pen's tip is;
-- `"screwdriver"`: driving a screw: the tip at the screw, the shaft along its axis, and the
-  turn about the shaft, which drives it.
+{{items}}
 
-Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"`, `"R^3"`,
+Write `task_space(task)`: `task` is one of the names above (in a class, another student's list
+may hold other tasks: answer those of your own notebook); return one of `"R^2"`, `"R^3"`,
 `"S^2"`, `"SO(3)"`, `"T^2"`, `"R^2 x S^1"`, `"R^3 x S^2"`, `"R^3 x SO(3)"`.
 
 {{accepted}}
 """,
     reference=lambda task: _TASK_SPACES[task],
     output=choice("R^2", "R^3", "S^2", "SO(3)", "T^2", "R^2 x S^1", "R^3 x S^2", "R^3 x SO(3)"),
-    cases={
-        "example": named_cases("whiteboard"),
-        "basic": named_cases("peg in hole", "laser", "tabletop part", "spot welding"),
-        "edge": named_cases("spray nozzle", "camera", "2R pen", "screwdriver"),
-    },
+    cases={part: _slotted(part) for part in _SLOTS},
+    drawn=tuple(_SLOTS),
+    listed=_task_list,
     points={"example": 1, "basic": 2, "edge": 3},
     edge_text="a direction without the turn about it, an orientation without a position, a task "
     "done by a 2R arm, a turn that is the task itself",
@@ -560,33 +649,58 @@ Write `task_space(task)`: `task` is one of the names above; return one of `"R^2"
         Mistake(
             "the robot's C-space given instead of the task's: the task space describes what "
             "the task needs of the tool (where the pen's tip is), not the arm's joints",
-            _misfit(**{"2R_pen": "T^2"}),
+            _misfit(**{"2R_pen": "T^2", "2R_suction_cup": "T^2"}),
         ),
         Mistake(
             "an orientation the task does not need: the task space holds only what the task "
             "asks for (a tip on a board, a point in space, a direction)",
             _misfit(
                 whiteboard="R^2 x S^1",
+                plotter="R^2 x S^1",
                 spot_welding="R^3 x SO(3)",
+                glue_dot="R^3 x SO(3)",
                 laser="SO(3)",
+                searchlight="SO(3)",
                 spray_nozzle="R^3 x SO(3)",
+                drill="R^3 x SO(3)",
             ),
         ),
         Mistake(
             "a position the task does not need: the mount (or the gimbal) stays where it is, "
             "so only the direction (or the orientation) is the task",
-            _misfit(laser="R^3 x S^2", camera="R^3 x SO(3)"),
+            _misfit(
+                laser="R^3 x S^2",
+                searchlight="R^3 x S^2",
+                camera="R^3 x SO(3)",
+                sky_camera="R^3 x SO(3)",
+            ),
         ),
         Mistake(
             "the turn about an axis forgotten: where that turn matters (the image's roll, the "
             "screw driven, the peg's square) the task needs the whole orientation, not only "
             "a direction",
-            _misfit(camera="S^2", screwdriver="R^3 x S^2", peg_in_hole="R^3 x S^2"),
+            _misfit(
+                camera="S^2",
+                sky_camera="S^2",
+                screwdriver="R^3 x S^2",
+                socket_wrench="R^3 x S^2",
+                peg_in_hole="R^3 x S^2",
+                key_in_lock="R^3 x S^2",
+            ),
         ),
         Mistake(
             "the orientation forgotten: the task gives an angle or an orientation as well as "
             "the position",
-            _misfit(peg_in_hole="R^3", tabletop_part="R^2", screwdriver="R^3", spray_nozzle="R^3"),
+            _misfit(
+                peg_in_hole="R^3",
+                key_in_lock="R^3",
+                tabletop_part="R^2",
+                parking_robot="R^2",
+                screwdriver="R^3",
+                socket_wrench="R^3",
+                spray_nozzle="R^3",
+                drill="R^3",
+            ),
         ),
     ],
 )
