@@ -76,6 +76,41 @@ def test_every_students_example_shows_each_mistake_the_shared_one_shows(name):
         assert shared <= shown, (student, shared - shown)
 
 
+def drawn_basic_tasks() -> list[str]:
+    """The tasks whose textbook cases differ between the students of :data:`CLASS`."""
+    found = []
+    for a in ASSIGNMENTS:
+        for e in a.exercises:
+            if "basic" in e.points:
+                seeds_of = [graded_seed(SECRET, s, a.name, e.name, "basic") for s in CLASS]
+                if len({repr(e.cases_of("basic", seed)) for seed in seeds_of}) > 1:
+                    found.append(e.name)
+    return found
+
+
+def test_several_tasks_draw_their_textbook_cases_per_student():
+    assert len(drawn_basic_tasks()) >= 6, drawn_basic_tasks()
+
+
+@pytest.mark.parametrize("name", drawn_basic_tasks())
+def test_every_students_textbook_cases_catch_each_mistake_the_shared_ones_catch(name):
+    exercise = EXERCISES[name]
+    assignment = next(a for a in ASSIGNMENTS if exercise in a.exercises)
+    mistakes = [m for m in exercise.mistakes if not m.of_expected]
+    caught = {
+        m.description for m in mistakes if not check_part(exercise, m.formula, "basic").passed
+    }
+    assert caught
+    for student in CLASS:
+        seed = graded_seed(SECRET, student, assignment.name, name, "basic")
+        missed = {
+            m.description
+            for m in mistakes
+            if m.description in caught and check_part(exercise, m.formula, "basic", seed).passed
+        }
+        assert not missed, (student, missed)
+
+
 def test_a_scenes_tasks_share_one_scene_and_the_shared_release_keeps_the_books():
     for student, seed in seeds(SCENE).items():
         notes = {

@@ -88,6 +88,13 @@ def one_of(*pool: Case):
     return lambda rng: [pick(rng, pool)]
 
 
+def one_of_each(*slots: tuple[Case, ...]):
+    """Textbook cases drawn from slots of equivalent ones: one case of each slot, the first in
+    the shared release (tests/test_personal.py: a student's draw catches every declared mistake
+    the shared one catches)."""
+    return lambda rng: [pick(rng, slot) for slot in slots]
+
+
 def named_cases(*names: str):
     """A fixed part of a choice task: one case per named situation ("the parallelogram")."""
     return lambda rng: [Case((name,), f"the {name}") for name in names]

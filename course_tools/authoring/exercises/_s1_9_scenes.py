@@ -10,7 +10,7 @@ import numpy as np
 from modernrobotics_lib.plotting.scene_car import plot_car_scene
 from modernrobotics_lib.plotting.scene_wrench import plot_wrench_scene
 
-from ...checking.model import Case, Exercise, Mistake, array
+from ...checking.model import Case, Exercise, Mistake, array, pick
 from ..cases import (
     adjoint_matrix,
     inverse_transform,
@@ -29,19 +29,40 @@ def _swap_halves(x) -> np.ndarray:
 
 # -- the turning car ----------------------------------------------------------------------------
 
-#: The scene of the car's parts: the centre of the turn, the radius, the car's angle on the
-#: circle and its yaw rate (the book's Example 3.23 turns about the same point at the same rate).
-CAR_C = np.array([2.0, -1.0, 0.0])
-CAR_RHO = 2.0
-CAR_PHI = np.pi / 2
-CAR_OMEGA = 2.0
+#: The scenes of the car's parts: the centre of the turn (x, y), the radius in metres, the car's
+#: angle on the circle in degrees and its yaw rate in rad/s. The shared release shows the first
+#: (the book's Example 3.23 turns about the same point at the same rate); each student of a class
+#: gets one of them (all three parts the same one), each at a general angle.
+CARS = (
+    ((2, -1), 2, 90, 2),
+    ((1, 2), 1.5, 30, 1.5),
+    ((-2, 1), 2.5, 135, -1),
+    ((0.5, -1.5), 1, -60, 2.5),
+    ((-1, -2), 3, 210, 0.8),
+    ((3, 0.5), 2.2, 20, -2),
+)
 #: The book's own car (Example 3.23): its T_sb, the centre of its turn and its twists.
 BOOK_CAR_T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]])
 BOOK_CAR_V_S = np.array([0, 0, 2.0, -2, -4, 0])
 
 
+def _car(rng) -> tuple[np.ndarray, float, float, float, str]:
+    """(c, rho, phi in radians, omega) of the car drawn by ``rng`` (None: the shared
+    release's), and its note."""
+    (x, y), rho, phi, omega = pick(rng, CARS)
+    note = f"the car of the figure: c = ({x:g}, {y:g}, 0), ρ = {rho:g} m, φ = {phi}°, ω = {omega:g} rad/s"
+    return np.array([x, y, 0.0]), float(rho), float(np.radians(phi)), float(omega), note
+
+
 def car_figure(rng=None):
-    return plot_car_scene(CAR_C, CAR_RHO, CAR_PHI, CAR_OMEGA)
+    return plot_car_scene(*_car(rng)[:4])
+
+
+def _car_case(rng, args_of) -> list[Case]:
+    """The worked example of one part of the car drawn by ``rng``: ``args_of(c, rho, phi,
+    omega)`` gives its inputs."""
+    *scene, note = _car(rng)
+    return [Case(args_of(*scene), note)]
 
 
 CAR_SCENE = r"""
@@ -53,8 +74,7 @@ the angle $\phi$ with the direction of $x_s$ (counterclockwise positive). The ca
 has its origin at the car, $x_b$ along the car's nose, which points along the circle in the
 counterclockwise sense, $y_b$ to the car's left and $z_b$ up. The car turns about the vertical
 line through $c$ at the yaw rate $\omega$ (rad/s, counterclockwise positive; a negative rate
-means the car backs up). In the figure $c = (2, -1, 0)$, $\rho = 2$ m, $\phi = \pi/2$ and
-$\omega = 2$ rad/s.
+means the car backs up). Your worked examples (parts 1 to 3) are {{example}}.
 """
 
 
@@ -120,7 +140,7 @@ where the car is and which way each axis of {b} points before you write it.
     reference=_car_frame,
     output=array(4, 4, group="SE3"),
     cases={
-        "example": lambda rng: [Case((CAR_C, CAR_RHO, CAR_PHI), "the car of the figure")],
+        "example": lambda rng: _car_case(rng, lambda c, rho, phi, omega: (c, rho, phi)),
         "basic": lambda rng: [
             Case((np.zeros(3), 1.0, 0.0), "the unit circle about the origin, φ = 0"),
             Case((np.array([0, 0, 0.0]), 2.0, np.pi / 2), "at the top of a circle about 0"),
@@ -233,11 +253,11 @@ yaw rate; return $\mathcal V_s$, shape (6,), ordered $(\omega, v)$.
     reference=_car_twist_reference,
     output=array(6),
     cases={
-        "example": lambda rng: [
-            Case((_car_frame(CAR_C, CAR_RHO, CAR_PHI), CAR_C, CAR_OMEGA), "the car of the figure")
-        ],
+        "example": lambda rng: _car_case(
+            rng, lambda c, rho, phi, omega: (_car_frame(c, rho, phi), c, omega)
+        ),
         "basic": lambda rng: [
-            Case((BOOK_CAR_T_SB, CAR_C, 2.0), "the book's car, Example 3.23"),
+            Case((BOOK_CAR_T_SB, np.array([2.0, -1, 0]), 2.0), "the book's car, Example 3.23"),
             Case((_car_frame([0, 1.0, 0], 1.0, 0.0), np.array([0, 1.0, 0]), 1.0), "c on y_s"),
             Case((_car_frame([-2.0, 0, 0], 1.0, 1.0), np.array([-2.0, 0, 0]), -0.5), "backing up"),
         ],
@@ -347,12 +367,13 @@ spatial twist (part 2), numpy arrays of shapes (4, 4) and (6,); return $\mathcal
     reference=_body_from_spatial,
     output=array(6),
     cases={
-        "example": lambda rng: [
-            Case(
-                (_car_frame(CAR_C, CAR_RHO, CAR_PHI), np.array([0, 0, 2.0, -2, -4, 0])),
-                "the car of the figure",
-            )
-        ],
+        "example": lambda rng: _car_case(
+            rng,
+            lambda c, rho, phi, omega: (
+                _car_frame(c, rho, phi),
+                _car_twist_reference(None, c, omega),
+            ),
+        ),
         "basic": lambda rng: [
             Case((BOOK_CAR_T_SB, BOOK_CAR_V_S), "the book's car, Example 3.23"),
             Case((_car_frame(np.zeros(3), 1.0, 0.0), np.array([0, 0, 1.0, 0, 0, 0])), "about 0"),

@@ -19,7 +19,7 @@ from ...checking.model import (
     choice,
     pick,
 )
-from ..cases import one_of
+from ..cases import one_of, one_of_each
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- forward kinematics -------------------------------------------------------------------------
@@ -91,12 +91,24 @@ of shape (2,)), `L1` and `L2` positive floats; return $p = (x, y)$.
                 "θ = (2π/3, π/4), L1 = 1, L2 = 1.5",
             ),  # fmt: skip
         ),
-        "basic": lambda rng: [
-            Case((np.array([0.0, 0.0]), 2.0, 1.0), "stretched along x"),
-            Case((np.array([np.pi / 2, -np.pi / 2]), 2.0, 1.0), "up, then back parallel to x"),
-            Case((np.array([np.pi / 4, np.pi / 3]), 1.0, 1.5), "L1 < L2"),
-            Case((np.array([2.5, -1.0]), 1.2, 0.8), "second quadrant"),
-        ],
+        "basic": one_of_each(
+            (
+                Case((np.array([0.0, 0.0]), 2.0, 1.0), "stretched along x"),
+                Case((np.array([np.pi / 2, 0.0]), 1.5, 1.0), "stretched along y"),
+            ),
+            (
+                Case((np.array([np.pi / 2, -np.pi / 2]), 2.0, 1.0), "up, then back parallel to x"),
+                Case((np.array([0.0, np.pi / 2]), 1.0, 2.0), "along x, then up"),
+            ),
+            (
+                Case((np.array([np.pi / 4, np.pi / 3]), 1.0, 1.5), "L1 < L2"),
+                Case((np.array([-np.pi / 6, np.pi / 4]), 0.5, 1.2), "L1 < L2"),
+            ),
+            (
+                Case((np.array([2.5, -1.0]), 1.2, 0.8), "second quadrant"),
+                Case((np.array([-2.2, 0.7]), 1.1, 0.9), "third quadrant"),
+            ),
+        ),
         "random": _fk_random,
         "edge": lambda rng: [
             Case((np.array([0.3, np.pi]), 2.0, 1.0), "folded: θ2 = π"),

@@ -8,9 +8,10 @@ import numpy as np
 import modernrobotics_lib as ml
 from modernrobotics_lib.plotting.scene_orientation import plot_wheel_scene
 
-from ...checking.model import Case, Exercise, Mistake, array, choice
+from ...checking.model import Case, Exercise, Mistake, array, choice, pick
 from ..cases import (
     one_of,
+    one_of_each,
     random_rotations,
     rotation,
     skew_matrix,
@@ -70,10 +71,17 @@ $[\omega]$. Check it: `skew(w) @ x` must equal `np.cross(w, x)`.
             Case((np.array([0.5, 4, -3]),), "ω = (0.5, 4, -3)"),
             Case((np.array([-1.0, -2, 5]),), "ω = (-1, -2, 5)"),
         ),
-        "basic": lambda rng: [
-            Case((np.array(w, dtype=float),), f"ω = {tuple(w)}")
-            for w in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [-0.5, 4, 2.5])
-        ],
+        "basic": one_of_each(
+            *(
+                tuple(Case((np.array(w, dtype=float),), f"ω = {tuple(w)}") for w in slot)
+                for slot in (
+                    ([1, 0, 0], [-2, 0, 0]),
+                    ([0, 1, 0], [0, 3, 0]),
+                    ([0, 0, 1], [0, 0, -1.5]),
+                    ([-0.5, 4, 2.5], [2.5, -3, 0.5]),
+                )
+            )
+        ),
         "random": _skew_random,
         "edge": lambda rng: [
             Case((np.zeros(3),), "ω = 0"),
@@ -149,10 +157,17 @@ Write `unskew(omega_mat)`: `omega_mat` is a 3×3 skew-symmetric numpy array; ret
             Case((skew_matrix([0.5, 4, -3]),), "[ω] for ω = (0.5, 4, -3)"),
             Case((skew_matrix([-1.0, -2, 5]),), "[ω] for ω = (-1, -2, 5)"),
         ),
-        "basic": lambda rng: [
-            Case((skew_matrix(w),), f"[ω] for ω = {tuple(w)}")
-            for w in ([1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [-0.5, 4, 2.5])
-        ],
+        "basic": one_of_each(
+            *(
+                tuple(Case((skew_matrix(w),), f"[ω] for ω = {tuple(w)}") for w in slot)
+                for slot in (
+                    ([1.0, 0, 0], [-2.0, 0, 0]),
+                    ([0, 1.0, 0], [0, 3.0, 0]),
+                    ([0, 0, 1.0], [0, 0, -1.5]),
+                    ([-0.5, 4, 2.5], [2.5, -3, 0.5]),
+                )
+            )
+        ),
         "random": _unskew_random,
         "edge": lambda rng: [
             Case((np.zeros((3, 3)),), "the zero matrix"),
@@ -248,12 +263,9 @@ derivative) are 3×3 numpy arrays; return $\omega_s$. For the wheel, `R` comes f
     reference=ml.spatial_angular_velocity,
     output=array(3),
     cases={
-        "example": lambda rng: [
-            Case(
-                (_wheel(*WHEEL[:2]), _wheel_rate(_wheel(*WHEEL[:2]), *WHEEL[2:])),
-                "the wheel of the figure",
-            )
-        ],
+        "example": lambda rng: _wheel_case(
+            rng, lambda psi, phi, a, b: (_wheel(psi, phi), _wheel_rate(_wheel(psi, phi), a, b))
+        ),
         "basic": _omega_basic,
         "random": _omega_random,
         "edge": _omega_edge,
@@ -285,8 +297,35 @@ derivative) are 3×3 numpy arrays; return $\omega_s$. For the wheel, `R` comes f
 
 # -- the wheel of the scene, and its body angular velocity --------------------------------------
 
-#: The wheel of the figure and of the worked examples: heading, roll, and their rates.
-WHEEL = (np.radians(30), np.radians(60), 0.5, 4.0)
+#: The wheels of the figure and of the worked examples: heading and roll in degrees, their rates
+#: in rad/s. The shared release shows the first; each student of a class gets one of them (all
+#: four tasks the same one). No angle is a multiple of 90°, so that the order of the product,
+#: the axis and the signs show on every one (tests/test_personal.py).
+WHEELS = (
+    (30, 60, 0.5, 4.0),
+    (45, 120, 0.8, -3.0),
+    (-60, 35, -0.6, 5.0),
+    (150, -50, 1.2, 2.5),
+    (-120, 75, 0.4, -6.0),
+    (20, -130, -1.0, 3.5),
+)
+
+
+def _wheel_case(rng, args_of) -> list[Case]:
+    """The worked example of one task of the wheel drawn by ``rng`` (None: the shared
+    release's): ``args_of(psi, phi, psi_dot, phi_dot)``, angles in radians, gives its inputs."""
+    psi, phi, psi_dot, phi_dot = pick(rng, WHEELS)
+    note = (
+        f"the wheel of the figure: ψ = {psi}°, φ = {phi}°, ψ̇ = {psi_dot:g}, φ̇ = {phi_dot:g} rad/s"
+    )
+    return [Case(args_of(np.radians(psi), np.radians(phi), psi_dot, phi_dot), note)]
+
+
+def _wheel_figure(rng):
+    psi, phi, psi_dot, phi_dot = pick(rng, WHEELS)
+    return plot_wheel_scene(np.radians(psi), np.radians(phi), psi_dot, phi_dot)
+
+
 _Z, _Y = np.array([0, 0, 1.0]), np.array([0, 1.0, 0])
 
 
@@ -327,8 +366,8 @@ WHEEL_ORIENTATION = Exercise(
 *The scene.* The room's frame {s} has $z_s$ up. A wheel's frame {b} sits at its centre with
 $y_b$ along the axle; at $\psi = \phi = 0$ it is aligned with {s}. The heading $\psi$ turns the
 axle about the room's vertical $z_s$ (counter-clockwise seen from above), and the wheel rolls
-by $\phi$ about its own axle $y_b$. The figure shows $\psi = 30°$, $\phi = 60°$; in parts 2
-to 4 the angles change at the rates $\dot\psi = 0.5$ rad/s and $\dot\phi = 4$ rad/s.
+by $\phi$ about its own axle $y_b$; in parts 2 to 4 the angles change at the rates
+$\dot\psi$ and $\dot\phi$. Your worked examples (parts 1 to 4) are {{example}}.
 
 Write `wheel_orientation(psi, phi)`: both angles in radians; return $R_{sb}$. (Which of the
 two turns is about a fixed axis, which about an axis of the wheel, and what does that say about
@@ -339,7 +378,7 @@ the order of the product?)
     reference=_wheel,
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [Case(WHEEL[:2], "the figure: ψ = 30°, φ = 60°")],
+        "example": lambda rng: _wheel_case(rng, lambda psi, phi, a, b: (psi, phi)),
         "basic": lambda rng: [
             Case((0.0, 0.0), "at rest: aligned with {s}"),
             Case((np.pi / 2, 0.0), "heading 90°: the axle along -x_s"),
@@ -376,7 +415,7 @@ the order of the product?)
         ),
     ],
     kind="scene",
-    figure=lambda rng: plot_wheel_scene(*WHEEL),
+    figure=_wheel_figure,
 )
 
 
@@ -419,7 +458,7 @@ part 1; a 3×3 numpy array), `psi_dot` and `phi_dot` the rates in rad/s; return 
     reference=_wheel_rate,
     output=array(3, 3),
     cases={
-        "example": lambda rng: [Case((_wheel(*WHEEL[:2]), *WHEEL[2:]), "the wheel of the figure")],
+        "example": lambda rng: _wheel_case(rng, lambda psi, phi, a, b: (_wheel(psi, phi), a, b)),
         "basic": lambda rng: [
             Case((np.eye(3), 1.0, 0.0), "at rest orientation, only the heading turns"),
             Case((np.eye(3), 0.0, 2.0), "at rest orientation, only the roll"),
@@ -491,15 +530,13 @@ matrix), `omega_s` (shape (3,)) its angular velocity written in {s}; return $\om
     reference=lambda R, omega_s: np.asarray(R).T @ np.asarray(omega_s),
     output=array(3),
     cases={
-        "example": lambda rng: [
-            Case(
-                (
-                    _wheel(*WHEEL[:2]),
-                    _vee_of(_wheel_rate(_wheel(*WHEEL[:2]), *WHEEL[2:]) @ _wheel(*WHEEL[:2]).T),
-                ),
-                "the wheel of the figure",
-            )
-        ],
+        "example": lambda rng: _wheel_case(
+            rng,
+            lambda psi, phi, a, b: (
+                _wheel(psi, phi),
+                _vee_of(_wheel_rate(_wheel(psi, phi), a, b) @ _wheel(psi, phi).T),
+            ),
+        ),
         "basic": lambda rng: [
             Case((rotation(_Z, np.pi / 2), np.array([1.0, 0, 0])), "R = Rot(z, 90°), ω_s = x_s"),
             Case((rotation(unit([1, 1, 0]), 1.0), np.array([0.5, -1, 2])), "general"),

@@ -10,8 +10,17 @@ from modernrobotics_lib import TOLERANCE
 from modernrobotics_lib.plotting.scene_exp_coords import plot_turn_scene
 
 from ...checking.comparators import log_accept
-from ...checking.model import POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice
-from ..cases import one_of, random_axes, random_rotations, rotation, skew_matrix, unit, vee
+from ...checking.model import POINTS_WITH_ROBUST, Case, Exercise, Mistake, array, choice, pick
+from ..cases import (
+    one_of,
+    one_of_each,
+    random_axes,
+    random_rotations,
+    rotation,
+    skew_matrix,
+    unit,
+    vee,
+)
 from . import SETUP_WITH_TOLERANCE, Assignment
 
 # -- Rodrigues' formula -------------------------------------------------------------------------
@@ -97,13 +106,28 @@ is needed, and none is allowed (a shortcut $R = I$ for small θ is wrong by abou
             Case((unit([2, 3, 6]), 2.1), "2.1 rad about (2, 3, 6)/7"),
             Case((unit([6, -2, 3]), 0.4), "0.4 rad about (6, -2, 3)/7"),
         ),
-        "basic": lambda rng: [
-            Case((np.array([1.0, 0, 0]), np.pi / 2), "90 degrees about x"),
-            Case((np.array([0, 1.0, 0]), np.pi / 2), "90 degrees about y"),
-            Case((np.array([0, 0, 1.0]), np.pi / 2), "90 degrees about z"),
-            Case((unit([1, 2, 2]), 1.0), "1 rad about (1, 2, 2)/3"),
-            Case((unit([-1, 1, 3]), -2.0), "a negative angle"),
-        ],
+        "basic": one_of_each(
+            (
+                Case((np.array([1.0, 0, 0]), np.pi / 2), "90 degrees about x"),
+                Case((np.array([1.0, 0, 0]), -np.pi / 3), "-60 degrees about x"),
+            ),
+            (
+                Case((np.array([0, 1.0, 0]), np.pi / 2), "90 degrees about y"),
+                Case((np.array([0, 1.0, 0]), 2 * np.pi / 3), "120 degrees about y"),
+            ),
+            (
+                Case((np.array([0, 0, 1.0]), np.pi / 2), "90 degrees about z"),
+                Case((np.array([0, 0, 1.0]), np.pi / 4), "45 degrees about z"),
+            ),
+            (
+                Case((unit([1, 2, 2]), 1.0), "1 rad about (1, 2, 2)/3"),
+                Case((unit([2, -1, 2]), 1.3), "1.3 rad about (2, -1, 2)/3"),
+            ),
+            (
+                Case((unit([-1, 1, 3]), -2.0), "a negative angle"),
+                Case((unit([3, 1, -1]), -1.5), "a negative angle"),
+            ),
+        ),
         "random": _rodrigues_random,
         "edge": _rodrigues_edge,
         "robust": _rodrigues_robust,
@@ -247,12 +271,26 @@ rotation matrix. You may call your `rodrigues`.
             Case((unit([2, -3, 6]) * 2.0,), "2 rad about (2, -3, 6)/7"),
             Case((unit([1, 1, -1]) * 1.5,), "1.5 rad about (1, 1, -1)/√3"),
         ),
-        "basic": lambda rng: [
-            Case((np.array([0, np.sqrt(3) / 2, 0.5]) * np.pi / 6,), "30° about (0, 0.866, 0.5)"),
-            Case((np.array([1.0, 0, 0]),), "1 rad about x"),
-            Case((np.array([1.0, 2, 2]),), "θ = 3 about (1, 2, 2)/3"),
-            Case((np.array([-0.2, 0.1, 0.3]),), "a small general rotation"),
-        ],
+        "basic": one_of_each(
+            (
+                Case(
+                    (np.array([0, np.sqrt(3) / 2, 0.5]) * np.pi / 6,), "30° about (0, 0.866, 0.5)"
+                ),
+                Case((np.array([0.6, 0, 0.8]) * np.pi / 4,), "45° about (0.6, 0, 0.8)"),
+            ),
+            (
+                Case((np.array([1.0, 0, 0]),), "1 rad about x"),
+                Case((np.array([0, -1.5, 0]),), "1.5 rad about -y"),
+            ),
+            (
+                Case((np.array([1.0, 2, 2]),), "θ = 3 about (1, 2, 2)/3"),
+                Case((np.array([-2.0, 1, 2]),), "θ = 3 about (-2, 1, 2)/3"),
+            ),
+            (
+                Case((np.array([-0.2, 0.1, 0.3]),), "a small general rotation"),
+                Case((np.array([0.25, -0.3, 0.1]),), "a small general rotation"),
+            ),
+        ),
         "random": _exp_random,
         "edge": _exp_edge,
         "robust": _exp_robust,
@@ -653,14 +691,31 @@ $\theta \in [0, \pi]$, as in `log_so3` (you may call your `log_so3`).
 
 # -- a scene: a body turned about a drawn axis (three linked parts) -----------------------------
 
-#: The scene: the axis's azimuth and elevation and the turn, in degrees, as drawn, and the
-#: orientation of {b} before the turn ({s} turned 90° about z_s).
-SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN = 60.0, 30.0, 120.0
+#: The scenes: the axis's azimuth and elevation and the turn, in degrees, as drawn. The shared
+#: release shows the first; each student of a class gets one of them (all three parts the same
+#: one), each with a general axis and a turn short of a half turn.
+SCENES = (
+    (60.0, 30.0, 120.0),
+    (50.0, 20.0, 100.0),
+    (-30.0, 40.0, 150.0),
+    (120.0, -25.0, 80.0),
+    (200.0, 35.0, 135.0),
+    (-100.0, 15.0, 110.0),
+)
+#: The orientation of {b} before the turn ({s} turned 90° about z_s).
 SCENE_R_START = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
 
 
 def _scene_figure(rng=None):
-    return plot_turn_scene(SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN, SCENE_R_START)
+    return plot_turn_scene(*pick(rng, SCENES), SCENE_R_START)
+
+
+def _scene_case(rng, args_of) -> list[Case]:
+    """The worked example of one part of the scene drawn by ``rng`` (None: the shared
+    release's): ``args_of(azimuth, elevation, turn)`` gives its inputs."""
+    azimuth, elevation, turn = pick(rng, SCENES)
+    note = f"the drawn scene: azimuth {azimuth:g}°, elevation {elevation:g}°, turn {turn:g}°"
+    return [Case(args_of(azimuth, elevation, turn), note)]
 
 
 SCENE_CAPTION = r"""
@@ -671,9 +726,9 @@ $x_s$–$y_s$ plane, from $x_s$ towards $y_s$ to the axis's shadow in that plane
 **elevation** is the angle from that plane up towards $z_s$ (both in degrees; the drawn
 direction $\hat\omega$ points away from the origin). The body's frame {b} is turned about
 that axis, which stays fixed in {s}, by the **turn** (degrees, right-handed about
-$\hat\omega$: thumb along $\hat\omega$, fingers curl the positive way). Drawn: azimuth 60°,
-elevation 30°, turn 120°; before the turn {b} is {s} turned 90° about $z_s$ ($x_b = y_s$,
-$y_b = -x_s$, $z_b = z_s$).
+$\hat\omega$: thumb along $\hat\omega$, fingers curl the positive way). Your worked examples
+(parts 1 to 3) are {{example}}; before the turn {b} is {s} turned 90° about $z_s$
+($x_b = y_s$, $y_b = -x_s$, $z_b = z_s$).
 """
 
 
@@ -736,9 +791,7 @@ $\|\hat\omega\theta\| \le \pi$ is the same rotation as the drawn turn.
     output=array(3),
     compared="For a half turn both ω̂π and -ω̂π are accepted; a result longer than π is not.",
     cases={
-        "example": lambda rng: [
-            Case((SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN), "the drawn scene")
-        ],
+        "example": lambda rng: _scene_case(rng, lambda *angles: angles),
         "basic": lambda rng: [
             Case((0.0, 0.0, 90.0), "a quarter turn about x_s"),
             Case((90.0, 0.0, 45.0), "45° about y_s"),
@@ -829,8 +882,6 @@ def _turned_edge(rng):
     ]
 
 
-_SCENE_OMEGA_THETA = _scene_exp_reference(SCENE_AZIMUTH, SCENE_ELEVATION, SCENE_TURN)
-
 SCENE_TURNED_FRAME = Exercise(
     solution=scene_turned_frame,
     instructions=r"""
@@ -850,7 +901,9 @@ multiplies $R_{sb}$ when its axis is read in {s} (section 1.5); you may call you
     reference=lambda w, R: _exp(w) @ np.asarray(R, dtype=float),
     output=array(3, 3, group="SO3"),
     cases={
-        "example": lambda rng: [Case((_SCENE_OMEGA_THETA, SCENE_R_START), "the drawn scene")],
+        "example": lambda rng: _scene_case(
+            rng, lambda *angles: (_scene_exp_reference(*angles), SCENE_R_START)
+        ),
         "basic": lambda rng: [
             Case((np.array([0, 0, np.pi / 2]), rotation([1.0, 0, 0], np.pi / 2)), "about z_s"),
             Case((np.array([np.pi / 2, 0, 0]), SCENE_R_START), "a quarter turn about x_s"),
@@ -904,8 +957,8 @@ def _back_reference(R1, R2):
     return ml.exp_coords_from_rotation(np.asarray(R2, dtype=float) @ np.asarray(R1).T)
 
 
-def _scene_end():
-    return _exp(_SCENE_OMEGA_THETA) @ SCENE_R_START
+def _scene_end(*angles):
+    return _exp(_scene_exp_reference(*angles)) @ SCENE_R_START
 
 
 def _back_random(rng):
@@ -954,7 +1007,9 @@ the turn (you may call your `log_so3`). On the drawn scene you get part 1's answ
     output=array(3),
     compared="For a half turn both ω̂π and -ω̂π are accepted; a result longer than π is not.",
     cases={
-        "example": lambda rng: [Case((SCENE_R_START, _scene_end()), "the drawn scene")],
+        "example": lambda rng: _scene_case(
+            rng, lambda *angles: (SCENE_R_START, _scene_end(*angles))
+        ),
         "basic": lambda rng: [
             Case((np.eye(3), rotation([0, 0, 1.0], 0.7)), "from {s}, about z_s"),
             Case((SCENE_R_START, rotation([1.0, 0, 0], np.pi / 2) @ SCENE_R_START), "about x_s"),
