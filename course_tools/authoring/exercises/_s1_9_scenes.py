@@ -67,7 +67,7 @@ def _car_frame(c, rho, phi) -> np.ndarray:
 
 
 def car_transform(c, rho, phi):
-    """T_sb of the car on the circle of radius rho about c, at the angle phi."""
+    """T_sb (4x4) of the car on the circle of radius rho about c (3), at the angle phi (radians)."""
     ### BEGIN SOLUTION
     c = np.asarray(c, dtype=float)
     heading = phi + np.pi / 2  # the nose points along the circle, counterclockwise
@@ -169,7 +169,8 @@ where the car is and which way each axis of {b} points before you write it.
 
 
 def car_spatial_twist(T_sb, c, omega):
-    """V_s of the car at T_sb turning at the yaw rate omega about the vertical line through c."""
+    """V_s (6), ordered (omega, v), of the car at T_sb (4x4) turning at the yaw rate omega
+    (rad/s) about the vertical line through c (3)."""
     ### BEGIN SOLUTION
     c = np.asarray(c, dtype=float)
     omega_s = np.array([0.0, 0.0, omega])
@@ -283,7 +284,7 @@ yaw rate; return $\mathcal V_s$, shape (6,), ordered $(\omega, v)$.
 
 
 def car_body_twist(T_sb, V_s):
-    """V_b of the car at T_sb whose spatial twist is V_s."""
+    """V_b (6), ordered (omega, v), of the car at T_sb (4x4) whose spatial twist is V_s (6)."""
     ### BEGIN SOLUTION
     T_sb = np.asarray(T_sb, dtype=float)
     V_s = np.asarray(V_s, dtype=float)
@@ -431,7 +432,8 @@ def _weight(T_xf, mass) -> np.ndarray:
 
 
 def weight_wrench(T_xf, mass):
-    """The weight of a body of mass `mass` at the origin of {x}, as a wrench written in {x}."""
+    """F_x (6), ordered (m, f), the weight of a body of `mass` kg at the origin of {x}, written
+    in {x}; T_xf (4x4) is the configuration of the sensor frame {f} in {x}."""
     ### BEGIN SOLUTION
     R_xf = np.asarray(T_xf, dtype=float)[:3, :3]
     f_f = np.array([0.0, -10.0 * mass, 0.0])  # the weight, down along -y_f, g = 10
@@ -535,7 +537,8 @@ $g = 10$ m/s², as the scene says.
 
 
 def sensor_wrench(T_hf, F_h, T_af, F_a):
-    """The wrench F_f measured at the sensor: [Ad_T_hf]^T F_h + [Ad_T_af]^T F_a."""
+    """F_f (6), the wrench the sensor {f} measures, from the wrenches F_h in {h} and F_a in {a}
+    (6 each, ordered (m, f)) and the configurations T_hf and T_af of {f} in {h} and in {a} (4x4)."""
 
     ### BEGIN SOLUTION
     def to_f(T, F):
@@ -671,7 +674,8 @@ do the two weights twist the sensor, about which axis of {f}, and by how many N 
 
 
 def line_of_force(F):
-    """The point r of the line of force of the wrench F = (m, f) nearest the origin."""
+    """r (3), the point nearest the origin of the line of force of the wrench F = (m, f) (6), in
+    the wrench's frame."""
     ### BEGIN SOLUTION
     F = np.asarray(F, dtype=float)
     m, f = F[:3], F[3:]

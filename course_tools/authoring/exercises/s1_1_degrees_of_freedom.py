@@ -16,7 +16,7 @@ from . import Assignment
 
 
 def rigid_body_dof(n):
-    """Degrees of freedom of a rigid body in n-dimensional space."""
+    """The dof of a rigid body in n-dimensional space (n, a whole number >= 1), a whole number."""
     ### BEGIN SOLUTION
     return n + n * (n - 1) // 2
     ### END SOLUTION
@@ -86,7 +86,9 @@ $n$-dimensional space, e.g. `rigid_body_dof(3)` is 6.
 
 
 def grubler(m, N, joint_freedoms):
-    """Degrees of freedom of a mechanism by Grübler's formula."""
+    """The dof by Grübler's formula, a whole number, of a mechanism: m, 3 (planar) or 6
+    (spatial); N, its number of links, the ground included; joint_freedoms, the f_i of its joints
+    (a sequence, maybe empty)."""
     ### BEGIN SOLUTION
     J = len(joint_freedoms)
     return m * (N - 1 - J) + sum(joint_freedoms)
@@ -213,7 +215,8 @@ _F = {"R": 1, "P": 1, "H": 1, "C": 2, "U": 2, "S": 3}
 
 
 def grubler_from_joints(m, N, joints):
-    """Degrees of freedom of a mechanism by Grübler's formula, from its joint letters."""
+    """The dof by Grübler's formula, a whole number: m and N as in grubler; joints, one
+    upper-case letter per joint (a string such as "RRRP", or a list)."""
     ### BEGIN SOLUTION
     freedoms = {"R": 1, "P": 1, "H": 1, "C": 2, "U": 2, "S": 3}
     f = [freedoms[j] for j in joints]
@@ -345,7 +348,8 @@ _MECHANISMS = {
 
 
 def mechanism_counts(mechanism):
-    """(N, J, sum of f_i) of one of the mechanisms described in the instructions."""
+    """(N, J, sum of f_i), three whole numbers, of mechanism, one of the mechanisms named in the
+    instructions."""
     ### BEGIN SOLUTION
     counts = {
         "four-bar": (4, 4, 4),
@@ -463,8 +467,8 @@ _VERDICTS = {
 
 
 def grubler_verdict(mechanism):
-    """Whether Grübler's count of the described mechanism is its dof ("exact") or only a
-    lower bound."""
+    """What Grübler's count is of the dof of mechanism, one of the mechanisms named in the
+    instructions: "exact", "lower bound" or "upper bound"."""
     ### BEGIN SOLUTION
     dependent = {"parallelogram", "door", "four-bar in space", "Bennett"}
     return "lower bound" if mechanism in dependent else "exact"
@@ -553,7 +557,8 @@ _SCENE_LINKS = (("A", "B", "F"), ("A", "C"), ("C", "D"), ("B", "D"), ("C", "E"),
 
 
 def linkage_dof(links):
-    """The dof by Grübler's formula of a planar linkage of pins, given the pins of each link."""
+    """The dof by Grübler's formula, a whole number, of a planar linkage of pins: links, one
+    tuple of pin names per link, the ground first."""
     ### BEGIN SOLUTION
     pins = {pin for link in links for pin in link}
     J = sum(sum(pin in link for link in links) - 1 for pin in pins)

@@ -16,7 +16,7 @@ from . import SETUP_WITH_TOLERANCE, Assignment
 
 
 def sphere_chart(p):
-    """(latitude, longitude) of the unit vector p, in radians."""
+    """(latitude, longitude), in radians, of the unit vector p (3), away from the poles."""
     ### BEGIN SOLUTION
     x, y, z = p
     return np.arctan2(z, np.hypot(x, y)), np.arctan2(y, x)
@@ -118,7 +118,8 @@ radians.
 
 
 def regular_charts(p):
-    """Which of the two charts of the atlas is regular at the unit vector p."""
+    """Which charts of the atlas are regular at the unit vector p (3): "both", "A only", "B only"
+    or "neither"."""
     ### BEGIN SOLUTION
     a_regular = np.hypot(p[0], p[1]) > TOLERANCE  # chart A's poles lie on the z-axis
     b_regular = np.hypot(p[1], p[2]) > TOLERANCE  # chart B's on the x-axis
@@ -267,7 +268,7 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
 
 
 def wrap_angle(theta):
-    """The representative of the angle theta in (-pi, pi]."""
+    """The angle in (-pi, pi] that differs from theta (radians, any float) by whole turns."""
     ### BEGIN SOLUTION
     return float(np.pi - np.mod(np.pi - theta, 2 * np.pi))
     ### END SOLUTION
@@ -374,7 +375,8 @@ _TOPOLOGIES = (
 
 
 def serial_chain_topology(joints):
-    """The topology of the C-space of a serial chain of R and P joints, as a string."""
+    """The topology of the C-space of a serial chain, joints a string of "R" and "P" from base to
+    tip, as a string written as in the instructions."""
     ### BEGIN SOLUTION
     p, r = joints.count("P"), joints.count("R")
     factors = []
@@ -480,7 +482,8 @@ _CSPACES = {
 
 
 def robot_cspace(robot):
-    """The topology of the C-space of one of the robots the instructions describe."""
+    """The topology of the C-space of robot, one of the robots named in the instructions, as one
+    of the strings they list."""
     ### BEGIN SOLUTION
     return {
         "spherical pendulum": "S^2",

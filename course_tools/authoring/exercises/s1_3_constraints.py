@@ -26,7 +26,8 @@ from . import SETUP_WITH_TOLERANCE, Assignment
 
 
 def four_bar_loop(theta, lengths):
-    """The loop-closure constraints g(theta) of the planar four-bar; zero when it closes."""
+    """g(theta), shape (3,), the loop-closure constraints of the four-bar at the joint angles
+    theta (4, radians) with the link lengths `lengths` (4); zero when the loop closes."""
     ### BEGIN SOLUTION
     phi = np.cumsum(theta)
     L = np.asarray(lengths, dtype=float)
@@ -124,7 +125,8 @@ joint at $\pi/2$ closes: $g = 0$.
 
 
 def four_bar_pfaffian(theta, lengths):
-    """The Pfaffian matrix A(theta) = dg/dtheta of the four-bar's loop closure."""
+    """A(theta), shape (3, 4), the Pfaffian matrix of the four-bar's loop closure at the joint
+    angles theta (4, radians) with the link lengths `lengths` (4)."""
     ### BEGIN SOLUTION
     phi = np.cumsum(theta)
     L = np.asarray(lengths, dtype=float)
@@ -250,7 +252,8 @@ Write `four_bar_pfaffian(theta, lengths)`: `theta` $= (\theta_1, \dots, \theta_4
 
 
 def satisfies_pfaffian(A, theta_dot):
-    """Whether the velocity theta_dot satisfies the Pfaffian constraint A theta_dot = 0."""
+    """Whether the velocity theta_dot, shape (n,), satisfies the Pfaffian constraint of A, shape
+    (k, n), to within TOLERANCE."""
     ### BEGIN SOLUTION
     residual = np.asarray(A, dtype=float) @ np.asarray(theta_dot, dtype=float)
     return bool(np.max(np.abs(residual), initial=0.0) <= TOLERANCE)
@@ -408,7 +411,8 @@ of shape (n,); return whether $\dot\theta$ satisfies the constraint.
 
 # fmt: off
 def rolling_coin_pfaffian(q, r):
-    """The Pfaffian constraint matrix A(q) of the rolling coin, q = (x, y, phi, theta)."""
+    """A(q), shape (2, 4), the Pfaffian constraint matrix of the rolling coin of radius r at its
+    configuration q = (x, y, phi, theta)."""
     ### BEGIN SOLUTION
     phi = q[2]
     return np.array([[1.0, 0.0, 0.0, -r * np.cos(phi)],
@@ -528,7 +532,8 @@ _KINDS = {
 
 
 def constraint_kind(constraint):
-    """Whether the described constraint is holonomic, nonholonomic or an inequality."""
+    """The kind of constraint, one of the constraints named in the instructions: "holonomic",
+    "nonholonomic" or "inequality"."""
     ### BEGIN SOLUTION
     if constraint in ("joint limit", "floor"):
         return "inequality"
@@ -638,7 +643,8 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
 
 
 def cspace_dimension(n, constraints):
-    """The dimension of the C-space of n coordinates under the given constraints."""
+    """The dimension of the C-space of n coordinates under constraints, a list of "holonomic" and
+    "nonholonomic"."""
     ### BEGIN SOLUTION
     return n - sum(1 for c in constraints if c == "holonomic")
     ### END SOLUTION

@@ -26,7 +26,8 @@ from . import SETUP_WITH_TOLERANCE, Assignment
 
 
 def planar_2r_fk(theta, L1, L2):
-    """The tip (x, y) of the planar 2R arm at the joint angles theta = (theta1, theta2)."""
+    """The tip p = (x, y) of the planar 2R arm with the links L1, L2 at the joint angles theta
+    (2, radians)."""
     ### BEGIN SOLUTION
     t1, t2 = theta
     return np.array(
@@ -136,7 +137,8 @@ of shape (2,)), `L1` and `L2` positive floats; return $p = (x, y)$.
 
 
 def planar_2r_workspace(L1, L2):
-    """The inner and outer radii (r_min, r_max) of the planar 2R arm's workspace."""
+    """(r_min, r_max), the inner and outer radii of the workspace of the planar 2R arm with the
+    links L1, L2."""
     ### BEGIN SOLUTION
     return abs(L1 - L2), L1 + L2
     ### END SOLUTION
@@ -207,7 +209,7 @@ size; return $(r_{\min}, r_{\max})$, in this order.
 
 
 def planar_2r_reachable(p, L1, L2):
-    """Whether the planar 2R arm with links L1, L2 reaches the point p."""
+    """Whether the planar 2R arm with the links L1, L2 reaches the point p (2)."""
     ### BEGIN SOLUTION
     r = np.hypot(p[0], p[1])
     return bool(abs(L1 - L2) - TOLERANCE <= r <= L1 + L2 + TOLERANCE)
@@ -329,8 +331,8 @@ Write `planar_2r_reachable(p, L1, L2)`: `p` is a point (a numpy array of shape (
 
 
 def planar_2r_ik(p, L1, L2):
-    """Both joint-angle solutions (theta1, theta2) of the planar 2R arm reaching p, as rows:
-    theta2 >= 0 first, theta2 <= 0 second."""
+    """Both joint-angle solutions (theta1, theta2), radians, of the planar 2R arm with the links
+    L1, L2 reaching p (2), as the rows of a 2x2 array: theta2 >= 0 first, theta2 <= 0 second."""
     ### BEGIN SOLUTION
     x, y = p
     c2 = np.clip((x * x + y * y - L1**2 - L2**2) / (2 * L1 * L2), -1.0, 1.0)
@@ -571,7 +573,8 @@ _SLOTS = {
 
 
 def task_space(task):
-    """The task space that fits one of the tasks the instructions describe."""
+    """The task space of task, one of the tasks named in the instructions, as one of the strings
+    they list."""
     ### BEGIN SOLUTION
     return {
         "whiteboard": "R^2",

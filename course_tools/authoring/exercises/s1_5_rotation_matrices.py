@@ -26,7 +26,7 @@ from . import SETUP_WITH_TOLERANCE, Assignment
 
 
 def is_rotation(R):
-    """Whether R is in SO(3), within TOLERANCE per entry of R^T R - I."""
+    """Whether R (3x3) is a rotation matrix, to within TOLERANCE."""
     ### BEGIN SOLUTION
     R = np.asarray(R, dtype=float)
     orthogonal = np.abs(R.T @ R - np.eye(3)).max() <= TOLERANCE
@@ -173,7 +173,7 @@ Write `is_rotation(R)`: `R` is a 3×3 numpy array of floats; return whether it i
 
 
 def chain_rotations(R_ab, R_bc):
-    """The orientation R_ac of frame {c} in frame {a}: R_ab R_bc."""
+    """R_ac (3x3), the orientation of {c} in {a}, from R_ab ({b} in {a}) and R_bc ({c} in {b})."""
     ### BEGIN SOLUTION
     return np.asarray(R_ab, dtype=float) @ np.asarray(R_bc, dtype=float)
     ### END SOLUTION
@@ -254,7 +254,8 @@ $R_{bc}R_{ab}$).
 
 
 def vector_in_body_frame(R_sb, p_s):
-    """The coordinates p_b = R_sb^T p_s in {b} of a vector given in {s}."""
+    """p_b (3), the vector p_s (3, written in {s}) written in {b}; R_sb (3x3) is the orientation
+    of {b} in {s}."""
     ### BEGIN SOLUTION
     return np.asarray(R_sb, dtype=float).T @ np.asarray(p_s, dtype=float)
     ### END SOLUTION
@@ -324,7 +325,8 @@ $R_{sb}$?)
 
 
 def rotate_frame(R_sb, R_rot, in_body_frame):
-    """The new orientation of {b} after the rotation R_rot about an axis of {s} or of {b}."""
+    """The new orientation (3x3) of {b} in {s} after the rotation R_rot (3x3) about an axis read
+    in {b} (in_body_frame True) or in {s} (False); R_sb (3x3) is the one before."""
     ### BEGIN SOLUTION
     R_sb = np.asarray(R_sb, dtype=float)
     R_rot = np.asarray(R_rot, dtype=float)
@@ -448,7 +450,8 @@ _TILTED = ("e", "f")
 
 
 def multiplication_side(sentence):
-    """'pre' or 'post': on which side the rotation of the sentence multiplies R_sb."""
+    """On which side the rotation described by sentence (a letter of the instructions)
+    multiplies R_sb: "pre" or "post"."""
     ### BEGIN SOLUTION
     answers = {"a": "pre", "b": "post", "c": "pre", "d": "post"}
     answers |= {"e": "post", "f": "pre", "g": "pre", "h": "post"}
@@ -562,7 +565,8 @@ _DOWN = np.diag([1.0, -1, -1])
 
 
 def camera_orientation(pan, tilt):
-    """R_sc of the camera on its pan-tilt head: Rot(z_s, pan) R_rest Rot(x_c, -tilt)."""
+    """R_sc (3x3), the orientation of the camera in the room, for the pan and tilt angles in
+    radians."""
 
     ### BEGIN SOLUTION
     def rot_z(a):
@@ -665,7 +669,7 @@ made, and on which side it multiplies; check the sign of the tilt on the figure.
 
 
 def gripper_orientation(yaw):
-    """R_sb of the gripper: z_b straight down, x_b horizontal at yaw from x_s, y_b = z_b x x_b."""
+    """R_sb (3x3), the orientation of the gripper in the room, for the yaw in radians."""
     ### BEGIN SOLUTION
     x_b = np.array([np.cos(yaw), np.sin(yaw), 0.0])
     z_b = np.array([0.0, 0.0, -1.0])
@@ -730,7 +734,8 @@ of {b} written in {s}: two are given, the third follows from right-handedness.)
 
 
 def gripper_in_camera(R_sc, R_sb):
-    """R_cb, the gripper's orientation as the camera sees it: R_sc^T R_sb."""
+    """R_cb (3x3), the gripper's orientation in the camera's frame, from R_sc (the camera in the
+    room) and R_sb (the gripper in the room), both 3x3."""
     ### BEGIN SOLUTION
     return np.asarray(R_sc, dtype=float).T @ np.asarray(R_sb, dtype=float)
     ### END SOLUTION
@@ -794,7 +799,8 @@ the camera's frame. (Name it by its subscripts and let them cancel. You may test
 
 
 def direction_in_camera(R_cb, d_b):
-    """A direction fixed to the gripper, written in {b}, written in the camera's frame."""
+    """The direction d_b (3), fixed to the gripper and written in {b}, written in the camera's
+    frame {c}; R_cb (3x3) is the gripper's orientation in {c}."""
     ### BEGIN SOLUTION
     return np.asarray(R_cb, dtype=float) @ np.asarray(d_b, dtype=float)
     ### END SOLUTION

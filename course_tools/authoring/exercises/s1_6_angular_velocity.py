@@ -25,7 +25,7 @@ from . import Assignment
 
 
 def skew(omega):
-    """The skew-symmetric matrix [omega], with [omega] x = omega x x."""
+    """[omega] (3x3), the skew-symmetric matrix of the vector omega (3)."""
     ### BEGIN SOLUTION
     w1, w2, w3 = omega
     return np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
@@ -112,7 +112,7 @@ $[\omega]$. Check it: `skew(w) @ x` must equal `np.cross(w, x)`.
 
 
 def unskew(omega_mat):
-    """The vector omega of the skew-symmetric matrix [omega] (the inverse of skew)."""
+    """omega (3), the vector of the 3x3 skew-symmetric matrix omega_mat."""
     ### BEGIN SOLUTION
     W = np.asarray(omega_mat, dtype=float)
     return np.array([W[2, 1], W[0, 2], W[1, 0]])
@@ -182,7 +182,8 @@ Write `unskew(omega_mat)`: `omega_mat` is a 3×3 skew-symmetric numpy array; ret
 
 
 def spatial_angular_velocity(R, R_dot):
-    """omega_s, from [omega_s] = R_dot R^T."""
+    """omega_s (3), the angular velocity in {s} of the rotation R (3x3) whose time derivative is
+    R_dot (3x3)."""
     ### BEGIN SOLUTION
     W = np.asarray(R_dot, dtype=float) @ np.asarray(R, dtype=float).T
     return np.array([W[2, 1], W[0, 2], W[1, 0]])
@@ -300,7 +301,8 @@ def _wheel_rate(R, psi_dot, phi_dot):
 
 
 def wheel_orientation(psi, phi):
-    """R_sb of the wheel: Rot(z_s, psi) Rot(y_b, phi)."""
+    """R_sb (3x3), the orientation of the wheel for the heading psi and the rolling angle phi, in
+    radians."""
     ### BEGIN SOLUTION
     c, s = np.cos(psi), np.sin(psi)
     heading = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
@@ -381,7 +383,8 @@ the order of the product?)
 
 
 def wheel_rotation_rate(R, psi_dot, phi_dot):
-    """R_dot of the wheel: psi_dot [z] R + phi_dot R [y]."""
+    """R_dot (3x3), the time derivative of the wheel's orientation R (its R_sb, 3x3) when the
+    angles change at the rates psi_dot and phi_dot, in rad/s."""
     ### BEGIN SOLUTION
     z_hat = np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 0]])  # [z], the heading's axis
     y_hat = np.array([[0, 0, 1.0], [0, 0, 0], [-1.0, 0, 0]])  # [y], the axle
@@ -460,7 +463,8 @@ part 1; a 3×3 numpy array), `psi_dot` and `phi_dot` the rates in rad/s; return 
 
 
 def body_angular_velocity(R, omega_s):
-    """omega_b = R^T omega_s: the same angular velocity written in {b}."""
+    """omega_b (3), the angular velocity omega_s (3, written in {s}) written in {b}; R (3x3) is
+    the wheel's R_sb."""
     ### BEGIN SOLUTION
     return np.asarray(R, dtype=float).T @ np.asarray(omega_s, dtype=float)
     ### END SOLUTION
@@ -550,7 +554,7 @@ _CHANGED_FRAME = ("d", "e", "h")
 
 
 def angular_velocity_reading(statement):
-    """'omega_s', 'omega_b' or 'neither': what the statement gives."""
+    """What statement (a letter of the instructions) gives: "omega_s", "omega_b" or "neither"."""
     ### BEGIN SOLUTION
     answers = {"a": "omega_s", "b": "omega_b", "c": "omega_b", "d": "omega_s", "e": "omega_b"}
     answers |= {"f": "neither", "g": "neither", "h": "omega_s", "i": "neither"}

@@ -18,7 +18,7 @@ from . import SETUP_WITH_TOLERANCE, Assignment
 
 
 def rodrigues(omega_hat, theta):
-    """The rotation matrix e^{[omega_hat] theta}."""
+    """The 3x3 rotation matrix of the turn by theta (radians) about the unit axis omega_hat (3)."""
     ### BEGIN SOLUTION
     w1, w2, w3 = omega_hat
     K = np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
@@ -166,7 +166,7 @@ is needed, and none is allowed (a shortcut $R = I$ for small θ is wrong by abou
 
 
 def exp_so3(omega_theta):
-    """The rotation e^{[omega_hat] theta} of the exponential coordinates omega_hat * theta."""
+    """The 3x3 rotation matrix of the exponential coordinates omega_theta (3)."""
     ### BEGIN SOLUTION
     w = np.asarray(omega_theta, dtype=float)
     theta = np.linalg.norm(w)
@@ -295,7 +295,7 @@ rotation matrix. You may call your `rodrigues`.
 
 
 def log_so3(R):
-    """The exponential coordinates omega_hat * theta of the rotation R, theta in [0, pi]."""
+    """The exponential coordinates (3) of the rotation R (3x3), with the angle in [0, pi]."""
     ### BEGIN SOLUTION
     R = np.asarray(R, dtype=float)
     c = (np.trace(R) - 1) / 2  # cos(theta)
@@ -535,7 +535,8 @@ shape (3,).
 
 
 def rotation_between(R_sa, R_sb):
-    """The exponential coordinates, in {a}, of the rotation carrying {a} onto {b}."""
+    """The exponential coordinates (3), axis in {a}, angle in [0, pi], of the rotation carrying
+    {a} onto {b}; R_sa and R_sb (3x3) are their orientations in {s}."""
     ### BEGIN SOLUTION
     # R_sb = R_sa Rot(w_a, theta): a turn about an axis fixed in {a} post-multiplies, so the
     # turn is R_ab = R_sa^T R_sb; its logarithm as in log_so3 (or call your log_so3)
@@ -692,7 +693,8 @@ def _wrapped(turn_deg):
 
 
 def scene_exp_coords(azimuth, elevation, turn):
-    """The exponential coordinates, theta in [0, pi], of the scene's turn."""
+    """The exponential coordinates (3), angle in [0, pi], of the scene's turn, from its azimuth,
+    elevation and turn in degrees."""
     ### BEGIN SOLUTION
     a, e, t = np.radians([azimuth, elevation, turn])
     w = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
@@ -793,7 +795,8 @@ $\|\hat\omega\theta\| \le \pi$ is the same rotation as the drawn turn.
 
 
 def scene_turned_frame(omega_theta, R_sb):
-    """The orientation of {b} after the turn omega_theta about an axis fixed in {s}."""
+    """R_sb' (3x3), the orientation of {b} after the turn of exponential coordinates omega_theta
+    (3, axis in {s}); R_sb (3x3) is its orientation before."""
     ### BEGIN SOLUTION
     # an axis fixed in {s} (read in the fixed frame): the turn pre-multiplies; e^[w theta]
     # as in exp_so3 (or call your exp_so3)
@@ -881,7 +884,8 @@ multiplies $R_{sb}$ when its axis is read in {s} (section 1.5); you may call you
 
 
 def scene_turn_back(R_sb, R_sb_turned):
-    """The exponential coordinates, in {s}, of the turn from R_sb to R_sb_turned."""
+    """The exponential coordinates (3), axis in {s}, angle in [0, pi], of the turn from R_sb to
+    R_sb_turned (both 3x3)."""
     ### BEGIN SOLUTION
     # R_sb_turned = e^[w theta] R_sb with the axis in {s}: the turn is R_sb_turned R_sb^T;
     # its logarithm as in log_so3 (or call your log_so3)
@@ -996,7 +1000,8 @@ LOG_COUNTS = ("none", "one", "two", "infinitely many")
 
 
 def count_logs(omega_theta):
-    """How many exponential coordinates in the ball of radius pi give this rotation."""
+    """How many exponential coordinates in the ball of radius pi give the rotation of omega_theta
+    (3): "none", "one", "two" or "infinitely many"."""
     ### BEGIN SOLUTION
     theta = float(np.linalg.norm(omega_theta))
     k = round(theta / np.pi)  # the nearest multiple of pi

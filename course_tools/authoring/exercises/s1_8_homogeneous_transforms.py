@@ -26,7 +26,7 @@ from . import SETUP_WITH_TOLERANCE, TOLERANCE, Assignment
 
 
 def rp_to_transform(R, p):
-    """The transform T = [[R, p], [0, 1]]."""
+    """T (4x4), the transform of the rotation R (3x3) and the position p (3)."""
     ### BEGIN SOLUTION
     T = np.eye(4)
     T[:3, :3] = np.asarray(R, dtype=float)
@@ -127,7 +127,7 @@ Write `rp_to_transform(R, p)`: `R` is a 3×3 rotation matrix and `p` a vector of
 
 
 def transform_inverse(T):
-    """The inverse [[R^T, -R^T p], [0, 1]] of the transform T = [[R, p], [0, 1]]."""
+    """The inverse (4x4) of the transform T (4x4)."""
     ### BEGIN SOLUTION
     T = np.asarray(T, dtype=float)
     R, p = T[:3, :3], T[:3, 3]
@@ -236,7 +236,8 @@ call your `rp_to_transform`.
 
 
 def change_frame(T_ab, x_b, is_point):
-    """x written in {a}: T_ab (x_b, 1) for a point, R_ab x_b for a free vector."""
+    """x_a (3), the vector x_b (3, written in {b}) written in {a}, a point if is_point, else a
+    free vector; T_ab (4x4) is the configuration of {b} in {a}."""
     ### BEGIN SOLUTION
     T_ab = np.asarray(T_ab, dtype=float)
     R, p = T_ab[:3, :3], T_ab[:3, 3]
@@ -359,7 +360,7 @@ _KINDS_4X4 = ("SE(3)", "se(3)", "mirror", "not orthogonal", "none")
 
 
 def classify_4x4(M):
-    """What the 4×4 matrix M is: a transform, a twist's matrix, a mirror, not orthogonal, none."""
+    """What the 4x4 matrix M is: "SE(3)", "se(3)", "mirror", "not orthogonal" or "none"."""
     ### BEGIN SOLUTION
     M = np.asarray(M, dtype=float)
     A, last = M[:3, :3], M[3]
@@ -570,7 +571,8 @@ it the right values, so a slip in one part costs that part only.
 
 
 def frame_from_axes(x_axis, y_axis, origin):
-    """T of the frame whose x- and y-axes point along x_axis, y_axis, with its origin at origin."""
+    """T (4x4), in {a}, of the frame whose x- and y-axes point along x_axis and y_axis (3, unit,
+    perpendicular) and whose origin is origin (3), all written in {a}."""
     ### BEGIN SOLUTION
     x, y = np.asarray(x_axis, dtype=float), np.asarray(y_axis, dtype=float)
     T = np.eye(4)
@@ -661,7 +663,8 @@ is $T_{ad}$. You may call your `rp_to_transform`.
 
 
 def hand_in_room(T_ad, T_db, T_bc):
-    """T_ac, the gripper {c} in the room {a}: T_ad T_db T_bc."""
+    """T_ac (4x4), the gripper {c} in the room {a}, from the scene's T_ad, T_db and T_bc (4x4
+    each)."""
     ### BEGIN SOLUTION
     T_ad, T_db, T_bc = (np.asarray(T, dtype=float) for T in (T_ad, T_db, T_bc))
     T_ab = T_ad @ T_db
@@ -745,7 +748,8 @@ is what part 1 gives); return $T_{ac}$.
 
 
 def object_in_hand_frame(T_ac, T_ad, T_de):
-    """T_ce, the object {e} in the gripper's frame {c}: T_ac^-1 T_ad T_de."""
+    """T_ce (4x4), the object {e} in the gripper's frame {c}, from the scene's T_ac, T_ad and
+    T_de (4x4 each)."""
 
     ### BEGIN SOLUTION
     def inverse(T):

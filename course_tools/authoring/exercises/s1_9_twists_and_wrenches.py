@@ -64,7 +64,8 @@ CAR_V_S = np.array([0, 0, 2.0, -2, -4, 0])
 
 
 def body_twist(T_sb, T_sb_dot):
-    """V_b = (omega_b, v_b), from [V_b] = T_sb^-1 T_sb_dot."""
+    """V_b (6), the body twist ordered (omega_b, v_b), of the configuration T_sb (4x4) moving at
+    T_sb_dot (4x4, its time derivative)."""
     ### BEGIN SOLUTION
     T = np.asarray(T_sb, dtype=float)
     T_dot = np.asarray(T_sb_dot, dtype=float)
@@ -207,7 +208,8 @@ $(\omega_b, v_b)$, shape (6,).
 
 
 def adjoint(T):
-    """The 6x6 adjoint [Ad_T] = [[R, 0], [[p] R, R]]."""
+    """[Ad_T] (6x6), the adjoint representation of the transform T (4x4), for twists ordered
+    (omega, v)."""
     ### BEGIN SOLUTION
     T = np.asarray(T, dtype=float)
     R, p = T[:3, :3], T[:3, 3]
@@ -347,7 +349,8 @@ $T[\mathcal V]T^{-1}$ must be $[\text{Ad}_T]\mathcal V$.
 
 
 def change_twist_frame(T_ab, V_b):
-    """The twist V_a = [Ad_T_ab] V_b, twists ordered (omega, v)."""
+    """V_a (6), the twist V_b (6, written in {b}) written in {a}, twists ordered (omega, v); T_ab
+    (4x4) is the configuration of {b} in {a}."""
     ### BEGIN SOLUTION
     T_ab = np.asarray(T_ab, dtype=float)
     V_b = np.asarray(V_b, dtype=float)
@@ -472,7 +475,8 @@ call your `adjoint`.
 
 
 def change_wrench_frame(T_ab, F_a):
-    """The wrench F_b = [Ad_T_ab]^T F_a, wrenches ordered (m, f)."""
+    """F_b (6), the wrench F_a (6, written in {a}) written in {b}, wrenches ordered (m, f); T_ab
+    (4x4) is the configuration of {b} in {a}."""
     ### BEGIN SOLUTION
     T_ab = np.asarray(T_ab, dtype=float)
     R, p = T_ab[:3, :3], T_ab[:3, 3]
@@ -617,7 +621,8 @@ wrench in {b}, shape (6,). You may call your `adjoint`.
 
 
 def screw_axis(q, s_hat, h):
-    """The screw axis S = (s_hat, -s_hat x q + h s_hat), or (0, s_hat) for h = inf."""
+    """S (6), ordered (omega, v), of the screw axis through the point q (3) along the unit vector
+    s_hat (3) with the pitch h (a float; inf for a pure translation)."""
     ### BEGIN SOLUTION
     q = np.asarray(q, dtype=float)
     s_hat = np.asarray(s_hat, dtype=float)
@@ -727,7 +732,8 @@ tests for an infinite pitch.)
 
 
 def screw_pitch(V):
-    """The pitch h = omega . v / |omega|^2 of the screw of the twist V = (omega, v)."""
+    """The pitch h (a float) of the screw of the twist V (6), ordered (omega, v), with omega
+    nonzero."""
     ### BEGIN SOLUTION
     V = np.asarray(V, dtype=float)
     w, v = V[:3], V[3:]
@@ -736,7 +742,8 @@ def screw_pitch(V):
 
 
 def screw_point(V):
-    """The point q = omega x v / |omega|^2 of the screw axis of V nearest the origin."""
+    """q (3), the point of the screw axis of the twist V (6, ordered (omega, v), omega nonzero)
+    nearest the origin."""
     ### BEGIN SOLUTION
     V = np.asarray(V, dtype=float)
     w, v = V[:3], V[3:]
@@ -905,7 +912,8 @@ def _screw(q, s_hat, h):
 
 
 def se3_exp(S, theta):
-    """The transformation matrix e^{[S] theta} of a unit screw axis S = (omega, v)."""
+    """The 4x4 transform of the motion along the unit screw axis S (6, ordered (omega, v)) by
+    theta (any float)."""
     ### BEGIN SOLUTION
     S = np.asarray(S, dtype=float)
     w, v = S[:3], S[3:]
@@ -1098,7 +1106,8 @@ notebook if you like.
 
 
 def log_se3(T):
-    """The exponential coordinates S theta = (omega_hat theta, v theta) of T, theta in [0, pi]."""
+    """The exponential coordinates (6), ordered (omega, v), of the transform T (4x4), with the
+    angle in [0, pi]."""
     ### BEGIN SOLUTION
     T = np.asarray(T, dtype=float)
     R, p = T[:3, :3], T[:3, 3]
