@@ -16,14 +16,16 @@ from __future__ import annotations
 
 import json
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import nbformat
 
 from ..checking.example_data import FILE, assignment_data
-from ..checking.model import graded_seed
+from ..checking.model import Exercise, graded_seed
 from .build_exercises import instructions_cell
 from .exercises import ASSIGNMENTS, Assignment
+from .instructions import instructions_text
 
 
 def assignment_named(name: str) -> Assignment | None:
@@ -41,18 +43,31 @@ def personal_notebook(assignment: Assignment, released, secret: str, student: st
     ``student``, from the seeds the judge draws their cases from; every other cell as
     released."""
     nb = nbformat.from_dict(json.loads(json.dumps(released)))
+    fresh = {}
+    for exercise in assignment.exercises:
 
-    def instructions(exercise):
-        def seed_of(part: str) -> int:
-            return graded_seed(secret, student, assignment.name, exercise.name, part)
+        def seed_of(part: str, name=exercise.name) -> int:
+            return graded_seed(secret, student, assignment.name, name, part)
 
-        return instructions_cell(exercise, seed_of)
-
-    fresh = {f"{e.name}-instructions": instructions(e) for e in assignment.exercises}
+        if shows_own_numbers(exercise, seed_of):
+            fresh[f"{exercise.name}-instructions"] = instructions_cell(exercise, seed_of)
     for index, cell in enumerate(nb.cells):
         if cell.get("id") in fresh:
             nb.cells[index] = fresh[cell.id]
     return nb
+
+
+def shows_own_numbers(exercise: Exercise, seed_of: Callable[[str], int]) -> bool:
+    """Whether the instructions of ``exercise`` drawn from ``seed_of`` differ from the shared
+    release's: their text, or the figure, which is drawn from the worked example's numbers (only
+    then is it drawn again: a figure costs most of a copy)."""
+    if instructions_text(exercise, "", seed_of) != instructions_text(exercise, ""):
+        return True
+    if exercise.figure is None:
+        return False
+    return repr(exercise.cases_of("example", seed_of("example"))) != repr(
+        exercise.cases_of("example")
+    )
 
 
 def personalise(release: Path, dest: Path, secret: str, student: str) -> bool:
