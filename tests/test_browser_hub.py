@@ -260,6 +260,14 @@ def test_a_class_from_release_to_feedback(browser, klass):
         alice.page.keyboard.press("Escape")
         alice.fetch()
         bob.fetch()
+        # Formgrader's Release wrote each student a copy of their own (their worked examples),
+        # and the Assignment List's Fetch took it.
+        own = h.settings.exchange / hub.COURSE_ID / "personal" / ASSIGNMENT
+        data = "example_checks.json"
+        for name in (alice_name, bob_name):
+            fetched = (h.home(name) / ASSIGNMENT / data).read_bytes()
+            assert fetched == (own / name / data).read_bytes(), name
+        assert (own / alice_name / data).read_bytes() != (own / bob_name / data).read_bytes()
         alice.submit(1)
         bob.submit(1)
         alice.solve(right_answer(SOLVED))
