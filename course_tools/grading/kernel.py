@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import os
 import shutil
+import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -81,6 +82,11 @@ class SandboxedKernelManager(AsyncKernelManager):
             "HOME": str(self._scratch),
             "TMPDIR": str(self._scratch),
         }
+        # The kernel's own streams are not the grader's: ipykernel copies what reaches its file
+        # descriptors (os.write, C code) and sys.__stderr__ to the streams it started with, which
+        # would be nbgrader's, the instructor's terminal (forged log lines, escape sequences).
+        # The notebook's outputs get what a cell prints, as in any kernel.
+        kw["stdout"] = kw["stderr"] = subprocess.DEVNULL
         return await super()._async_pre_start_kernel(**kw)
 
     def format_kernel_cmd(self, extra_arguments=None):
