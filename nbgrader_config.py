@@ -120,3 +120,10 @@ c.OfflineFeedbackExporter.extra_template_basedirs = [
 from course_tools.student.lab_validate import install_honest_cli  # noqa: E402
 
 install_honest_cli()
+
+# Log lines escape what a student named or wrote (file and folder names, inbound entries): no
+# line break forges a line, no escape sequence reaches the terminal
+# (course_tools/common/log_lines.py).
+from course_tools.common.log_lines import install as escape_log_lines  # noqa: E402
+
+escape_log_lines()

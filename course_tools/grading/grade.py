@@ -54,6 +54,7 @@ from datetime import datetime
 from pathlib import Path
 
 from ..common.cached_course import load_course_config, run_converter
+from ..common.log_lines import shown
 from ..common.scratch import (
     GradingError,
     find_course_root,
@@ -90,12 +91,6 @@ def is_student_id(name: str) -> bool:
     gradebook as UTF-8 text and the workers receive them one a line. A name that is not valid
     UTF-8 reaches Python with surrogate escapes, which are not printable either."""
     return name.isprintable()
-
-
-def shown(name: str) -> str:
-    """A student id or folder name as a log line shows it: printable characters as they are,
-    the others escaped, so that a name cannot break the line or reach the terminal."""
-    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in name)
 
 
 def parse_shard(text: str) -> tuple[int, int]:
