@@ -47,6 +47,7 @@ from nbgrader.preprocessors import (  # noqa: E402
 from course_tools.grading.autograde import (  # noqa: E402
     ApplyVerdicts,
     JudgeSubmission,
+    LeaveOutStudentFiles,
     RepairCells,
     SanitizeStudentContent,
 )
@@ -55,6 +56,7 @@ from course_tools.grading.metadata_check import CheckCellMetadata  # noqa: E402 
 from course_tools.grading.save_grades import SaveAutoGradesAtOnce  # noqa: E402  (nbgrader's, one commit)
 
 c.Autograde.sanitize_preprocessors = [
+    LeaveOutStudentFiles,  # only notebooks and the release's files stay in autograded/
     RepairCells,
     ClearOutput,
     DeduplicateIds,
@@ -96,6 +98,10 @@ c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
 # them beside the shared one, and the students' fetch takes theirs (course_tools/hub/exchange.py).
 c.ExchangeFactory.release_assignment = "course_tools.hub.exchange.PersonalRelease"
 c.ExchangeFactory.fetch_assignment = "course_tools.student.fetch.PersonalFetch"
+# Collect takes of a submission its notebooks and the release's files only (a student's
+# ipykernel_launcher.py or numpy.py would run in any kernel started in submitted/); what it
+# leaves out is named in the log.
+c.ExchangeFactory.collect = "course_tools.hub.exchange.CourseCollect"
 
 # Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a
 # relative URL, absolute paths of this machine shortened (course_tools/grading/feedback.py).

@@ -117,3 +117,16 @@ def test_the_course_notebooks_cells_are_read():
         if shows_nothing(code):
             quiet.append(path.parent.name)
     assert "1.7-exponential-coordinates" in quiet
+
+
+@pytest.mark.parametrize(
+    "beside", ["numpy.py", "numpy", "ipykernel_launcher.py", "mymod.py", "math.cpython-311.so"]
+)
+def test_a_module_beside_the_notebook_makes_every_cell_loud(tmp_path, beside):
+    """A kernel imports what sits in its working folder before its own modules: a numpy.py
+    there is what ``import numpy`` runs, so nothing is quiet there."""
+    (tmp_path / "notebook.ipynb").write_text("{}")
+    (tmp_path / "example_checks.json").write_text("{}")
+    assert shows_nothing(QUIET["the course's first cell"], tmp_path)
+    (tmp_path / beside).mkdir() if "." not in beside else (tmp_path / beside).write_text("")
+    assert not shows_nothing(QUIET["the course's first cell"], tmp_path)

@@ -1,7 +1,12 @@
 """nbgrader's autograder, with verdicts it can trust: the preprocessors ``nbgrader_config.py``
 puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preprocessors``.
 
-- :class:`RepairCells` (sanitizing, first): puts back a graded cell the student deleted and
+- :class:`LeaveOutStudentFiles` (sanitizing, first): takes out of ``autograded/`` what nbgrader
+  copied there from the submitted folder beyond its notebooks, nbgrader's own files and the files
+  of the release (:mod:`course_tools.common.submission_files`), and names it in the log and the
+  integrity report: no kernel started there, the grader's or the instructor's, imports or runs a
+  file of the student's.
+- :class:`RepairCells` (sanitizing, next): puts back a graded cell the student deleted and
   drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
   a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
 - :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
@@ -41,6 +46,7 @@ from traitlets import Bool, Float, Integer, List, Unicode
 
 from ..authoring.exercises import EXERCISES
 from ..common import cells as nbcells
+from ..common import submission_files
 from ..common.secret import SECRET_ENV, read_secret
 from . import judge, sandbox
 from .kernel import START_KERNEL_LATER
@@ -63,6 +69,34 @@ def _error(ename: str, text: str) -> NotebookNode:
 
 def _stream(text: str) -> NotebookNode:
     return nbformat.v4.new_output("stream", name="stdout", text=text)
+
+
+class LeaveOutStudentFiles(NbGraderPreprocessor):
+    """Remove from the autograded folder what nbgrader copied there from the submission beyond
+    the notebooks, nbgrader's own files and the files of the release or source; say so. nbgrader
+    copies the submitted folder just before the first sanitizing preprocessor, this one, runs
+    (``BaseConverter.init_assignment``), and then its master copies of the source's files."""
+
+    def preprocess(self, nb, resources):
+        info = resources.get("nbgrader", {})
+        coursedir = CourseDirectory(config=self.config)
+        student, assignment = info.get("student", ""), info.get("assignment", "")
+        graded = Path(coursedir.format_path(coursedir.autograded_directory, student, assignment))
+        declared = submission_files.declared_files(
+            Path(coursedir.format_path(coursedir.release_directory, ".", assignment)),
+            Path(coursedir.format_path(coursedir.source_directory, ".", assignment)),
+        )
+        left_out = submission_files.prune(graded, declared) if graded.is_dir() else []
+        if left_out:
+            self.log.warning(
+                "%s's submission of %s: left out of autograded/ (neither a notebook nor a file "
+                "of the release; it stays in submitted/): %s",
+                submission_files.listed([student]),
+                assignment,
+                submission_files.listed(left_out),
+            )
+            nb.metadata.setdefault("course_tools", {})["left_out"] = left_out
+        return nb, resources
 
 
 class RepairCells(NbGraderPreprocessor):
@@ -214,7 +248,8 @@ class ApplyVerdicts(NbGraderPreprocessor):
         judgement = resources.get("judge")
         if judgement is None:
             return nb, resources
-        repairs = nb.metadata.pop("course_tools", {}).get("repairs", [])
+        carried = nb.metadata.pop("course_tools", {})
+        repairs = carried.get("repairs", [])
         for cell in nb.cells:
             verdict = judgement.verdicts.get(nbcells.grade_id(cell))
             if verdict is None or not nbcells.is_test(cell):
@@ -238,7 +273,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
         refused = self._refuse_special_files(resources)
         for note in judgement.notes + repairs + refused:
             self.log.warning(note)
-        self._write_report(judgement, resources, repairs + refused)
+        self._write_report(judgement, resources, repairs + refused, carried.get("left_out", []))
         return nb, resources
 
     def _refuse_special_files(self, resources) -> list[str]:
@@ -270,7 +305,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
         "counts.)"
     )
 
-    def _write_report(self, judgement, resources, repairs: list[str]) -> None:
+    def _write_report(self, judgement, resources, repairs: list[str], left_out: list[str]) -> None:
         info = resources.get("nbgrader", {})
         report = {
             "student": info.get("student"),
@@ -279,6 +314,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
             "sandboxed": sandbox.bwrap_works(),
             "findings": [{"where": w, "kind": k, "what": t} for w, k, t in judgement.findings],
             "repairs": repairs,
+            "left_out": left_out,
             "verdicts": {
                 g: {"passed": v.passed, "message": v.message} for g, v in judgement.verdicts.items()
             },

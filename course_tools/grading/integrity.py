@@ -5,9 +5,9 @@
 ``nbgrader autograde`` writes one file per student and assignment, ``integrity/<assignment>/
 <student>.json`` in the course directory (see :mod:`course_tools.grading.autograde`); this
 prints them as one table: per student and function (or cell), every finding (the reference
-used, the grader touched, a sandbox rule broken, a time-out, a crash) and every repaired cell,
-and whether grading ran sandboxed. Exit status 0 when nothing was found, 1 otherwise, 2 when
-there is no report to read.
+used, the grader touched, a sandbox rule broken, a time-out, a crash), every repaired cell, the
+files of the submission left out of grading, and whether grading ran sandboxed. Exit status 0
+when nothing was found, 1 otherwise, 2 when there is no report to read.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 from ..common.scratch import GradingError, find_course_root
+from ..common.submission_files import listed
 
 
 def load(course: Path, assignment: str | None = None) -> list[dict]:
@@ -34,6 +35,9 @@ def rows(reports: list[dict]) -> list[tuple[str, str, str, str, str]]:
             out.append((r["assignment"], r["student"], f["where"], f["kind"], f["what"]))
         for repair in r["repairs"]:
             out.append((r["assignment"], r["student"], "notebook", "repaired", repair))
+        if r.get("left_out"):  # reports written before files were left out have no such key
+            what = "not graded, kept in submitted/ only: " + listed(r["left_out"])
+            out.append((r["assignment"], r["student"], "submission", "files left out", what))
         if not r["sandboxed"]:
             out.append(
                 (

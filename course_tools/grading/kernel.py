@@ -145,7 +145,7 @@ class SandboxedExecute(Execute):
         self._skip = self._cells_to_skip(nb, resources)
         resources.pop(START_KERNEL_LATER, None)  # the judge is done with it
         started = _take_started_kernel(resources) if km is None else None
-        if km is None and _runs_quietly(nb, self._skip):  # nothing to show: no kernel at all
+        if km is None and _runs_quietly(nb, self._skip, resources):  # nothing to show: no kernel
             if started is not None:
                 _stop(started)
             for index, cell in enumerate(nb.cells):
@@ -254,11 +254,11 @@ def _not_run(why: str | None) -> list[NotebookNode]:
     return [] if why is None else [_error("NotRun", f"Not run in the kernel: {why}.")]
 
 
-def _runs_quietly(nb, skip) -> bool:
+def _runs_quietly(nb, skip, resources) -> bool:
     """Whether the code cells the kernel would run (those not in ``skip``) are no test cells
-    and show nothing when run (:mod:`.quiet_cells`): a kernel would add nothing to the
-    feedback. So a solved or a blank notebook of functions is graded with no kernel at all,
-    0.8 of the 2 core-seconds of a 1.7 notebook."""
+    and show nothing when run in the notebook's folder (:mod:`.quiet_cells`): a kernel would
+    add nothing to the feedback. So a solved or a blank notebook of functions is graded with no
+    kernel at all, 0.8 of the 2 core-seconds of a 1.7 notebook."""
     to_run = [
         cell
         for index, cell in enumerate(nb.cells)
@@ -266,7 +266,10 @@ def _runs_quietly(nb, skip) -> bool:
     ]
     if any(nbcells.is_test(cell) for cell in to_run):
         return False
-    return quiet_cells.shows_nothing(cell.source for cell in to_run)
+    folder = (resources or {}).get("metadata", {}).get("path")
+    return quiet_cells.shows_nothing(
+        (cell.source for cell in to_run), Path(folder) if folder else None
+    )
 
 
 #: Where :class:`StartKernel` leaves the started kernel for :class:`SandboxedExecute`.
@@ -290,7 +293,7 @@ class StartKernel(NbGraderPreprocessor):
     def preprocess(self, nb, resources):
         _stop_waiting()
         tests = {nbcells.label(c, i) for i, c in enumerate(nb.cells) if nbcells.is_test(c)}
-        if _runs_quietly(nb, tests):  # a kernel only if a test fails
+        if _runs_quietly(nb, tests, resources):  # a kernel only if a test fails
             resources[START_KERNEL_LATER] = functools.partial(self._start, nb, resources)
         else:
             self._start(nb, resources)

@@ -10,7 +10,8 @@ every expression its statements evaluate (a default value, an annotation, a cons
 that cannot fail; anything else, a magic, a call, a decorator, a name not bound before, an
 attribute that may not exist or warns, a syntax warning, makes it loud, and the kernel runs.
 Nothing of the student's source is run here: names are looked up, attributes read from
-modules the grader has imported already, and the source compiled.
+modules the grader has imported already, and the source compiled. A file beside the notebook
+that a kernel would import (a ``numpy.py``) makes every cell loud.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import sys
 import types
 import warnings
 from collections.abc import Iterable
+from pathlib import Path
 
 #: The modules a quiet cell may import, as a kernel imports them without a word.
 QUIET_MODULES = frozenset({"numpy", "math", "cmath", "typing", "itertools", "functools"})
@@ -35,8 +37,17 @@ class _Loud(Exception):
     """This statement may show something, or cannot be read as quiet."""
 
 
-def shows_nothing(sources: Iterable[str]) -> bool:
-    """Whether a kernel running these cells, in this order, shows nothing at all."""
+#: What a kernel may import or run, beside the notebook, in place of its own modules (with a
+#: folder, which may be a package, and any file named like a module of QUIET_MODULES).
+_IMPORTABLE = frozenset({".py", ".pyc", ".pyw", ".so", ".pyd", ".pth", ".zip", ".egg"})
+
+
+def shows_nothing(sources: Iterable[str], folder: Path | None = None) -> bool:
+    """Whether a kernel running these cells, in this order, shows nothing at all. ``folder``
+    is the one the kernel works in: a file there that Python imports (``numpy.py``,
+    ``ipykernel_launcher.py``, a package) may show anything, and no cell is quiet then."""
+    if folder is not None and any(_importable(p) for p in folder.iterdir()):
+        return False
     names: dict[str, object] = {}
     try:
         for source in sources:
@@ -44,6 +55,12 @@ def shows_nothing(sources: Iterable[str]) -> bool:
     except _Loud:
         return False
     return True
+
+
+def _importable(path: Path) -> bool:
+    return (
+        path.is_dir() or path.suffix in _IMPORTABLE or path.name.partition(".")[0] in QUIET_MODULES
+    )
 
 
 def _read_cell(source: str, names: dict[str, object]) -> None:

@@ -10,7 +10,12 @@ nbgrader does, into ``outbound/<assignment>/``, and then, when the instructor's 
 The judge draws that student's graded cases from the same seed. A student added to the class
 after the release gets the shared one until the instructor releases again (``--force``).
 
-**Collect.**
+**Collect.** :class:`CourseCollect` (the course's ``ExchangeFactory.collect``) is nbgrader's
+collect. Of each submission it keeps in ``submitted/`` the notebooks, nbgrader's own files and
+the files of the release (:mod:`course_tools.common.submission_files`): anything else a student
+put beside the notebook (an ``ipykernel_launcher.py``, a ``numpy.py``) would run in any kernel
+started there. What is left out is named in a warning of the log.
+
 nbgrader's filesystem exchange files a submission as ``inbound/<student>+<assignment>+<time>+…``,
 a folder every member may write to, so ``nbgrader submit A --student=bob`` run by alice files
 her work under bob's name. nbgrader's own collect only warns ("claims to be submitted by bob but
@@ -38,6 +43,7 @@ from nbgrader.exchange.default.collect import ExchangeCollect
 from nbgrader.exchange.default.release_assignment import ExchangeReleaseAssignment
 
 from ..authoring.personal import personalise
+from ..common import submission_files
 from ..common.exchange_layout import PERSONAL
 from ..common.secret import read_secret
 
@@ -139,8 +145,33 @@ def move_aside(src: str, dest: str, shown: str) -> str:
     return f"moved aside to {shown}"
 
 
-class OwnerCheckedCollect(ExchangeCollect):
-    """nbgrader's collect, refusing every submission that is not its claimed student's own."""
+class CourseCollect(ExchangeCollect):
+    """nbgrader's collect, keeping of each submission its notebooks and the release's files; what
+    it leaves out named in a warning."""
+
+    def do_copy(self, src, dest, log=None):
+        """nbgrader's copy of a submission into ``submitted/``, then what is not a notebook or a
+        file of the release taken out again and named."""
+        super().do_copy(src, dest, log)
+        coursedir, assignment = self.coursedir, self.coursedir.assignment_id
+        declared = submission_files.declared_files(
+            Path(coursedir.format_path(coursedir.release_directory, ".", assignment)),
+            Path(coursedir.format_path(coursedir.source_directory, ".", assignment)),
+        )
+        left_out = submission_files.prune(Path(dest), declared)
+        if left_out:
+            self.log.warning(
+                "%s's submission of %s: left out of submitted/ (neither a notebook nor a file "
+                "of the release; it stays in the exchange, %s): %s",
+                submission_files.listed([Path(dest).parent.name]),
+                assignment,
+                submission_files.listed([os.path.basename(src)]),
+                submission_files.listed(left_out),
+            )
+
+
+class OwnerCheckedCollect(CourseCollect):
+    """The course's collect, refusing every submission that is not its claimed student's own."""
 
     def init_src(self):
         self.refused = []
