@@ -108,6 +108,16 @@ def test_the_preprocessor_refuses_with_nbgraders_message():
         CheckCellMetadata().preprocess(nb, {})
 
 
+def test_a_schema_version_nbgrader_does_not_know_fails_the_notebook_not_the_class():
+    """nbgrader's autograde stops the grading of every student at a schema mismatch; any other
+    refusal is that notebook's failure."""
+    for change in (_set("schema_version", 4), _set("schema_version", 2)):
+        nb = nbformat.read(NOTEBOOKS[0], as_version=4)
+        change(nb)
+        with pytest.raises(nbgraderformat.ValidationError, match="may be corrupted"):
+            CheckCellMetadata().preprocess(nb, {})
+
+
 def test_the_course_grades_with_it():
     from traitlets.config.loader import PyFileConfigLoader
 

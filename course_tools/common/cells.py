@@ -6,7 +6,9 @@ solution, what is its grade id, how is it named in a message, which cell has a g
 
 from __future__ import annotations
 
-from nbformat import NotebookNode
+import copy
+
+from nbformat import NotebookNode, from_dict
 from nbgrader import utils
 
 
@@ -19,6 +21,14 @@ def written_nbgrader_meta(cell: NotebookNode) -> dict | None:
     """The cell's nbgrader metadata as written, even empty; None for a cell without any (what
     nbgrader's own validator tells apart)."""
     return cell.metadata.get("nbgrader")
+
+
+def set_nbgrader_meta(cell: NotebookNode, meta: dict | None) -> None:
+    """Give the cell a copy of ``meta`` as its nbgrader metadata, or none when ``meta`` is None."""
+    if meta is None:
+        cell.metadata.pop("nbgrader", None)
+    else:
+        cell.metadata["nbgrader"] = from_dict(copy.deepcopy(meta))
 
 
 def grade_id(cell: NotebookNode) -> str:

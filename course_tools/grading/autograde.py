@@ -6,9 +6,12 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
   of the release (:mod:`course_tools.common.submission_files`), and names it in the log and the
   integrity report: no kernel started there, the grader's or the instructor's, imports or runs a
   file of the student's.
-- :class:`RepairCells` (sanitizing, next): puts back a graded cell the student deleted and
-  drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
-  a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
+- :class:`RepairCells` (sanitizing, next): gives a cell whose nbgrader metadata nbgrader's check
+  refuses (a schema version it does not know, a value of the wrong type) the source's metadata
+  of its grade id, or none when the source has no such cell; puts back a graded cell the student
+  deleted and drops the earlier copies of a duplicated graded or solution cell (the last copy
+  counts), with a note, before nbgrader's own sanitizing, which would otherwise score 0 or
+  refuse the notebook (and, at a schema version, stop the grading of the whole class).
 - :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
   kernel (:mod:`course_tools.grading.judge`, with the course's exercises), with per-student
   cases when an instructor secret is set.
@@ -50,6 +53,7 @@ from ..common import submission_files
 from ..common.secret import SECRET_ENV, read_secret
 from . import judge, sandbox
 from .kernel import START_KERNEL_LATER
+from .metadata_check import refusal
 from .session import Budget
 
 
@@ -100,11 +104,13 @@ class LeaveOutStudentFiles(NbGraderPreprocessor):
 
 
 class RepairCells(NbGraderPreprocessor):
-    """Put back deleted graded cells from the source notebook; keep the last copy of a
-    duplicated graded or solution cell."""
+    """Give a cell with refused nbgrader metadata the source's; put back deleted graded cells
+    from the source notebook; keep the last copy of a duplicated graded or solution cell."""
 
     def preprocess(self, nb, resources):
         notes: list[str] = []
+        source = self._source_notebook(resources)
+        self._repair_metadata(nb, source, notes)
         seen, kept = set(), []
         for cell in reversed(nb.cells):
             grade_id = nbcells.grade_id(cell)
@@ -115,12 +121,37 @@ class RepairCells(NbGraderPreprocessor):
                 seen.add(grade_id)
             kept.append(cell)
         nb.cells = kept[::-1]
-        source = self._source_notebook(resources)
         if source is not None:
             self._restore(nb, source, seen, notes)
         if notes:  # carried to the autograding pass, which reads the notebook afresh
             nb.metadata.setdefault("course_tools", {})["repairs"] = notes
         return nb, resources
+
+    @staticmethod
+    def _repair_metadata(nb, source, notes: list[str]) -> None:
+        """A cell whose nbgrader metadata nbgrader's check refuses, or which names a grade id the
+        source notebook does not have (metadata of the student's own), gets the source cell's
+        metadata of that grade id, or none."""
+        originals = {nbcells.grade_id(c): c for c in source.cells} if source is not None else {}
+        for index, cell in enumerate(nb.cells):
+            meta = nbcells.written_nbgrader_meta(cell)
+            if meta is None:
+                continue
+            wanted = meta.get("grade_id") if isinstance(meta, dict) else None
+            original = originals.get(wanted) if isinstance(wanted, str) and wanted else None
+            unknown = source is not None and original is None and bool(wanted)
+            problem = refusal(cell) or ("a grade id of no cell of the release" if unknown else None)
+            if problem is None:
+                continue
+            where = f"cell {index + 1} ({cell.cell_type})"
+            if original is not None:
+                nbcells.set_nbgrader_meta(cell, nbcells.written_nbgrader_meta(original))
+                notes.append(f"{where}: its nbgrader metadata was refused ({problem}): the "
+                             f"release's metadata of {wanted} was put back")  # fmt: skip
+            else:
+                nbcells.set_nbgrader_meta(cell, None)
+                notes.append(f"{where}: nbgrader metadata of the student's own, refused "
+                             f"({problem}): removed")  # fmt: skip
 
     def _source_notebook(self, resources):
         info = resources.get("nbgrader", {})

@@ -4,7 +4,9 @@ nbgrader's ``CheckCellMetadata`` runs twice in every autograde (after sanitizing
 end) and calls ``jsonschema.validate`` for each cell, which first checks the schema itself
 against JSON Schema's meta-schema: about 85% of the check's time, 0.1-0.3 s of each graded
 notebook here. :class:`CheckCellMetadata` runs nbgrader's own validator (its rules, messages and
-exceptions) with a validator of nbgrader's schema built once per process instead.
+exceptions) with a validator of nbgrader's schema built once per process instead, and
+:func:`refusal` says why it refuses one cell (:class:`course_tools.grading.autograde.RepairCells`
+repairs such a cell before the check).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from nbgrader import preprocessors
 from nbgrader.nbgraderformat import ValidationError
 from nbgrader.nbgraderformat.common import (
     BaseMetadataValidator,
+    SchemaMismatchError,
     SchemaTooNewError,
     SchemaTooOldError,
 )
@@ -67,13 +70,28 @@ def shared_validator() -> MetadataValidator:
     return MetadataValidator()
 
 
+def refusal(cell) -> str | None:
+    """Why nbgrader's check refuses the cell's nbgrader metadata (its message), or None when it
+    passes or the cell has none."""
+    if nbcells.written_nbgrader_meta(cell) is None:
+        return None
+    try:
+        shared_validator().validate_cell(cell)
+    except Exception as exc:  # nbgrader's errors, or a KeyError or TypeError of metadata of
+        # another shape: nbgrader's check fails on it the same way
+        return f"{type(exc).__name__}: {exc}"[:300]
+    return None
+
+
 class CheckCellMetadata(preprocessors.CheckCellMetadata):
-    """nbgrader's preprocessor, with :class:`MetadataValidator`."""
+    """nbgrader's preprocessor, with :class:`MetadataValidator`; a schema version it does not
+    know fails the notebook as any other refusal does (nbgrader's autograde stops the whole
+    class's grading at a schema mismatch, and asks to update nbgrader or the notebooks)."""
 
     def preprocess(self, nb, resources):
         try:
             shared_validator().validate_nb(nb)
-        except ValidationError:  # as nbgrader reports it
+        except (ValidationError, SchemaMismatchError):  # as nbgrader reports a refusal
             self.log.error(traceback.format_exc())
             msg = "Notebook failed to validate; the nbgrader metadata may be corrupted."
             self.log.error(msg)
