@@ -99,8 +99,8 @@ c.JudgeSubmission.secret_file = "~/.config/robot-motion-course/grading-secret"
 c.ExchangeFactory.release_assignment = "course_tools.hub.exchange.PersonalRelease"
 c.ExchangeFactory.fetch_assignment = "course_tools.student.fetch.PersonalFetch"
 # Collect takes of a submission its notebooks and the release's files only (a student's
-# ipykernel_launcher.py or numpy.py would run in any kernel started in submitted/); what it
-# leaves out is named in the log.
+# ipykernel_launcher.py or numpy.py would run in any kernel started in submitted/), and skips an
+# inbound entry whose name or timestamp.txt holds no time; both are named in the log.
 c.ExchangeFactory.collect = "course_tools.hub.exchange.CourseCollect"
 
 # Feedback that reads offline: MathJax copied once into feedback/mathjax/ and loaded by a

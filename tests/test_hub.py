@@ -349,3 +349,44 @@ def test_each_student_fetches_their_own_scene_and_their_own_work_scores_full():
         scores = grades((h.course / "grades.csv").read_text())
         full = sum(points(ROOT / "solutions" / scene / notebook, f"{t}-") for t in tasks)
         assert {scores[(scene, s)] for s in h.students} == {full}
+
+
+# -- one odd entry of a student's costs no one else (issue 25, item 4) -------------------------
+
+
+@needs_root
+def test_collect_skips_an_entry_without_a_time_and_keeps_only_the_notebooks():
+    """alice puts a numpy.py beside her notebook and submits, then makes an inbound entry of her
+    own whose time is no time; bob submits. ``collect --update`` (nbgrader's fails at that entry,
+    for everyone) collects both students' submissions, names the odd entry in a warning and
+    leaves it in the exchange, and keeps alice's numpy.py out of submitted/, named too."""
+    with ScratchHub(ASSIGNMENT) as h:
+        h.setup()
+        alice, bob = h.students
+        assert h.nbgrader("release_assignment", ASSIGNMENT).returncode == 0
+        for student in (alice, bob):
+            fetched = h.nbgrader("fetch_assignment", ASSIGNMENT, user=student)
+            assert fetched.returncode == 0, fetched.stderr
+        module = h.home(alice) / ASSIGNMENT / "numpy.py"
+        assert as_user(alice, "sh", "-c", f"echo 'print(1)' > {module}").returncode == 0
+        entries = {alice: submit(h, alice), bob: submit(h, bob)}
+        odd = h.settings.exchange / hub.COURSE_ID / "inbound" / f"{alice}+{ASSIGNMENT}+not-a-time"
+        assert as_user(alice, "mkdir", str(odd)).returncode == 0
+
+        collected = h.nbgrader("collect", "--update", ASSIGNMENT)
+        log = collected.stdout + collected.stderr
+        assert collected.returncode == 0, log
+        assert (
+            f"Skipped the inbound entry '{odd.name}' (its name's time 'not-a-time' is no time)"
+            in log
+        )
+        assert odd.is_dir()
+        for student, entry in entries.items():
+            submitted = h.course / "submitted" / student / ASSIGNMENT
+            assert (submitted / "timestamp.txt").read_text() == (
+                entry / "timestamp.txt"
+            ).read_text()
+            assert (submitted / NOTEBOOK).is_file()
+        assert not (h.course / "submitted" / alice / ASSIGNMENT / "numpy.py").exists()
+        assert f"{alice}'s submission of {ASSIGNMENT}: left out of submitted/" in log
+        assert (entries[alice] / "numpy.py").is_file()  # hers, in the exchange

@@ -1,4 +1,4 @@
-"""One odd submission costs only that submission (issue 25, item 4).
+"""One odd submission costs only that submission (issue 25, item 4), off the hub.
 
 - nbgrader metadata nbgrader refuses (a schema version it does not know, a value of the wrong
   type, metadata of the student's own): :class:`~course_tools.grading.autograde.RepairCells`
@@ -6,12 +6,17 @@
   stop the grading of the whole class there. A class of three whose middle student has
   ``schema_version: 4`` in a Markdown cell is graded whole, by ``nbgrader autograde`` and by
   ``python -m course_tools.grading.grade`` alike, and the repair is in the integrity report.
+- An inbound entry of the exchange whose name or ``timestamp.txt`` holds no time makes
+  nbgrader's collect fail for everyone: the course's collect skips it and says so.
+
+(The same on the hub, as hub students: tests/test_hub.py.)
 """
 
 from __future__ import annotations
 
 import copy
 import json
+import os
 import re
 import subprocess
 import sys
@@ -29,6 +34,7 @@ from course_tools.grading.metadata_check import MetadataValidator
 
 ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENT = "1.4-workspace"
+COURSE_ID = "robot-motion"
 CLASS = ["a-first", "b-odd", "c-last"]
 
 
@@ -168,3 +174,44 @@ def test_the_class_grader_grades_the_whole_class_and_reports_the_odd_one(odd_cla
         text=True,
     )
     assert f"| {ASSIGNMENT} | b-odd | notebook | repaired |" in listed.stdout, listed.stdout
+
+
+# -- an inbound entry that holds no time ------------------------------------------------------
+
+
+def test_an_inbound_entry_without_a_time_is_skipped_and_named(tmp_path):
+    """bob's entry whose name holds no time, and carol's whose timestamp.txt holds none (it
+    would be copied, and break the next collect --update): both skipped with a warning each;
+    alice's submission is collected, twice."""
+    course = ScratchCourse(ROOT, tmp_path / "course")
+    course.generate(ASSIGNMENT)
+    exchange = [
+        f"--Exchange.root={tmp_path / 'exchange'}",
+        f"--CourseDirectory.course_id={COURSE_ID}",
+    ]
+    course.nbgrader("release_assignment", ASSIGNMENT, *exchange)
+    work = tmp_path / "alice"
+    (work / ASSIGNMENT).mkdir(parents=True)
+    name = f"{course.notebook_name(ASSIGNMENT)}.ipynb"
+    (work / ASSIGNMENT / name).write_bytes(
+        (course.root / "exercises" / ASSIGNMENT / name).read_bytes()
+    )
+    argv, env = course.nbgrader_command("submit", ASSIGNMENT, "--student=alice", *exchange)
+    submitted = subprocess.run(argv, cwd=work, env=env, capture_output=True, text=True)
+    assert submitted.returncode == 0, submitted.stderr
+    inbound = tmp_path / "exchange" / COURSE_ID / "inbound"
+    (inbound / f"bob+{ASSIGNMENT}+not-a-time").mkdir()
+    carol = inbound / f"carol+{ASSIGNMENT}+2026-01-01 00:00:00.000000 UTC+abc"
+    carol.mkdir()
+    (carol / "timestamp.txt").write_text("whenever\n")
+    (carol / name).write_text("{}")
+    for _ in range(2):
+        collected = course.nbgrader("collect", "--update", ASSIGNMENT, *exchange, check=False)
+        log = collected.stderr
+        assert collected.returncode == 0, log[-3000:]
+        skipped = [line for line in log.splitlines() if "Skipped the inbound entry" in line]
+        assert len(skipped) == 2, log
+        assert f"'bob+{ASSIGNMENT}+not-a-time' (its name's time 'not-a-time' is no time)" in log
+        assert f"'{carol.name}' (its timestamp.txt holds no time)" in log
+    assert sorted(os.listdir(course.root / "submitted")) == ["alice"]
+    assert (inbound / f"bob+{ASSIGNMENT}+not-a-time").is_dir() and carol.is_dir()

@@ -14,7 +14,10 @@ after the release gets the shared one until the instructor releases again (``--f
 collect. Of each submission it keeps in ``submitted/`` the notebooks, nbgrader's own files and
 the files of the release (:mod:`course_tools.common.submission_files`): anything else a student
 put beside the notebook (an ``ipykernel_launcher.py``, a ``numpy.py``) would run in any kernel
-started there. What is left out is named in a warning of the log.
+started there. An inbound entry whose name or ``timestamp.txt`` holds no time
+(``alice+A+not-a-time``, which ``nbgrader submit`` never writes and anyone can) makes nbgrader's
+collect fail for the whole class; here it is skipped and stays in the exchange. Both are named
+in a warning of the log.
 
 nbgrader's filesystem exchange files a submission as ``inbound/<student>+<assignment>+<time>+…``,
 a folder every member may write to, so ``nbgrader submit A --student=bob`` run by alice files
@@ -32,6 +35,7 @@ it, and it holds only folders and plain files: a link would be followed by the i
 
 from __future__ import annotations
 
+import datetime
 import os
 import pwd
 import shutil
@@ -41,6 +45,7 @@ from pathlib import Path
 from nbgrader.api import Gradebook
 from nbgrader.exchange.default.collect import ExchangeCollect
 from nbgrader.exchange.default.release_assignment import ExchangeReleaseAssignment
+from nbgrader.utils import parse_utc
 
 from ..authoring.personal import personalise
 from ..common import submission_files
@@ -145,9 +150,63 @@ def move_aside(src: str, dest: str, shown: str) -> str:
     return f"moved aside to {shown}"
 
 
+#: The time of an inbound entry that holds none: before any other, never a student's latest.
+NO_TIME = datetime.datetime.min
+
+
+def no_time(path: str) -> str | None:
+    """What of the inbound entry ``path`` holds no time nbgrader can read (the time in its
+    name, its ``timestamp.txt``), or None when both are times."""
+    parts = os.path.basename(path).rsplit("+", 3)
+    if len(parts) < 3:
+        return "its name is not <student>+<assignment>+<time>"
+    stamp = parts[2]
+    try:
+        parse_utc(stamp)
+    except (ValueError, OverflowError):
+        return f"its name's time {stamp!r} is no time"
+    timestamp = os.path.join(path, submission_files.TIMESTAMP)
+    if not os.path.lexists(timestamp):
+        return None  # nbgrader's autograde takes a submission without one
+    try:  # a link is not followed, a pipe not waited for
+        fd = os.open(timestamp, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+        with open(fd, encoding="utf-8", errors="replace") as f:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                return f"its {submission_files.TIMESTAMP} is no file"
+            text = f.read(200).strip()
+        if text:
+            parse_utc(text)
+    except (ValueError, OverflowError, OSError):
+        return f"its {submission_files.TIMESTAMP} holds no time"
+    return None
+
+
 class CourseCollect(ExchangeCollect):
-    """nbgrader's collect, keeping of each submission its notebooks and the release's files; what
-    it leaves out named in a warning."""
+    """nbgrader's collect, keeping of each submission its notebooks and the release's files, and
+    skipping an inbound entry that holds no time; both named in a warning."""
+
+    def init_src(self):
+        self.malformed = []
+        super().init_src()
+        self.src_records = [r for r in self.src_records if r["username"] is not None]
+
+    def _path_to_record(self, path):
+        problem = no_time(path)
+        if problem is None:
+            return super()._path_to_record(path)
+        filename = os.path.basename(path)
+        self.malformed.append(f"{filename!r} ({problem})")
+        # a group of its own, never a student's latest: the other entries are collected
+        return {"username": None, "filename": filename, "timestamp": NO_TIME}
+
+    def copy_files(self):
+        for entry in self.malformed:
+            self.log.warning(
+                "Skipped the inbound entry %s: not collected, left in the exchange "
+                "(nbgrader submit never writes one)",
+                entry,
+            )
+        super().copy_files()
 
     def do_copy(self, src, dest, log=None):
         """nbgrader's copy of a submission into ``submitted/``, then what is not a notebook or a
@@ -176,10 +235,11 @@ class OwnerCheckedCollect(CourseCollect):
     def init_src(self):
         self.refused = []
         super().init_src()
-        self.src_records = [r for r in self.src_records if r["username"] is not None]
 
     def _path_to_record(self, path):
         record = super()._path_to_record(path)
+        if record["username"] is None:  # an entry that holds no time: skipped already
+            return record
         found = forgery(path, record["username"])
         if found:
             owner, problem = found
