@@ -13,6 +13,7 @@ import json
 import os
 import pwd
 import shutil
+import stat
 import subprocess
 import sys
 from pathlib import Path
@@ -390,3 +391,44 @@ def test_collect_skips_an_entry_without_a_time_and_keeps_only_the_notebooks():
         assert not (h.course / "submitted" / alice / ASSIGNMENT / "numpy.py").exists()
         assert f"{alice}'s submission of {ASSIGNMENT}: left out of submitted/" in log
         assert (entries[alice] / "numpy.py").is_file()  # hers, in the exchange
+
+
+@needs_root
+def test_a_student_cannot_make_the_exchanges_course_folder_before_the_first_release():
+    """Setup makes the course's folder of the exchange the instructor's, with nbgrader's modes:
+    a student who tries to make it (and would own it: every release would fail with "You don't
+    own the directory", and only root could remove it) cannot, and the release works."""
+    with ScratchHub(ASSIGNMENT) as h:
+        h.setup()
+        alice = h.students[0]
+        course = h.settings.exchange / hub.COURSE_ID
+        made = as_user(alice, "mkdir", "-p", str(course / "outbound" / ASSIGNMENT))
+        assert made.returncode != 0, "a student made the course's folder of the exchange"
+        released = h.nbgrader("release_assignment", ASSIGNMENT)
+        assert released.returncode == 0, released.stderr
+        teacher = pwd.getpwnam(h.instructor).pw_uid
+        for path, mode in ((course, 0o755), (course / "outbound", 0o755),
+                           (course / "inbound", 0o2733)):  # fmt: skip
+            info = path.lstat()
+            assert (info.st_uid, stat.S_IMODE(info.st_mode)) == (teacher, mode), path
+        fetched = h.nbgrader("fetch_assignment", ASSIGNMENT, user=alice)
+        assert fetched.returncode == 0, fetched.stderr
+
+
+@needs_root
+def test_a_course_folder_someone_else_made_is_set_aside(tmp_path):
+    """A course folder of the exchange made by another account before setup ran is renamed aside
+    (never deleted), and the instructor's own made in its place."""
+    me = pwd.getpwuid(os.getuid()).pw_name
+    theirs = tmp_path / hub.COURSE_ID
+    (theirs / "inbound").mkdir(parents=True)
+    (theirs / "inbound" / "planted").write_text("")
+    for path in (theirs, theirs / "inbound", theirs / "inbound" / "planted"):
+        os.chown(path, 54321, 54321)
+    said = hub.exchange_course(tmp_path, me)
+    assert len(said) == 1 and "was not" in said[0] and "uid 54321" in said[0], said
+    (aside,) = [p for p in tmp_path.iterdir() if p.name != hub.COURSE_ID]
+    assert (aside / "inbound" / "planted").exists()
+    assert sorted(os.listdir(theirs)) == ["inbound", "outbound"]
+    assert os.listdir(theirs / "inbound") == []
+    assert hub.exchange_course(tmp_path, me) == []  # again: nothing to set aside

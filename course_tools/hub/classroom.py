@@ -12,7 +12,8 @@ instructor's course directory is ``~/course`` in the instructor's home: the cour
 ``nbgrader_config.py`` and ``solutions/``, the releases generated there (which also fills the
 gradebook with the assignments) and the students of the class list in the gradebook. The
 exchange, where nbgrader's release, fetch, submit, collect and feedback meet, is
-``<state>/exchange``, writable by all with the sticky bit (nbgrader's documentation); the hub's
+``<state>/exchange``, writable by all with the sticky bit (nbgrader's documentation), with the
+course's folder in it made at once, the instructor's (:func:`exchange_course`); the hub's
 own files (database, cookie secret) are in ``<state>/hub``, readable by root alone.
 
 Where things are is read from the environment, so that ``hub/jupyterhub_config.py``, this setup
@@ -383,6 +384,34 @@ def ensure_account(member: Member, homes: Path) -> Path:
     return home
 
 
+#: The course's folders in the exchange and their modes, as nbgrader's release makes them: the
+#: course and outbound/ readable by all, inbound/ writable but not listable by all, its entries
+#: in the instructor's group (setgid).
+EXCHANGE_COURSE = (("", 0o755), ("outbound", 0o755), ("inbound", 0o2733))
+
+
+def exchange_course(exchange: Path, owner: str) -> list[str]:
+    """The course's folder of the exchange, ``<exchange>/<course id>/`` with outbound/ and
+    inbound/, the instructor's, made before any student can make it: nbgrader's release refuses
+    a course folder it does not own ("You don't own the directory"), and in the sticky exchange
+    only its maker (or root) could remove a student's. A folder someone else made there first
+    is renamed aside (never deleted); returns what was set aside, one line each."""
+    account = pwd.getpwnam(owner)
+    course = exchange / COURSE_ID
+    aside = []
+    for name, mode in EXCHANGE_COURSE:
+        path = course / name if name else course
+        if path.is_symlink() or (path.exists() and path.lstat().st_uid != account.pw_uid):
+            made_by = path.lstat().st_uid
+            moved = path.with_name(f"{path.name}.made-by-uid-{made_by}-{secrets.token_hex(3)}")
+            path.rename(moved)
+            aside.append(f"{path} was not {owner}'s (uid {made_by}): renamed to {moved}")
+        path.mkdir(exist_ok=True)
+        os.chown(path, account.pw_uid, account.pw_gid)
+        path.chmod(mode)
+    return aside
+
+
 def course_config(exchange: Path) -> str:
     """The instructor's ``nbgrader_config.py`` on the hub: the course's, the exchange, and
     the collect that refuses a submission filed under another's name (:mod:`.exchange`).
@@ -472,6 +501,8 @@ def setup(settings: Settings) -> list[Member]:
     settings.homes.mkdir(parents=True, exist_ok=True)
     homes = {m.username: ensure_account(m, settings.homes) for m in members}
     teacher = instructor(members)
+    for line in exchange_course(settings.exchange, teacher.username):
+        print(f"warning: {line}", file=sys.stderr, flush=True)
     students = [m for m in members if m.role == "student"]
     if usable_by(teacher.username, venv_bin()):
         for made in ("venv", "python", STAMP):  # the instructor's bridge, no longer needed
