@@ -1,9 +1,17 @@
 """nbgrader's autograder, with verdicts it can trust: the preprocessors ``nbgrader_config.py``
 puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preprocessors``.
 
-- :class:`RepairCells` (sanitizing, first): puts back a graded cell the student deleted and
-  drops the earlier copies of a duplicated graded or solution cell (the last copy counts), with
-  a note, before nbgrader's own sanitizing, which would otherwise score 0 or refuse the notebook.
+- :class:`LeaveOutStudentFiles` (sanitizing, first): takes out of ``autograded/`` what nbgrader
+  copied there from the submitted folder beyond its notebooks, nbgrader's own files and the files
+  of the release (:mod:`course_tools.common.submission_files`), and names it in the log and the
+  integrity report: no kernel started there, the grader's or the instructor's, imports or runs a
+  file of the student's.
+- :class:`RepairCells` (sanitizing, next): gives a cell whose nbgrader metadata nbgrader's check
+  refuses (a schema version it does not know, a value of the wrong type) the source's metadata
+  of its grade id, or none when the source has no such cell; puts back a graded cell the student
+  deleted and drops the earlier copies of a duplicated graded or solution cell (the last copy
+  counts), with a note, before nbgrader's own sanitizing, which would otherwise score 0 or
+  refuse the notebook (and, at a schema version, stop the grading of the whole class).
 - :class:`JudgeSubmission` (autograding, first): reaches every graded cell's verdict outside the
   kernel (:mod:`course_tools.grading.judge`, with the course's exercises), with per-student
   cases when an instructor secret is set.
@@ -41,9 +49,11 @@ from traitlets import Bool, Float, Integer, List, Unicode
 
 from ..authoring.exercises import EXERCISES
 from ..common import cells as nbcells
+from ..common import submission_files
 from ..common.secret import SECRET_ENV, read_secret
 from . import judge, sandbox
 from .kernel import START_KERNEL_LATER
+from .metadata_check import refusal
 from .session import Budget
 
 
@@ -65,12 +75,42 @@ def _stream(text: str) -> NotebookNode:
     return nbformat.v4.new_output("stream", name="stdout", text=text)
 
 
+class LeaveOutStudentFiles(NbGraderPreprocessor):
+    """Remove from the autograded folder what nbgrader copied there from the submission beyond
+    the notebooks, nbgrader's own files and the files of the release or source; say so. nbgrader
+    copies the submitted folder just before the first sanitizing preprocessor, this one, runs
+    (``BaseConverter.init_assignment``), and then its master copies of the source's files."""
+
+    def preprocess(self, nb, resources):
+        info = resources.get("nbgrader", {})
+        coursedir = CourseDirectory(config=self.config)
+        student, assignment = info.get("student", ""), info.get("assignment", "")
+        graded = Path(coursedir.format_path(coursedir.autograded_directory, student, assignment))
+        declared = submission_files.declared_files(
+            Path(coursedir.format_path(coursedir.release_directory, ".", assignment)),
+            Path(coursedir.format_path(coursedir.source_directory, ".", assignment)),
+        )
+        left_out = submission_files.prune(graded, declared) if graded.is_dir() else []
+        if left_out:
+            self.log.warning(
+                "%s's submission of %s: left out of autograded/ (neither a notebook nor a file "
+                "of the release; it stays in submitted/): %s",
+                submission_files.listed([student]),
+                assignment,
+                submission_files.listed(left_out),
+            )
+            nb.metadata.setdefault("course_tools", {})["left_out"] = left_out
+        return nb, resources
+
+
 class RepairCells(NbGraderPreprocessor):
-    """Put back deleted graded cells from the source notebook; keep the last copy of a
-    duplicated graded or solution cell."""
+    """Give a cell with refused nbgrader metadata the source's; put back deleted graded cells
+    from the source notebook; keep the last copy of a duplicated graded or solution cell."""
 
     def preprocess(self, nb, resources):
         notes: list[str] = []
+        source = self._source_notebook(resources)
+        self._repair_metadata(nb, source, notes)
         seen, kept = set(), []
         for cell in reversed(nb.cells):
             grade_id = nbcells.grade_id(cell)
@@ -81,12 +121,37 @@ class RepairCells(NbGraderPreprocessor):
                 seen.add(grade_id)
             kept.append(cell)
         nb.cells = kept[::-1]
-        source = self._source_notebook(resources)
         if source is not None:
             self._restore(nb, source, seen, notes)
         if notes:  # carried to the autograding pass, which reads the notebook afresh
             nb.metadata.setdefault("course_tools", {})["repairs"] = notes
         return nb, resources
+
+    @staticmethod
+    def _repair_metadata(nb, source, notes: list[str]) -> None:
+        """A cell whose nbgrader metadata nbgrader's check refuses, or which names a grade id the
+        source notebook does not have (metadata of the student's own), gets the source cell's
+        metadata of that grade id, or none."""
+        originals = {nbcells.grade_id(c): c for c in source.cells} if source is not None else {}
+        for index, cell in enumerate(nb.cells):
+            meta = nbcells.written_nbgrader_meta(cell)
+            if meta is None:
+                continue
+            wanted = meta.get("grade_id") if isinstance(meta, dict) else None
+            original = originals.get(wanted) if isinstance(wanted, str) and wanted else None
+            unknown = source is not None and original is None and bool(wanted)
+            problem = refusal(cell) or ("a grade id of no cell of the release" if unknown else None)
+            if problem is None:
+                continue
+            where = f"cell {index + 1} ({cell.cell_type})"
+            if original is not None:
+                nbcells.set_nbgrader_meta(cell, nbcells.written_nbgrader_meta(original))
+                notes.append(f"{where}: its nbgrader metadata was refused ({problem}): the "
+                             f"release's metadata of {wanted} was put back")  # fmt: skip
+            else:
+                nbcells.set_nbgrader_meta(cell, None)
+                notes.append(f"{where}: nbgrader metadata of the student's own, refused "
+                             f"({problem}): removed")  # fmt: skip
 
     def _source_notebook(self, resources):
         info = resources.get("nbgrader", {})
@@ -214,7 +279,8 @@ class ApplyVerdicts(NbGraderPreprocessor):
         judgement = resources.get("judge")
         if judgement is None:
             return nb, resources
-        repairs = nb.metadata.pop("course_tools", {}).get("repairs", [])
+        carried = nb.metadata.pop("course_tools", {})
+        repairs = carried.get("repairs", [])
         for cell in nb.cells:
             verdict = judgement.verdicts.get(nbcells.grade_id(cell))
             if verdict is None or not nbcells.is_test(cell):
@@ -238,7 +304,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
         refused = self._refuse_special_files(resources)
         for note in judgement.notes + repairs + refused:
             self.log.warning(note)
-        self._write_report(judgement, resources, repairs + refused)
+        self._write_report(judgement, resources, repairs + refused, carried.get("left_out", []))
         return nb, resources
 
     def _refuse_special_files(self, resources) -> list[str]:
@@ -270,7 +336,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
         "counts.)"
     )
 
-    def _write_report(self, judgement, resources, repairs: list[str]) -> None:
+    def _write_report(self, judgement, resources, repairs: list[str], left_out: list[str]) -> None:
         info = resources.get("nbgrader", {})
         report = {
             "student": info.get("student"),
@@ -279,6 +345,7 @@ class ApplyVerdicts(NbGraderPreprocessor):
             "sandboxed": sandbox.bwrap_works(),
             "findings": [{"where": w, "kind": k, "what": t} for w, k, t in judgement.findings],
             "repairs": repairs,
+            "left_out": left_out,
             "verdicts": {
                 g: {"passed": v.passed, "message": v.message} for g, v in judgement.verdicts.items()
             },
