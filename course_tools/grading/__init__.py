@@ -5,7 +5,8 @@
   :mod:`.sandbox`, :mod:`.cgroup`;
 - nbgrader's autograder with verdicts it can trust: the preprocessors of :mod:`.autograde`, the
   sandboxed kernel (:mod:`.kernel`, :mod:`.quiet_cells`), the faster metadata check and score
-  saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`);
+  saving (:mod:`.metadata_check`, :mod:`.save_grades`), offline feedback (:mod:`.feedback`), the
+  unsafe links taken out of what the student wrote and displayed (:mod:`.links`);
 - a class: the workers (:mod:`.grade`, :mod:`.gradebook_lock`), the manual scores a
   resubmission would inherit (:mod:`.manual_scores`), what the judge found (:mod:`.integrity`),
   what the class got wrong (:mod:`.report`) and which submissions look alike (:mod:`.likeness`).

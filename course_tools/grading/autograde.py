@@ -12,9 +12,11 @@ puts in ``Autograde.sanitize_preprocessors`` and ``Autograde.autograde_preproces
   directory, writes only in a copy of the notebook's folder, ZMQ over unix sockets), skips the test
   cells of a function the judge found hanging or ending the process, and survives a dead kernel.
 - :class:`SanitizeStudentContent` (autograding, after the kernel ran): no active content from
-  the student (script, event handlers, ``javascript:`` links, SVG script) reaches formgrader or
-  the feedback: code cells' outputs go through nbconvert's ``SanitizeHTML``, and a cell the
-  student could edit whose text holds such HTML is shown as text.
+  the student (script, event handlers, ``javascript:``, ``data:`` and ``vbscript:`` links, SVG
+  script, MathJax's ``\\href``) reaches formgrader or the feedback: code cells' outputs go
+  through nbconvert's ``SanitizeHTML``, a cell the student could edit whose text holds such
+  HTML or an ``\\href`` is shown as text, and the unsafe links of Markdown (in such a cell or
+  a Markdown output) are removed (:mod:`course_tools.grading.links`).
 - :class:`ApplyVerdicts` (autograding, just before ``SaveAutoGrades``): writes the judge's
   verdict into each graded cell, so that nbgrader scores it (an error output scores 0), says so
   where a test the judge failed passed in the kernel, and writes the integrity report
@@ -42,7 +44,7 @@ from traitlets import Bool, Float, Integer, List, Unicode
 from ..authoring.exercises import EXERCISES
 from ..common import cells as nbcells
 from ..common.secret import SECRET_ENV, read_secret
-from . import judge, sandbox
+from . import judge, links, sandbox
 from .kernel import START_KERNEL_LATER
 from .session import Budget
 
@@ -181,10 +183,49 @@ class SanitizeStudentContent(SanitizeHTML):
     def preprocess_cell(self, cell, resources, index):
         if cell.cell_type == "code":
             cell.outputs = self.sanitize_code_outputs(cell.outputs)
-        elif not nbcells.is_locked(cell) and self._has_active_html(cell.source):
-            cell.source = _as_text(cell.source)
-            self.log.warning("cell %d held HTML with active content: shown as text", index + 1)
+        elif not nbcells.is_locked(cell):
+            source, why = self.safe_markdown(cell.source)
+            if why:
+                cell.source = source
+                self.log.warning("cell %d %s", index + 1, why)
         return cell, resources
+
+    def safe_markdown(self, text: str) -> tuple[str, str]:
+        """``text`` as it is safe to show, and what was done to it ("" for nothing): shown as
+        text when it holds active HTML or an ``\\href`` (or a link that cannot be taken out
+        alone), or without its unsafe links."""
+        cleaned = links.without_unsafe_links(text)
+        if self._has_active_html(links.without_autolinks(text if cleaned is None else cleaned[0])):
+            return _as_text(text, _ACTIVE_HTML), "held HTML with active content: shown as text"
+        if cleaned is None:
+            return _as_text(text, _UNSAFE_LINK), "held an unsafe link or \\href: shown as text"
+        safe, removed = cleaned
+        if not removed:
+            return text, ""
+        return _removal_note(removed, "cell") + safe, f"held {removed} unsafe links: removed"
+
+    def sanitize_code_outputs(self, outputs):
+        """nbconvert's sanitizing, then the unsafe links of Markdown outputs removed, and a
+        Markdown, HTML or LaTeX output that would still hold one (or an ``\\href``) shown as
+        plain text."""
+        outputs = super().sanitize_code_outputs(outputs)
+        for output in outputs:
+            data = output.get("data", {})
+            if "text/markdown" in data:
+                cleaned = links.without_unsafe_links(data["text/markdown"])
+                if cleaned is not None and cleaned[1]:
+                    data["text/markdown"] = _removal_note(cleaned[1], "output") + cleaned[0]
+            for mime in ("text/markdown", "text/html", "text/latex"):
+                if mime in data and self._unsafe_output(mime, data[mime]):
+                    data["text/plain"] = f"{_UNSAFE_OUTPUT}\n{data.pop(mime)}"
+                    self.log.warning("an output held an unsafe link or \\href: shown as text")
+        return outputs
+
+    @staticmethod
+    def _unsafe_output(mime: str, text: str) -> bool:
+        if mime == "text/markdown":
+            return bool(links.unsafe_links(text))
+        return links.has_href(text, text if mime == "text/html" else None)
 
     def _has_active_html(self, text: str) -> bool:
         """Whether the sanitizer, stripping what it does not allow, would change the text
@@ -198,12 +239,26 @@ class SanitizeStudentContent(SanitizeHTML):
         return SanitizeHTML(strip=True, strip_comments=self.strip_comments)
 
 
-def _as_text(source: str) -> str:
-    """Markdown that shows ``source`` verbatim, as a fenced block, with a note."""
+# What the notes say; never the name of MathJax's link command, which would be one of theirs.
+_ACTIVE_HTML = "HTML with active content"
+_UNSAFE_LINK = "an unsafe link the grader could not take out alone, or a link in its maths"
+_UNSAFE_OUTPUT = "(This output held an unsafe link, or a link in its maths: shown as text.)"
+
+
+def _removal_note(removed: int, where: str) -> str:
+    """The line put before a text whose ``removed`` unsafe links were taken out."""
+    return (
+        f"*(The grader removed {removed} unsafe link address{'es' * (removed > 1)} from this "
+        f"{where}: they could have run code in the browser.)*\n\n"
+    )
+
+
+def _as_text(source: str, held: str) -> str:
+    """Markdown that shows ``source`` verbatim, as a fenced block, with a note of what it
+    ``held``."""
     fence = "`" * max(3, 1 + max((len(r) for r in re.findall(r"`+", source)), default=0))
     return (
-        "*(This cell held HTML with active content; the grader shows it as text.)*\n\n"
-        f"{fence}text\n{source}\n{fence}"
+        f"*(This cell held {held}; the grader shows it as text.)*\n\n{fence}text\n{source}\n{fence}"
     )
 
 
