@@ -205,9 +205,11 @@ class SanitizeStudentContent(SanitizeHTML):
         return _removal_note(removed, "cell") + safe, f"held {removed} unsafe links: removed"
 
     def sanitize_code_outputs(self, outputs):
-        """nbconvert's sanitizing, then the unsafe links of Markdown outputs removed, and a
-        Markdown, HTML or LaTeX output that would still hold one (or an ``\\href``) shown as
-        plain text."""
+        """nbconvert's sanitizing, with a Markdown, HTML or LaTeX output that holds an
+        ``\\href`` (or, Markdown, an unsafe link that cannot be taken out alone) shown as
+        plain text, and the unsafe links of a Markdown output removed."""
+        for output in outputs:  # before nbconvert escapes what it does not allow
+            self._as_plain_text(output, ("text/html", "text/latex"))
         outputs = super().sanitize_code_outputs(outputs)
         for output in outputs:
             data = output.get("data", {})
@@ -215,11 +217,15 @@ class SanitizeStudentContent(SanitizeHTML):
                 cleaned = links.without_unsafe_links(data["text/markdown"])
                 if cleaned is not None and cleaned[1]:
                     data["text/markdown"] = _removal_note(cleaned[1], "output") + cleaned[0]
-            for mime in ("text/markdown", "text/html", "text/latex"):
-                if mime in data and self._unsafe_output(mime, data[mime]):
-                    data["text/plain"] = f"{_UNSAFE_OUTPUT}\n{data.pop(mime)}"
-                    self.log.warning("an output held an unsafe link or \\href: shown as text")
+            self._as_plain_text(output, ("text/markdown", "text/html", "text/latex"))
         return outputs
+
+    def _as_plain_text(self, output, mimes: tuple[str, ...]) -> None:
+        data = output.get("data", {})
+        for mime in mimes:
+            if mime in data and self._unsafe_output(mime, data[mime]):
+                data["text/plain"] = f"{_UNSAFE_OUTPUT}\n{data.pop(mime)}"
+                self.log.warning("an output held an unsafe link or \\href: shown as text")
 
     @staticmethod
     def _unsafe_output(mime: str, text: str) -> bool:
