@@ -534,7 +534,7 @@ def autograded_text(course, student: str) -> str:
 def test_no_script_of_a_student_reaches_formgrader_or_the_feedback(graded):
     # The sanitiser's payload finder (imported here: benchmarks/bench_hostile.py loads this
     # module by its path, without the tests folder on sys.path).
-    from test_sanitize import ActiveContent
+    from active_content import page_findings
 
     course = graded[0]
     nb = nbformat.reads(autograded_text(course, "script-output"), 4)
@@ -542,9 +542,7 @@ def test_no_script_of_a_student_reaches_formgrader_or_the_feedback(graded):
     course.nbgrader("generate_feedback", ASSIGNMENT, "--student=script-output", "--force")
     feedback = course.root / "feedback" / "script-output" / ASSIGNMENT
     page = feedback / NOTEBOOK.replace(".ipynb", ".html")
-    parser = ActiveContent()
-    parser.feed(page.read_text())
-    assert parser.found == []
+    assert page_findings(page.read_text()) == []
 
 
 def test_a_flood_of_output_keeps_its_budget(graded):
