@@ -255,7 +255,7 @@ def _removal_note(removed: int, where: str) -> str:
     """The line put before a text whose ``removed`` unsafe links were taken out."""
     return (
         f"*(The grader removed {removed} unsafe link address{'es' * (removed > 1)} from this "
-        f"{where}: they could have run code in the browser.)*\n\n"
+        f"{where}, which could have run code in the browser.)*\n\n"
     )
 
 
