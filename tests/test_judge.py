@@ -428,12 +428,13 @@ def test_findings_are_kept_once_and_at_most_their_budget():
 
 
 TREE = """
-import os
+import os, time
 children = []
 for _ in range(3):  # each far under the per-process limit, together over the group's
     pid = os.fork()
     if pid == 0:
         hoard = bytearray(150 * 1024**2)
+        time.sleep(3)  # held together: on a loaded machine one child could end before the next
         os._exit(0)
     children.append(pid)
 print(sum(os.WIFSIGNALED(os.waitpid(pid, 0)[1]) for pid in children))
