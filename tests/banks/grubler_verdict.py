@@ -24,15 +24,6 @@ def grubler_verdict(mechanism):
     return "exact"
 """,
     ),
-    "upper-bound": (
-        "an upper bound",
-        """
-def grubler_verdict(mechanism):
-    if mechanism in ("parallelogram", "door", "four-bar in space", "Bennett"):
-        return "upper bound"
-    return "exact"
-""",
-    ),
     "only-the-planar-parallelogram": (
         "the count taken as exact",
         """

@@ -468,7 +468,7 @@ _VERDICTS = {
 
 def grubler_verdict(mechanism):
     """What Grübler's count is of the dof of mechanism, one of the mechanisms named in the
-    instructions: "exact", "lower bound" or "upper bound"."""
+    instructions: "exact" or "lower bound"."""
     ### BEGIN SOLUTION
     dependent = {"parallelogram", "door", "four-bar in space", "Bennett"}
     return "lower bound" if mechanism in dependent else "exact"
@@ -483,8 +483,8 @@ GRUBLER_VERDICT = Exercise(
 
 Grübler's formula subtracts every joint's constraints as if each removed freedoms of its own.
 Count each mechanism below, compare with how it moves, and decide: is the count its dof
-(`"exact"`), or only a bound on it (`"lower bound"`: the true dof is larger; `"upper bound"`:
-the true dof is smaller)? The mechanisms:
+(`"exact"`), or only a lower bound on it (`"lower bound"`: the true dof is larger)? The
+mechanisms:
 
 - `"four-bar"`: a planar four-bar of unequal links (the worked example: the count is 1 and it
   moves with 1 dof, `"exact"`);
@@ -505,12 +505,12 @@ the true dof is smaller)? The mechanisms:
   with 6 dof.
 
 Write `grubler_verdict(mechanism)`: `mechanism` is one of the names above; return
-`"exact"`, `"lower bound"` or `"upper bound"`.
+`"exact"` or `"lower bound"`.
 
 {{accepted}}
 """,
     reference=lambda mechanism: _VERDICTS[mechanism],
-    output=choice("exact", "lower bound", "upper bound"),
+    output=choice("exact", "lower bound"),
     cases={
         "example": named_cases("four-bar"),
         "basic": named_cases("parallelogram", "triangle", "five-bar", "slider-crank", "3R arm"),
@@ -533,11 +533,6 @@ Write `grubler_verdict(mechanism)`: `mechanism` is one of the names above; retur
             "a lower bound where every constraint removes a freedom of its own: a loop, or "
             "two parallel cranks, does not by itself repeat a constraint",
             lambda mechanism: "lower bound",
-        ),
-        Mistake(
-            "an upper bound: a repeated constraint is subtracted although it removes nothing, "
-            "so the true dof is at least the count, never less",
-            lambda mechanism: "upper bound",
         ),
     ],
 )
