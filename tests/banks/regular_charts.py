@@ -20,11 +20,7 @@ def regular_charts(p):
     b = abs(y) > TOLERANCE and abs(z) > TOLERANCE
     if a and b:
         return "both"
-    if a:
-        return "A only"
-    if b:
-        return "B only"
-    return "neither"
+    return "A only" if a else "B only"
 """,
     ),
     "b-poles-on-y": (

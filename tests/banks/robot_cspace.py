@@ -10,6 +10,11 @@ def robot_cspace(robot):
         "satellite": "SO(3)",
         "limited 2R arm": "[a, b] x [c, d]",
         "knob": "S^1",
+        "track cart": "R^1",
+        "xyz gantry": "R^3",
+        "3R arm": "T^3",
+        "2R on an xy table": "R^2 x T^2",
+        "3R on a gantry": "R^3 x T^3",
     }[robot]
 """
 
@@ -47,6 +52,14 @@ WRONG = {
         "the base's heading forgotten",
         _changed(('"R^2 x T^3"', '"R^2 x T^2"')),
     ),
+    "three-joints-as-orientation": (
+        "three free joint angles taken for the orientations of a body",
+        _changed(('"3R arm": "T^3"', '"3R arm": "SO(3)"')),
+    ),
+    "sliding-base-heading": (
+        "a heading given to a base that only slides",
+        _changed(('"2R on an xy table": "R^2 x T^2"', '"2R on an xy table": "R^2 x T^3"')),
+    ),
     "limits-forgotten": (
         "the joint limits forgotten",
         _changed(('"[a, b] x [c, d]"', '"T^2"')),
@@ -64,6 +77,11 @@ def robot_cspace(robot):
         return "T^2"
     if robot == "mobile 2R":
         return " x ".join(["R^2", "T^3"])
+    sliding = {"track cart": 1, "xyz gantry": 3, "2R on an xy table": 2, "3R on a gantry": 3}
+    turning = {"3R arm": 3, "2R on an xy table": 2, "3R on a gantry": 3}
+    if robot in sliding or robot in turning:
+        parts = [f"R^{sliding[robot]}"] if robot in sliding else []
+        return " x ".join(parts + ([f"T^{turning[robot]}"] if robot in turning else []))
     if robot == "limited 2R arm":
         return "[a, b] x [c, d]"
     simple = {"spherical pendulum": "S^2", "knob": "S^1", "satellite": "SO(3)"}

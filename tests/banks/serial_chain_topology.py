@@ -1,15 +1,4 @@
 WRONG = {
-    "sphere-for-2r": (
-        "taken for the sphere S^2",
-        """
-def serial_chain_topology(joints):
-    if joints == "RR":
-        return "S^2"
-    p, r = joints.count("P"), joints.count("R")
-    parts = ([f"R^{p}"] if p else []) + (["S^1" if r == 1 else f"T^{r}"] if r else [])
-    return " x ".join(parts)
-""",
-    ),
     "swapped": (
         "revolute and prismatic swapped",
         """

@@ -118,8 +118,8 @@ radians.
 
 
 def regular_charts(p):
-    """Which charts of the atlas are regular at the unit vector p (3): "both", "A only", "B only"
-    or "neither"."""
+    """Which charts of the atlas are regular at the unit vector p (3): "both", "A only" or
+    "B only"."""
     ### BEGIN SOLUTION
     a_regular = np.hypot(p[0], p[1]) > TOLERANCE  # chart A's poles lie on the z-axis
     b_regular = np.hypot(p[1], p[2]) > TOLERANCE  # chart B's on the x-axis
@@ -130,8 +130,10 @@ def regular_charts(p):
 
 
 def _charts(p, singular_a, singular_b):
+    """The answer of a test of each chart's singularity; where it finds both singular (which
+    no point of the sphere is), "B only", as a student's last branch gives it."""
     a, b = not singular_a(p), not singular_b(p)
-    return "both" if a and b else "A only" if a else "B only" if b else "neither"
+    return "both" if a and b else "A only" if a else "B only"
 
 
 def _near_z(p):
@@ -171,13 +173,13 @@ its coordinates names the same point. Computed points are rounded: count $p$ as 
 chart when its distance from that chart's polar axis is at most {{tolerance}}.
 
 Write `regular_charts(p)`: `p` is a unit vector (a numpy array of shape (3,)); return which
-charts are regular (usable) at $p$: `"both"`, `"A only"`, `"B only"` or `"neither"`. For
+charts are regular (usable) at $p$: `"both"`, `"A only"` or `"B only"`. For
 example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
 
 {{accepted}}
 """,
     reference=lambda p: _charts(p, _near_z, _near_x),
-    output=choice("both", "A only", "B only", "neither"),
+    output=choice("both", "A only", "B only"),
     cases={
         "example": lambda rng: [Case((np.array([0, 0, 1.0]),), "the north pole")],
         "basic": lambda rng: [
@@ -220,11 +222,6 @@ example at the north pole $(0, 0, 1)$ only chart B can be used: `"B only"`.
             "the singular chart named instead of the regular one: the question asks which "
             "chart can be used at p",
             lambda p: _charts(p, lambda q: not _near_z(q), lambda q: not _near_x(q)),
-        ),
-        Mistake(
-            "'neither': the two charts' poles lie on different axes (z for A, x for B), so at "
-            "least one chart is regular everywhere; that is why the two make an atlas",
-            lambda p: "neither",
         ),
         Mistake(
             "a zero coordinate taken as a pole (np.arctan2(y, x) at x = 0 is fine): a chart "
@@ -358,8 +355,7 @@ is $\pi$. (`np.mod(x, 2 * np.pi)` is in $[0, 2\pi)$ for any float `x`.)
 
 # -- the C-space of a serial chain --------------------------------------------------------------
 
-#: The answers the task accepts, as the instructions list them (a chain of one to three joints),
-#: and a wrong one students give for the 2R arm.
+#: The answers the task accepts, as the instructions list them (a chain of one to three joints).
 _TOPOLOGIES = (
     "R^1",
     "R^2",
@@ -370,7 +366,6 @@ _TOPOLOGIES = (
     "R^1 x S^1",
     "R^2 x S^1",
     "R^1 x T^2",
-    "S^2",
 )
 
 
@@ -416,7 +411,7 @@ Write `serial_chain_topology(joints)`: `joints` is a string of one to three join
 tip, each `"R"` (revolute) or `"P"` (prismatic), e.g. `"RR"`; return the topology as a string,
 written `"R^p x T^r"`: the line factor first, a factor left out when its count is 0, and $T^1$
 written `"S^1"`. The possible answers: `"R^1"`, `"R^2"`, `"R^3"`, `"S^1"`, `"T^2"`, `"T^3"`,
-`"R^1 x S^1"`, `"R^2 x S^1"`, `"R^1 x T^2"`, `"S^2"`. For example `serial_chain_topology("RR")`
+`"R^1 x S^1"`, `"R^2 x S^1"`, `"R^1 x T^2"`. For example `serial_chain_topology("RR")`
 is `"T^2"` and `serial_chain_topology("RP")` is `"R^1 x S^1"`.
 
 {{accepted}}
@@ -444,15 +439,6 @@ is `"T^2"` and `serial_chain_topology("RP")` is `"R^1 x S^1"`.
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
-            "the 2R arm's C-space taken for the sphere S^2: each joint that turns freely gives "
-            "a circle of its own, and the sphere is not a product of circles",
-            lambda joints: (
-                "S^2"
-                if sorted(joints) == ["R", "R"]
-                else _topology(joints.count("P"), joints.count("R"))
-            ),
-        ),
-        Mistake(
             "revolute and prismatic swapped: a revolute joint that turns freely gives a "
             "circle, a prismatic one a line",
             lambda joints: _topology(joints.count("R"), joints.count("P")),
@@ -478,6 +464,11 @@ _CSPACES = {
     "satellite": "SO(3)",
     "limited 2R arm": "[a, b] x [c, d]",
     "knob": "S^1",
+    "track cart": "R^1",
+    "xyz gantry": "R^3",
+    "3R arm": "T^3",
+    "2R on an xy table": "R^2 x T^2",
+    "3R on a gantry": "R^3 x T^3",
 }
 
 
@@ -495,6 +486,11 @@ def robot_cspace(robot):
         "satellite": "SO(3)",
         "limited 2R arm": "[a, b] x [c, d]",
         "knob": "S^1",
+        "track cart": "R^1",
+        "xyz gantry": "R^3",
+        "3R arm": "T^3",
+        "2R on an xy table": "R^2 x T^2",
+        "3R on a gantry": "R^3 x T^3",
     }[robot]
     ### END SOLUTION
 
@@ -528,7 +524,14 @@ and products of these, written with `" x "`.
 - `"satellite"`: the attitude (orientation only) of a satellite;
 - `"limited 2R arm"`: a 2R arm whose joints stop at limits, $\theta_1 \in [a, b]$ and
   $\theta_2 \in [c, d]$, each less than a full turn;
-- `"knob"`: a volume knob that turns freely, without stops.
+- `"knob"`: a volume knob that turns freely, without stops;
+- `"track cart"`: a cart on a straight track so long that its ends never matter;
+- `"xyz gantry"`: a Cartesian gantry of three prismatic joints along x, y and z, their travels
+  so long that their ends never matter;
+- `"3R arm"`: an arm of three revolute joints that turn freely;
+- `"2R on an xy table"`: a 2R arm whose joints turn freely, carried by an xy table (two
+  prismatic joints, their ends never reached) that slides without turning;
+- `"3R on a gantry"`: the 3R arm carried by the xyz gantry.
 
 Write `robot_cspace(robot)`: `robot` is one of the names above; return one of `"R^1"`,
 `"R^3"`, `"S^1"`, `"S^2"`, `"T^2"`, `"T^3"`, `"SO(3)"`, `"R^2 x S^1"`, `"R^2 x T^2"`,
@@ -554,12 +557,27 @@ Write `robot_cspace(robot)`: `robot` is one of the names above; return one of `"
     ),
     cases={
         "example": named_cases("spherical pendulum"),
-        "basic": named_cases("2R arm", "planar rigid body", "rigid body in space", "mobile 2R"),
-        "edge": named_cases("U-joint pendulum", "satellite", "limited 2R arm", "knob"),
+        "basic": named_cases(
+            "2R arm",
+            "planar rigid body",
+            "rigid body in space",
+            "mobile 2R",
+            "track cart",
+            "xyz gantry",
+            "3R arm",
+        ),
+        "edge": named_cases(
+            "U-joint pendulum",
+            "satellite",
+            "limited 2R arm",
+            "knob",
+            "2R on an xy table",
+            "3R on a gantry",
+        ),
     },
     points={"example": 1, "basic": 2, "edge": 3},
     edge_text="the universal-joint pendulum against the spherical one, orientation alone, joint "
-    "limits, a single free angle",
+    "limits, a single free angle, arms carried by sliding bases",
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
@@ -598,6 +616,16 @@ Write `robot_cspace(robot)`: `robot` is one of the names above; return one of `"
             "the joint limits forgotten: a joint that stops before a full turn cannot come back "
             "round, so it gives no circle",
             _misread(limited_2R_arm="T^2"),
+        ),
+        Mistake(
+            "three free joint angles taken for the orientations of a body: each joint of a 3R "
+            "arm turns freely on its own, so every triple of angles is a configuration, a torus",
+            _misread(**{"3R_arm": "SO(3)", "3R_on_a_gantry": "R^3 x SO(3)"}),
+        ),
+        Mistake(
+            "a heading given to a base that only slides: an xy table moves along x and y "
+            "without turning, so it adds two lines and no circle",
+            _misread(**{"2R_on_an_xy_table": "R^2 x T^3"}),
         ),
     ],
 )
