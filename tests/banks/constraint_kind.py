@@ -11,6 +11,8 @@ def constraint_kind(constraint):
         "product rule": "holonomic",
         "floor": "inequality",
         "car": "nonholonomic",
+        "two-variable Pfaffian": "holonomic",
+        "three-variable Pfaffian": "nonholonomic",
     }
     return kinds[constraint]
 """
@@ -38,6 +40,14 @@ WRONG = {
         "a velocity constraint that cannot be integrated taken as holonomic",
         _changed(("rolling coin", "holonomic"), ("skate", "holonomic"), ("car", "holonomic")),
     ),
+    "no-integrating-factor": (
+        "a velocity constraint that is no time derivative as it is written",
+        _changed(("two-variable Pfaffian", "nonholonomic")),
+    ),
+    "every-pfaffian-integrates": (
+        "a velocity constraint that cannot be integrated taken as holonomic",
+        _changed(("three-variable Pfaffian", "holonomic")),
+    ),
     "limits-are-holonomic": (
         "a bound taken as holonomic",
         _changed(("joint limit", "holonomic"), ("floor", "holonomic")),
@@ -56,6 +66,8 @@ WRONG = {
 def constraint_kind(constraint):
     if "limit" in constraint or "floor" in constraint:
         return "inequality"
+    if "Pfaffian" in constraint:
+        return "holonomic" if constraint.startswith("two") else "nonholonomic"
     return "Holonomic" if "loop" in constraint or "rod" in constraint else "nonholonomic"
 """,
     ),
@@ -65,6 +77,7 @@ CORRECT = {
     "grouped": """
 def constraint_kind(constraint):
     integrable = ["four-bar loop", "wheel on a rail", "gear pair", "pendulum rod", "product rule"]
+    integrable.append("two-variable Pfaffian")  # 1 / q2² is an integrating factor
     bounds = ["joint limit", "floor"]
     if constraint in integrable:
         return "holonomic"

@@ -528,6 +528,8 @@ _KINDS = {
     "product rule": "holonomic",
     "floor": "inequality",
     "car": "nonholonomic",
+    "two-variable Pfaffian": "holonomic",
+    "three-variable Pfaffian": "nonholonomic",
 }
 
 
@@ -537,7 +539,7 @@ def constraint_kind(constraint):
     ### BEGIN SOLUTION
     if constraint in ("joint limit", "floor"):
         return "inequality"
-    if constraint in ("rolling coin", "skate", "car"):
+    if constraint in ("rolling coin", "skate", "car", "three-variable Pfaffian"):
         return "nonholonomic"
     return "holonomic"
     ### END SOLUTION
@@ -575,7 +577,11 @@ $g(q) \le 0$, bounds the C-space without lowering its dimension. Decide for each
   $x^2 + y^2 + z^2 = L^2$;
 - `"product rule"`: the velocity constraint $\theta_2\dot\theta_1 + \theta_1\dot\theta_2 = 0$;
 - `"floor"`: the foot of a walking robot may not go below the floor, $z \ge 0$;
-- `"car"`: a car whose rear wheels roll without slipping sideways, on a plane.
+- `"car"`: a car whose rear wheels roll without slipping sideways, on a plane;
+- `"two-variable Pfaffian"`: the velocity constraint $q_2\dot q_1 - q_1\dot q_2 = 0$ on the
+  coordinates $(q_1, q_2)$, in the half-plane $q_2 > 0$;
+- `"three-variable Pfaffian"`: the velocity constraint $\dot z - y\dot x = 0$ on the
+  coordinates $(x, y, z)$ of $\mathbb{R}^3$.
 
 Write `constraint_kind(constraint)`: `constraint` is one of the names above; return
 `"holonomic"`, `"nonholonomic"` or `"inequality"`.
@@ -587,11 +593,19 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
     cases={
         "example": named_cases("four-bar loop"),
         "basic": named_cases("rolling coin", "pendulum rod", "joint limit", "skate", "car"),
-        "edge": named_cases("wheel on a rail", "gear pair", "product rule", "floor"),
+        "edge": named_cases(
+            "wheel on a rail",
+            "gear pair",
+            "product rule",
+            "floor",
+            "two-variable Pfaffian",
+            "three-variable Pfaffian",
+        ),
     },
     points={"example": 1, "basic": 2, "edge": 3},
     edge_text="velocity constraints that integrate (a wheel on a rail, a gear pair, the product "
-    "rule), an inequality on the configuration",
+    "rule, one that needs an integrating factor), one that does not, an inequality on the "
+    "configuration",
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
@@ -605,9 +619,15 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
             _misjudged("nonholonomic", "product rule"),
         ),
         Mistake(
+            "a velocity constraint that is no time derivative as it is written taken as "
+            "nonholonomic: it may become one once multiplied by a function of q, an integrating "
+            "factor (q2 q̇1 - q1 q̇2 = 0 divided by q2² is the time derivative of q1 / q2)",
+            _misjudged("nonholonomic", "two-variable Pfaffian"),
+        ),
+        Mistake(
             "a velocity constraint that cannot be integrated taken as holonomic: it limits the "
             "directions of motion, not where the robot can get (a car can still park anywhere)",
-            _misjudged("holonomic", "rolling coin", "skate", "car"),
+            _misjudged("holonomic", "rolling coin", "skate", "car", "three-variable Pfaffian"),
         ),
         Mistake(
             "a bound taken as holonomic: a joint limit or a floor bounds the C-space but does "
@@ -634,6 +654,8 @@ Write `constraint_kind(constraint)`: `constraint` is one of the names above; ret
                 "rolling coin",
                 "skate",
                 "car",
+                "two-variable Pfaffian",
+                "three-variable Pfaffian",
             ),
         ),
     ],
