@@ -10,6 +10,7 @@ def task_space(task):
         "camera": "SO(3)",
         "2R pen": "R^2",
         "screwdriver": "R^3 x SO(3)",
+        "stove knobs": "T^2",
     }
     return spaces[task]
 """
@@ -42,6 +43,14 @@ WRONG = {
         "the orientation forgotten",
         _changed(("peg in hole", "R^3"), ("tabletop part", "R^2")),
     ),
+    "knobs-as-a-plane": (
+        "two angles taken for a point of a plane",
+        _changed(("stove knobs", "R^2")),
+    ),
+    "knobs-as-a-sphere": (
+        "two angles taken for a direction in space",
+        _changed(("stove knobs", "S^2")),
+    ),
     "spelled-with-times": (
         "exactly as spelled",
         _changed(("tabletop part", "R^2 × S^1")),
@@ -51,6 +60,8 @@ WRONG = {
 CORRECT = {
     "by-what-matters": """
 def task_space(task):
+    if task == "stove knobs":
+        return "T^2"  # two free angles
     position = {"whiteboard": "R^2", "2R pen": "R^2", "tabletop part": "R^2"}
     if task in position:
         return position[task] + (" x S^1" if task == "tabletop part" else "")

@@ -496,73 +496,80 @@ $\theta_2 \ge 0$, then the one with $\theta_2 \le 0$. You may check each row wit
 #: one task of each slot below (the shared release the first of each), so that two students'
 #: lists differ while testing the same ideas.
 _TASKS = {
-    "whiteboard": ("writing on a whiteboard: where the marker's tip is on the board", "R^2"),
-    "plotter": ("a pen plotter drawing on a sheet: where the pen's tip is on the sheet", "R^2"),
+    "whiteboard": ("writing a word on a whiteboard with a round-tipped marker", "R^2"),
+    "plotter": ("a pen plotter drawing a map on a flat sheet with a round-tipped pen", "R^2"),
     "peg in hole": (
-        "inserting a square peg into a square hole: the peg's position and its whole orientation",
+        "inserting a square peg into a tight square hole of a block fixed somewhere in the cell",
         "R^3 x SO(3)",
     ),
     "key in lock": (
-        "inserting a flat key into a lock: the key's position and its whole orientation",
+        "inserting a flat key into the keyway of a lock fixed somewhere in the cell",
         "R^3 x SO(3)",
     ),
     "laser": (
-        "aiming a laser pointer on a fixed mount at a star: only where the beam points "
-        "(turning the pointer about its beam changes nothing)",
+        "aiming a laser pointer on a mount fixed in place so that its round beam hits a star",
         "S^2",
     ),
     "searchlight": (
-        "a searchlight on a fixed tower lighting a boat: only where the beam points (turning "
-        "the lamp about its beam changes nothing)",
+        "turning a searchlight on top of a fixed tower so that its round beam lights a boat",
         "S^2",
     ),
     "tabletop part": (
-        "pushing a flat part across a table to a given place, turned to a given angle",
+        "pushing a flat, irregular part across a table until it covers its outline drawn there",
         "R^2 x S^1",
     ),
     "parking robot": (
-        "parking a wheeled robot at a given spot of the floor, facing a given way",
+        "parking a wheeled robot in a marked box on a flat floor, its front toward the wall",
         "R^2 x S^1",
     ),
-    "spot welding": ("a welding gun's tip at a point of a car body, its orientation free", "R^3"),
-    "glue dot": ("a glue gun's tip placing a dot at a point of a box, its orientation free", "R^3"),
+    "spot welding": (
+        "a spot weld at a given point of a car body (the gun's tip makes the same round weld "
+        "whatever the gun's angle)",
+        "R^3",
+    ),
+    "glue dot": (
+        "a glue gun placing a dot at a given point of a box (the dot comes out the same "
+        "whatever the gun's angle)",
+        "R^3",
+    ),
     "spray nozzle": (
-        "a paint nozzle at a point, spraying along a direction (turning it about the spray's "
-        "axis changes nothing)",
+        "painting a stripe from a nozzle held at a given point, its round spray cone along a "
+        "given line",
         "R^3 x S^2",
     ),
-    "drill": (
-        "drilling a hole: the bit's tip at a point, along a direction (the bit spins, so its "
-        "turn about its own axis is free)",
-        "R^3 x S^2",
-    ),
+    "drill": ("drilling a hole into a plate at a given point, along a given line", "R^3 x S^2"),
     "camera": (
-        "a camera on a gimbal at a fixed point, turned to any orientation (the image's roll "
-        "about the lens axis matters)",
+        "a camera on a gimbal at a fixed point, framing a tower upright in its rectangular image",
         "SO(3)",
     ),
     "sky camera": (
-        "a camera on a telescope's mount, at a fixed point, turned to any orientation (the "
-        "image must be upright: its roll about the lens axis matters)",
+        "a camera on a telescope's mount at a fixed point, framing a galaxy along the long side "
+        "of its rectangular image",
         "SO(3)",
     ),
-    "2R pen": (
-        "a planar 2R arm drawing with a pen on a sheet under it: where the pen's tip is",
-        "R^2",
-    ),
+    "2R pen": ("a planar 2R arm drawing with a round-tipped pen on a sheet under it", "R^2"),
     "2R suction cup": (
-        "a planar 2R arm moving a suction cup over a tray in its plane: where the cup is",
+        "a planar 2R arm moving parallel to a tray, bringing a round suction cup over coins on it",
         "R^2",
     ),
     "screwdriver": (
-        "driving a screw: the tip at the screw, the shaft along its axis, and the turn about "
-        "the shaft, which drives it",
+        "driving a screw into a threaded hole with a screwdriver, until it is a given number "
+        "of turns deep",
         "R^3 x SO(3)",
     ),
     "socket wrench": (
-        "tightening a nut with a socket wrench: the socket on the nut, along its axis, and the "
-        "turn about it, which tightens it",
+        "tightening a nut with a socket wrench, turning it to a given angle past snug",
         "R^3 x SO(3)",
+    ),
+    "stove knobs": (
+        "setting the two knobs of a stove, each to a given mark (they turn freely all the way "
+        "round, without stops)",
+        "T^2",
+    ),
+    "radio dials": (
+        "setting the two dials of a radio, each to a given mark (they turn freely all the way "
+        "round, without stops)",
+        "T^2",
     ),
 }
 _TASK_SPACES = {task: space for task, (_, space) in _TASKS.items()}
@@ -580,6 +587,7 @@ _SLOTS = {
         ("camera", "sky camera"),
         ("2R pen", "2R suction cup"),
         ("screwdriver", "socket wrench"),
+        ("stove knobs", "radio dials"),
     ),
 }
 
@@ -607,6 +615,8 @@ def task_space(task):
         "2R suction cup": "R^2",
         "screwdriver": "R^3 x SO(3)",
         "socket wrench": "R^3 x SO(3)",
+        "stove knobs": "T^2",
+        "radio dials": "T^2",
     }[task]
     ### END SOLUTION
 
@@ -658,7 +668,7 @@ may hold other tasks: answer those of your own notebook); return one of `"R^2"`,
     listed=_task_list,
     points={"example": 1, "basic": 2, "edge": 3},
     edge_text="a direction without the turn about it, an orientation without a position, a task "
-    "done by a 2R arm, a turn that is the task itself",
+    "done by a 2R arm, a turn that is the task itself, two angles",
     compared="It is compared as a string: the spelling must be exactly one of those above.",
     mistakes=[
         Mistake(
@@ -716,6 +726,16 @@ may hold other tasks: answer those of your own notebook); return one of `"R^2"`,
                 spray_nozzle="R^3",
                 drill="R^3",
             ),
+        ),
+        Mistake(
+            "two angles taken for a point of a plane: a knob that turns freely comes back to "
+            "its mark after a full turn, which a point moving along a line never does",
+            _misfit(stove_knobs="R^2", radio_dials="R^2"),
+        ),
+        Mistake(
+            "two angles taken for a direction in space: two knobs that each turn freely give "
+            "a setting for every pair of angles, a torus, not the sphere S^2",
+            _misfit(stove_knobs="S^2", radio_dials="S^2"),
         ),
     ],
 )
