@@ -579,7 +579,8 @@ STATEMENTS = {
     "e": ("R^T times the vector whose matrix is Ṙ R^T", "omega_b"),
     "f": ("the vector read from the entries of Ṙ itself, at an orientation R ≠ I", "neither"),
     "g": (
-        "for the wheel: φ̇ times its axle (0, 1, 0) written in {b}, plus ψ̇ times (0, 0, 1) "
+        "for the wheel, at a heading ψ and a roll φ that are no multiples of 2π and both rates "
+        "ψ̇, φ̇ nonzero: φ̇ times its axle (0, 1, 0) written in {b}, plus ψ̇ times (0, 0, 1) "
         "written in {s}, added as they are",
         "neither",
     ),
