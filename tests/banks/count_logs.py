@@ -1,26 +1,4 @@
 WRONG = {
-    "none-where-sin-is-zero": (
-        '"none" where sin θ = 0',
-        """
-def count_logs(omega_theta):
-    theta = np.linalg.norm(omega_theta)
-    if abs(np.sin(theta)) < TOLERANCE:
-        return "none"
-    return "one"
-""",
-    ),
-    "identity-infinitely-many": (
-        '"infinitely many" for the identity',
-        """
-def count_logs(omega_theta):
-    theta = np.linalg.norm(omega_theta) % (2 * np.pi)
-    if theta < TOLERANCE or 2 * np.pi - theta < TOLERANCE:
-        return "infinitely many"  # the axis is undefined
-    if abs(theta - np.pi) < TOLERANCE:
-        return "two"
-    return "one"
-""",
-    ),
     "always-two": (
         '"two" for every turn',
         """

@@ -1051,12 +1051,12 @@ the turn (you may call your `log_so3`). On the drawn scene you get part 1's answ
 
 # -- choose: how many logarithms ----------------------------------------------------------------
 
-LOG_COUNTS = ("none", "one", "two", "infinitely many")
+LOG_COUNTS = ("one", "two")
 
 
 def count_logs(omega_theta):
     """How many exponential coordinates in the ball of radius pi give the rotation of omega_theta
-    (3): "none", "one", "two" or "infinitely many"."""
+    (3): "one" or "two"."""
     ### BEGIN SOLUTION
     theta = float(np.linalg.norm(omega_theta))
     k = round(theta / np.pi)  # the nearest multiple of pi
@@ -1097,12 +1097,8 @@ COUNT_LOGS = Exercise(
 
 A rotation $R = e^{[v]}$ is given by any exponential coordinates $v = \hat\omega\theta$ (of
 any length). Its logarithms are the vectors $u$ in the ball $\|u\| \le \pi$ with
-$e^{[u]} = R$. How many are there?
-
-- `"none"`: $R$ has no logarithm in the ball;
-- `"one"`: exactly one vector $u$;
-- `"two"`: exactly two;
-- `"infinitely many"`: a whole family of them.
+$e^{[u]} = R$. Every rotation has at least one, and never more than two: is it exactly one
+vector $u$ (`"one"`), or exactly two (`"two"`)?
 
 Write `count_logs(omega_theta)`: `omega_theta` is $v$, a numpy array of shape (3,); return the
 option that is right for the rotation $e^{[v]}$. Take $\|v\|$ to be a multiple of π when it is
@@ -1136,16 +1132,6 @@ within {{tolerance}} of one (the inputs are either that close or at least 0.01 a
     edge_text="half turns, full turns, θ = 3π, 4π and 5π, and turns 0.01 away from π and 2π",
     kind="choose",
     mistakes=[
-        Mistake(
-            '"none" where sin θ = 0 (θ a multiple of π): the log\'s formula divides by sin θ '
-            "there, but every rotation has a logarithm",
-            lambda w: "none" if _near_multiple(w) else "one",
-        ),
-        Mistake(
-            '"infinitely many" for the identity (θ = 0, 2π, ...): its axis is undefined, yet '
-            "every axis times θ = 0 gives the same vector, 0",
-            lambda w: "infinitely many" if _near_multiple(w, odd=False) else _count_reference(w),
-        ),
         Mistake(
             '"two" for every turn: -ω̂θ is the inverse rotation, the turn by -θ, and the same '
             "rotation only when θ = π (a half turn either way ends at the same place)",
