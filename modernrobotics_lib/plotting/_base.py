@@ -131,3 +131,106 @@ def as_frame(T: Any, name: str) -> np.ndarray:
         out[:3, :3] = a
         a = out
     return as_transform(a, name)
+
+
+# --------------------------------------------------------------------------------------------
+# labels that do not overlap
+
+
+def _labels(fig) -> tuple[list, list]:
+    """The figure's labels that may move (the texts put on its axes) and those that stay (the
+    titles, the axes' names, the figure's own texts)."""
+    movable, fixed = [], [t for t in fig.texts if t.get_visible() and t.get_text().strip()]
+    for ax in fig.axes:
+        movable += [t for t in ax.texts if t.get_visible() and t.get_text().strip()]
+        names = [ax.title, ax.xaxis.label, ax.yaxis.label]
+        names += [ax.zaxis.label] if hasattr(ax, "zaxis") else []
+        fixed += [t for t in names if t.get_visible() and t.get_text().strip()]
+    return movable, fixed
+
+
+def _projected(t) -> tuple[float, float] | None:
+    """Where a label of a 3-D axes is drawn, in the axes' 2-D data coordinates (None: a 2-D
+    label)."""
+    if not hasattr(t, "get_position_3d"):
+        return None
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*t.get_position_3d(), t.axes.get_proj())
+    return float(x), float(y)
+
+
+def label_box(t, renderer) -> np.ndarray:
+    """The label ``t``'s box on the canvas, in pixels: (x0, y0, x1, y1) (a 3-D label where the
+    projection puts it)."""
+    flat = _projected(t)
+    if flat is None:
+        b = t.get_window_extent(renderer)
+    else:
+        xyz = t.get_position_3d()
+        t.set_position(flat)
+        b = t.get_window_extent(renderer)
+        t.set_position_3d(xyz)
+    return np.array([b.x0, b.y0, b.x1, b.y1])
+
+
+def _pixel_of(ax, xyz: np.ndarray) -> np.ndarray:
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*xyz, ax.get_proj())
+    return ax.transData.transform((float(x), float(y)))
+
+
+def _move(t, shift: np.ndarray, dpi: float) -> None:
+    """Move the label ``t`` by ``shift`` pixels on the canvas."""
+    if hasattr(t, "get_position_3d"):  # the least 3-D step that moves its picture by shift
+        xyz = np.asarray(t.get_position_3d(), dtype=float)
+        ax, h = t.axes, 1e-3 * float(np.ptp(np.array(t.axes.get_w_lims())))
+        base = _pixel_of(ax, xyz)
+        J = np.column_stack([(_pixel_of(ax, xyz + h * e) - base) / h for e in np.eye(3)])
+        t.set_position_3d(xyz + np.linalg.pinv(J) @ shift)
+    elif getattr(t, "xyann", None) is not None and t.anncoords == "offset points":
+        t.xyann = tuple(np.asarray(t.xyann, dtype=float) + shift * 72.0 / dpi)
+    else:
+        to = t.get_transform()
+        t.set_position(to.inverted().transform(to.transform(t.get_position()) + shift))
+
+
+def spread_labels(fig, pad: float = 3.0, rounds: int = 4) -> None:
+    """Nudge the labels of ``fig`` apart until no two overlap (nor one a title): each
+    overlapping pair is pushed apart, along its shorter overlap, by the least that frees it."""
+    for _ in range(rounds):
+        fig.canvas.draw()
+        renderer = fig.canvas.get_renderer()
+        movable, fixed = _labels(fig)
+        boxes = np.array([label_box(t, renderer) for t in movable + fixed]).reshape(-1, 4)
+        boxes[:, :2] -= pad / 2
+        boxes[:, 2:] += pad / 2
+        n, shift = len(movable), np.zeros((len(movable) + len(fixed), 2))
+        clashed = False
+        for _ in range(60):
+            moved = False
+            b = boxes + np.hstack([shift, shift])
+            for i in range(n):
+                for j in range(i + 1, len(b)):
+                    over = np.minimum(b[i, 2:], b[j, 2:]) - np.maximum(b[i, :2], b[j, :2])
+                    if (over <= 0).any():
+                        continue
+                    k = int(np.argmin(over))
+                    side = 1.0 if (b[i, k] + b[i, k + 2]) >= (b[j, k] + b[j, k + 2]) else -1.0
+                    step = np.zeros(2)
+                    step[k] = side * (over[k] + 0.5)
+                    if j < n:
+                        shift[i] += step / 2
+                        shift[j] -= step / 2
+                    else:
+                        shift[i] += step
+                    b = boxes + np.hstack([shift, shift])
+                    moved = clashed = True
+            if not moved:
+                break
+        if not clashed:
+            return
+        for t, s in zip(movable, shift[:n]):
+            if s.any():
+                _move(t, s, fig.dpi)

@@ -18,6 +18,7 @@ from ._base import (
     pyplot,
     set_equal_3d,
     show,
+    spread_labels,
 )
 from .frames import frame_text
 
@@ -143,5 +144,6 @@ def plot_camera_scene(
         f"the camera sees {{b}} {fmt(np.linalg.norm(origin['b'] - origin['d']), 0)} {unit} "
         f"and {{e}} {fmt(np.linalg.norm(origin['e'] - origin['d']), 0)} {unit} away"
     )
+    spread_labels(fig)
     show(fig)
     return PlotResult(fig, "\n".join(lines), {"frames": frames})

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from .._validation import as_array, as_positive, as_scalar
-from ._base import ACCENT, AXIS_COLORS, PATH_COLOR, PlotResult, fmt, pyplot, show
+from ._base import ACCENT, AXIS_COLORS, PATH_COLOR, PlotResult, fmt, pyplot, show, spread_labels
 
 
 def car_scene(c: Any, rho: float, phi: float, omega: float) -> dict[str, np.ndarray]:
@@ -130,7 +130,10 @@ def plot_car_scene(c: Any, rho: float, phi: float, omega: float) -> PlotResult:
     ax.set_xlabel("$x_s$ (m)")
     ax.set_ylabel("$y_s$ (m)")
     ax.grid(True, linewidth=0.3)
-    span = np.vstack([[0.0, 0.0], c[:2] + 1.35 * rho, c[:2] - 1.35 * rho])
+    # {s}'s arrows and their labels inside the axes too
+    span = np.vstack(
+        [[-0.1 * rho, -0.2 * rho], [0.6 * rho] * 2, c[:2] + 1.35 * rho, c[:2] - 1.35 * rho]
+    )
     ax.set_xlim(span[:, 0].min() - 0.3, span[:, 0].max() + 0.3)
     ax.set_ylim(span[:, 1].min() - 0.3, span[:, 1].max() + 0.3)
     ax.set_title("The turning car, seen from above")
@@ -144,5 +147,6 @@ def plot_car_scene(c: Any, rho: float, phi: float, omega: float) -> PlotResult:
         "counterclockwise along the circle), y_b to its left, z_b up. It turns about the "
         f"vertical line through c at the yaw rate omega = {fmt(omega)} rad/s, {direction}."
     )
+    spread_labels(fig)
     show(fig)
     return PlotResult(fig, text, scene)

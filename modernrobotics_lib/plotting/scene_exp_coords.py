@@ -13,7 +13,17 @@ from typing import Any
 import numpy as np
 
 from .._validation import as_scalar
-from ._base import ACCENT, PATH_COLOR, PlotResult, as_frame, fmt, pyplot, set_equal_3d, show
+from ._base import (
+    ACCENT,
+    PATH_COLOR,
+    PlotResult,
+    as_frame,
+    fmt,
+    pyplot,
+    set_equal_3d,
+    show,
+    spread_labels,
+)
 from .frames import draw_frame
 
 
@@ -119,5 +129,6 @@ def plot_turn_scene(
         f"z_b = {fmt(R0[:, 2])} in {{s}} (dashed); after it x_b' = {fmt(R1[:, 0])}, "
         f"y_b' = {fmt(R1[:, 1])}, z_b' = {fmt(R1[:, 2])} (solid)."
     )
+    spread_labels(fig)
     show(fig)
     return PlotResult(fig, text, {"axis": u, "turn": turn, "R_start": R0, "R_end": R1})

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from .._validation import as_positive, as_transform
-from ._base import AXIS_COLORS, AXIS_NAMES, PATH_COLOR, PlotResult, fmt, pyplot, show
+from ._base import AXIS_COLORS, AXIS_NAMES, PATH_COLOR, PlotResult, fmt, pyplot, show, spread_labels
 
 
 def _inverse(T: np.ndarray) -> np.ndarray:
@@ -195,5 +195,6 @@ def plot_wrench_scene(T_hf: Any, T_af: Any, m_h: float, m_a: float, g: float = 1
         f"mass at the origin of {{h}}; the apple, {fmt(m_a)} kg, at the origin of {{a}}.\n"
         + "\n".join(lines)
     )
+    spread_labels(fig)
     show(fig)
     return PlotResult(fig, text, scene)
