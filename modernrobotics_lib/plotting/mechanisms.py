@@ -290,6 +290,60 @@ def plot_mechanisms() -> PlotResult:
     return PlotResult(fig, text, data)
 
 
+def _box_to_segment(box: np.ndarray, p: np.ndarray, q: np.ndarray) -> float:
+    """The distance (pixels) from the box (x0, y0, x1, y1) to the segment pq; 0 if they meet."""
+    t = np.linspace(0.0, 1.0, 60)[:, None]
+    line = p + t * (q - p)
+    dx = np.maximum(np.maximum(box[0] - line[:, 0], line[:, 0] - box[2]), 0)
+    dy = np.maximum(np.maximum(box[1] - line[:, 1], line[:, 1] - box[3]), 0)
+    return float(np.hypot(dx, dy).min())
+
+
+def _label_pins(fig, ax, pts: dict, meeting: dict, segments: list) -> None:
+    """Each pin's name beside it, on the side where it keeps farthest from the lines of the
+    links that do not carry it and from the names already placed, touching none of its own
+    links' lines (``segments``: (start, end, the pins of its link)); 16 directions tried, the
+    outward one first."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    to_pixels = ax.transData.transform
+    lines = [(to_pixels(p), to_pixels(q), at) for p, q, at in segments]
+    center = np.mean(list(pts.values()), axis=0)
+    placed: list[np.ndarray] = []
+    for name, xy in pts.items():
+        label = f"${name}$" + (f" ({meeting[name]} links)" if meeting[name] > 2 else "")
+        out = np.arctan2(*(xy - center)[::-1])
+        best = None
+        for k in range(16):
+            angle = out + 2 * np.pi * k / 16
+            away = np.array([np.cos(angle), np.sin(angle)])
+            text = ax.annotate(
+                label,
+                tuple(xy),
+                xytext=tuple(10 * away),
+                textcoords="offset points",
+                fontsize=10,
+                ha="left" if away[0] > 0.3 else "right" if away[0] < -0.3 else "center",
+                va="bottom" if away[1] > 0.3 else "top" if away[1] < -0.3 else "center",
+            )
+            b = text.get_window_extent(renderer)
+            box = np.array([b.x0, b.y0, b.x1, b.y1])
+            own = min(_box_to_segment(box, p, q) for p, q, at in lines if name in at)
+            clear = min(
+                [3 * own] + [_box_to_segment(box, p, q) for p, q, at in lines if name not in at]
+            )
+            for other in placed:
+                gap = np.maximum(np.maximum(other[:2] - box[2:], box[:2] - other[2:]), 0)
+                clear = min(clear, float(np.hypot(*gap)))
+            if best is None or clear > best[0] + 0.5:
+                if best is not None:
+                    best[1].remove()
+                best = (clear, text, box)
+            else:
+                text.remove()
+        placed.append(best[2])
+
+
 def plot_linkage(
     joints: dict, links: list, title: str = "a planar linkage of revolute joints"
 ) -> PlotResult:
@@ -321,7 +375,6 @@ def plot_linkage(
             if name not in pts:
                 raise ValueError(f"link {link} names the pin {name!r}, which has no position")
     meeting = {name: sum(name in link for link in links) for name in pts}
-    center = np.mean(list(pts.values()), axis=0)
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     ground = np.array([pts[j] for j in links[0]])
     lo, hi = ground[:, 0].min() - 0.5, ground[:, 0].max() + 0.5
@@ -352,7 +405,7 @@ def plot_linkage(
             color="#1199EE",
             bbox={"facecolor": "white", "edgecolor": "#1199EE", "boxstyle": "circle"},
         )
-    for name, (x, y) in pts.items():
+    for x, y in pts.values():
         ax.plot(
             x,
             y,
@@ -363,24 +416,17 @@ def plot_linkage(
             markeredgewidth=1.5,
             zorder=4,
         )
-        label = f"${name}$" + (f" ({meeting[name]} links)" if meeting[name] > 2 else "")
-        away = np.array([x, y]) - center  # the label outwards, off the links
-        away = away / max(float(np.linalg.norm(away)), 1e-9)
-        ax.annotate(
-            label,
-            (x, y),
-            xytext=tuple(12 * away),
-            textcoords="offset points",
-            fontsize=10,
-            ha="left" if away[0] >= 0 else "right",
-            va="bottom" if away[1] >= 0 else "top",
-        )
     ax.set_title(
         title + "\nground hatched, links numbered, every pin a revolute joint", fontsize=10
     )
     ax.set_aspect("equal")
     ax.axis("off")
     ax.margins(0.12)
+    segments = [(pts[j], np.array([pts[j][0], base]), {j}) for j in links[0]]
+    for link in links[1:]:
+        ring = list(link) + ([link[0]] if len(link) >= 3 else [])
+        segments += [(pts[a], pts[b], set(link)) for a, b in zip(ring, ring[1:])]
+    _label_pins(fig, ax, pts, meeting, segments)
     words = [f"the ground carries the pins {', '.join(links[0])}"]
     words += [f"link {i} carries {', '.join(link)}" for i, link in enumerate(links[1:], start=1)]
     shared = [f"{k} links meet at {name}" for name, k in meeting.items() if k > 2]
