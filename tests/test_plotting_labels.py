@@ -121,6 +121,18 @@ def test_camera_axes_are_drawn_apart(scene):
     assert min(np.linalg.norm(v) for v in d) > 0.25 * full
 
 
+@pytest.mark.parametrize("scene", CAMERAS)
+def test_camera_side_view_keeps_its_labels_inside(scene):
+    fig = plot_camera_scene(*np.radians(scene)).figure
+    fig.canvas.draw()
+    side, renderer = fig.axes[1], fig.canvas.get_renderer()
+    inside = side.get_window_extent(renderer)
+    for t in side.texts:
+        box = label_box(t, renderer)
+        assert inside.x0 <= box[0] and box[2] <= inside.x1, t.get_text()
+        assert inside.y0 <= box[1] and box[3] <= inside.y1, t.get_text()
+
+
 @pytest.mark.parametrize("tilt", [30.0, -20.0])
 def test_camera_side_view_shows_the_tilts_sign(tilt):
     fig = plot_camera_scene(np.radians(40.0), np.radians(tilt), 0.0).figure

@@ -165,7 +165,7 @@ def _camera_side_view(ax, R_sc: np.ndarray, ahead: np.ndarray, tilt: float) -> N
     )
     middle = 0.95 * np.array([np.cos(-tilt / 2), np.sin(-tilt / 2)])
     ax.text(*middle, f"tilt {np.degrees(tilt):.0f}°", color=PATH_COLOR, fontsize=12, va="center")
-    ax.set_xlim(-0.6, 1.6)
+    ax.set_xlim(-1.3, 1.6)
     ax.set_ylim(-1.2, 1.3)
     ax.set_aspect("equal")
     ax.axis("off")
