@@ -153,7 +153,8 @@ def _camera_side_view(ax, R_sc: np.ndarray, ahead: np.ndarray, tilt: float) -> N
     ax.text(0, 1.0, "$z_s$ (up)", fontsize=11, ha="center", va="bottom")
     ax.plot(0, 0, marker="o", markersize=12, markerfacecolor="white", markeredgecolor="black")
     ax.plot(0, 0, marker=".", markersize=5, color="black")
-    ax.text(-0.1, -0.06, "$x_c$ (out of\nthe page)", fontsize=11, ha="right", va="top")
+    # x_c up and to the left of the head, where no axis is drawn (y_c points down for any tilt)
+    ax.text(-0.1, 0.06, "$x_c$ (out of\nthe page)", fontsize=11, ha="right", va="bottom")
     t = np.linspace(0, -tilt, 40)  # the tilt turns the optical axis down by tilt
     arc = 0.75 * np.column_stack([np.cos(t), np.sin(t)])
     ax.plot(*arc.T, color=PATH_COLOR, linewidth=2)
