@@ -81,6 +81,25 @@ def sphere_point(lat_deg, lon_deg) -> np.ndarray:
 # -- the cases of a choice task -----------------------------------------------------------------
 
 
+#: Rigid motions with a general axis, angle and position, for worked examples in which a
+#: transposed rotation or a product in the wrong order shows: (axis, angle, position, and how a
+#: note names the rotation and the position).
+GENERAL_POSES = (
+    ((1, 2, 2), 0.8, (0.5, -1, 2), "0.8 rad about (1, 2, 2)/3", "(0.5, -1, 2)"),
+    ((2, -1, 2), 1.7, (-2, 1, 0.5), "1.7 rad about (2, -1, 2)/3", "(-2, 1, 0.5)"),
+    ((-3, 2, 6), 2.4, (1, 3, -1), "2.4 rad about (-3, 2, 6)/7", "(1, 3, -1)"),
+)
+
+
+def general_poses(args_of, joined: str = ", p = ") -> tuple[Case, ...]:
+    """A case per pose of :data:`GENERAL_POSES`: ``args_of(R, p)`` gives its inputs, its note
+    names the rotation, then ``joined``, then the position."""
+    return tuple(
+        Case(args_of(rotation(unit(w), t), np.array(p, dtype=float)), f"{turn}{joined}{at}")
+        for w, t, p, turn, at in GENERAL_POSES
+    )
+
+
 def one_of(*pool: Case):
     """A worked example drawn from equivalent cases: the shared release shows the first, each
     student of a class one of them (:func:`~course_tools.checking.model.pick`). Each must show

@@ -14,6 +14,7 @@ release's own, byte for byte. The class's exchange delivers it
 
 from __future__ import annotations
 
+import functools
 import json
 import shutil
 from collections.abc import Callable
@@ -24,7 +25,7 @@ import nbformat
 from ..checking.example_data import FILE, assignment_data
 from ..checking.model import Exercise, graded_seed
 from .build_exercises import instructions_cell
-from .exercises import ASSIGNMENTS, Assignment
+from .exercises import ASSIGNMENTS, EXERCISES, Assignment
 from .instructions import instructions_text
 
 
@@ -57,11 +58,18 @@ def personal_notebook(assignment: Assignment, released, secret: str, student: st
     return nb
 
 
+@functools.cache
+def shared_text(name: str) -> str:
+    """The instructions text of the exercise ``name`` in the shared release, without its figure
+    (the same for every student: drawn once per process)."""
+    return instructions_text(EXERCISES[name], "")
+
+
 def shows_own_numbers(exercise: Exercise, seed_of: Callable[[str], int]) -> bool:
     """Whether the instructions of ``exercise`` drawn from ``seed_of`` differ from the shared
     release's: their text, or the figure, which is drawn from the worked example's numbers (only
     then is it drawn again: a figure costs most of a copy)."""
-    if instructions_text(exercise, "", seed_of) != instructions_text(exercise, ""):
+    if instructions_text(exercise, "", seed_of) != shared_text(exercise.name):
         return True
     if exercise.figure is None:
         return False

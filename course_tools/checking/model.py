@@ -91,8 +91,8 @@ POINTS_WITH_ROBUST = MappingProxyType(
 #: uses, shows the first of each list.
 PERSONAL_PARTS = ("example", "basic")
 #: The parts whose graded cases come from the instructor's secret in a class (see ``seed=``):
-#: the personal parts and the random, edge and robustness draws.
-SECRET_PARTS = PERSONAL_PARTS + ("random", "edge", "robust")
+#: every part, the personal ones and the random, edge and robustness draws.
+SECRET_PARTS = PARTS
 #: What the cases of a part cover, as the hidden-test cells say (edge and robust say their own).
 PART_TEXT = MappingProxyType(
     {"example": "the worked example", "basic": "textbook cases", "random": "seeded random cases"}

@@ -11,6 +11,7 @@ from modernrobotics_lib.plotting.scene_camera import plot_camera_scene
 
 from ...checking.model import Case, Exercise, Mistake, array, choice
 from ..cases import (
+    general_poses,
     inverse_transform,
     one_of,
     random_rotations,
@@ -77,18 +78,7 @@ Write `rp_to_transform(R, p)`: `R` is a 3×3 rotation matrix and `p` a vector of
     cases={
         "example": one_of(
             Case((rotation([0, 0, 1.0], np.pi / 2), np.array([1.0, 2, 3])), "90° about z, p"),
-            Case(
-                (rotation(unit([1, 2, 2]), 0.8), np.array([0.5, -1, 2])),
-                "0.8 rad about (1, 2, 2)/3, p = (0.5, -1, 2)",
-            ),  # fmt: skip
-            Case(
-                (rotation(unit([2, -1, 2]), 1.7), np.array([-2.0, 1, 0.5])),
-                "1.7 rad about (2, -1, 2)/3, p = (-2, 1, 0.5)",
-            ),  # fmt: skip
-            Case(
-                (rotation(unit([-3, 2, 6]), 2.4), np.array([1.0, 3, -1])),
-                "2.4 rad about (-3, 2, 6)/7, p = (1, 3, -1)",
-            ),  # fmt: skip
+            *general_poses(lambda R, p: (R, p)),
         ),
         "basic": lambda rng: [
             Case((np.eye(3), np.array([4.0, -1, 0.5])), "a pure translation"),
@@ -182,18 +172,7 @@ call your `rp_to_transform`.
                 (transform(rotation([0, 0, 1.0], np.pi / 2), [1.0, 2, 3]),),
                 "90° about z, then p = (1, 2, 3)",
             ),
-            Case(
-                (transform(rotation(unit([1, 2, 2]), 0.8), [0.5, -1, 2]),),
-                "0.8 rad about (1, 2, 2)/3, then p = (0.5, -1, 2)",
-            ),  # fmt: skip
-            Case(
-                (transform(rotation(unit([2, -1, 2]), 1.7), [-2.0, 1, 0.5]),),
-                "1.7 rad about (2, -1, 2)/3, then p = (-2, 1, 0.5)",
-            ),  # fmt: skip
-            Case(
-                (transform(rotation(unit([-3, 2, 6]), 2.4), [1.0, 3, -1]),),
-                "2.4 rad about (-3, 2, 6)/7, then p = (1, 3, -1)",
-            ),  # fmt: skip
+            *general_poses(lambda R, p: (transform(R, p),), ", then p = "),
         ),
         "basic": lambda rng: [
             Case((transform(np.eye(3), [4.0, -1, 0.5]),), "a pure translation"),

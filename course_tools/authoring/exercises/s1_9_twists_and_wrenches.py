@@ -14,6 +14,7 @@ from ...checking.comparators import log_accept
 from ...checking.model import NUMBER, POINTS_WITH_ROBUST, Case, Exercise, Mistake, array
 from ..cases import (
     adjoint_matrix,
+    general_poses,
     inverse_transform,
     one_of,
     random_axes,
@@ -287,18 +288,7 @@ $T[\mathcal V]T^{-1}$ must be $[\text{Ad}_T]\mathcal V$.
                 (np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 3], [0, 0, 0, 1]]),),
                 "90° about x, p = (0, 0, 3)",
             ),
-            Case(
-                (transform(rotation(unit([1, 2, 2]), 0.8), [0.5, -1, 2]),),
-                "0.8 rad about (1, 2, 2)/3, p = (0.5, -1, 2)",
-            ),  # fmt: skip
-            Case(
-                (transform(rotation(unit([2, -1, 2]), 1.7), [-2.0, 1, 0.5]),),
-                "1.7 rad about (2, -1, 2)/3, p = (-2, 1, 0.5)",
-            ),  # fmt: skip
-            Case(
-                (transform(rotation(unit([-3, 2, 6]), 2.4), [1.0, 3, -1]),),
-                "2.4 rad about (-3, 2, 6)/7, p = (1, 3, -1)",
-            ),  # fmt: skip
+            *general_poses(lambda R, p: (transform(R, p),)),
         ),
         "basic": lambda rng: [
             Case(
